@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(tbmdem VERSION 0.1.0
+        DESCRIPTION "DEM linear cutting test and TBM cutterhead design toolkit"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)   # -std=c++20: also keeps -ffp-contract=off (no silent FMA)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TBMDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TBMDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+set(TBMDEM_ARCH "x86-64-v3" CACHE STRING
+    "Value for -march (x86-64-v3 = AVX2+FMA; 'native' for this CPU; empty for the compiler default)")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(TBB 2021 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+
+# Flags every tbmdem target gets; linked as $<BUILD_INTERFACE:...> so consumers
+# of the installed package do not inherit them.
+add_library(tbmdem_build_flags INTERFACE)
+target_compile_options(tbmdem_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# -fno-math-errno lets GCC vectorize sqrt in the pair pass (DESIGN.md, "What makes
+# it fast here"); it changes no IEEE result.
+target_compile_options(tbmdem_build_flags INTERFACE -fno-math-errno -fopenmp-simd)
+if(TBMDEM_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(tbmdem_build_flags INTERFACE -march=${TBMDEM_ARCH})
+endif()
+if(TBMDEM_SANITIZE)
+  target_compile_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(models)
+add_subdirectory(solver)
+add_subdirectory(apps)
+
+if(TBMDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install and package config: find_package(tbmdem) in another project ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(EXPORT tbmdemTargets NAMESPACE tbmdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tbmdem)
+configure_package_config_file(cmake/tbmdemConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tbmdemConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tbmdem)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tbmdemConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tbmdemConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/tbmdemConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tbmdem)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tbmdem)

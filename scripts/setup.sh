@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the Debian packages tbmdem needs (only those missing), then configures
+# and builds the Release tree into build/ (program at build/bin/tbm).
+# Sourced by scripts/main.sh and scripts/test.sh; safe to run on its own.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+# One line per package, with what needs it.
+TBMDEM_PACKAGES=(
+  g++ cmake make                  # compiler and build system
+  libtbb-dev                      # oneTBB: every parallel stage of the engine
+  libeigen3-dev                   # Eigen: small vectors in the public API
+  libboost-program-options-dev    # the tbm command line
+  nlohmann-json3-dev              # JSON output
+  libtomlplusplus-dev             # TOML input files
+  libgtest-dev                    # GoogleTest (tests)
+)
+
+missing=()
+for p in "${TBMDEM_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "tbmdem: installing Debian packages: ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  if ! $SUDO apt-get install -y --no-install-recommends "${missing[@]}" >&2; then
+    $SUDO apt-get update >&2
+    $SUDO apt-get install -y --no-install-recommends "${missing[@]}" >&2
+  fi
+fi
+
+JOBS=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${TBMDEM_CMAKE_ARGS:-} >&2
+cmake --build build -j"$JOBS" >&2

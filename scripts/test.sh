@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The test command: installs what is missing, builds Release, runs the whole test
+# suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+bash scripts/setup.sh
+JOBS=$(nproc 2>/dev/null || echo 2)
+ctest --test-dir build --output-on-failure -j"$JOBS"
+
+echo "tbmdem: sanitizer build (address + undefined) of the test suite" >&2
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBMDEM_SANITIZE=ON >&2
+cmake --build build-asan -j"$JOBS" >&2
+# The install/consumer test and benchmarks need no second run under sanitizers.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$JOBS" -LE "no-sanitizer"

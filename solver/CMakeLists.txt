@@ -1,0 +1,27 @@
+# solver/: the DEM engine. Uses models (validation), Eigen and oneTBB; knows nothing
+# of optimizers.
+add_library(tbmdem_solver
+  src/particles.cpp
+  src/pair_list.cpp
+  src/contact_laws.cpp
+  src/boundary.cpp
+  src/neighbour_search.cpp
+  src/critical_time_step.cpp
+  src/simulation.cpp
+  src/container.cpp
+  src/packing.cpp
+  src/benchmark_scene.cpp
+)
+add_library(tbmdem::solver ALIAS tbmdem_solver)
+set_target_properties(tbmdem_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tbmdem_solver)
+target_include_directories(tbmdem_solver PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(tbmdem_solver PUBLIC tbmdem::models TBB::tbb Eigen3::Eigen
+                      PRIVATE $<BUILD_INTERFACE:tbmdem_build_flags>)
+
+include(GNUInstallDirs)
+install(TARGETS tbmdem_solver EXPORT tbmdemTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

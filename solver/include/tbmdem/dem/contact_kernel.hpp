@@ -1,0 +1,126 @@
+#pragma once
+// The paper's contact model as one inlined, branch-free kernel, composed from its
+// pieces (STYLE.md, MercuryDPM): a Bond (elastic-brittle, eqs. 12–15) while the
+// pair is bonded, a CoulombContact (eqs. 16–17) once it is not, NormalViscousDamping
+// throughout. Bond = NoBond gives a frictional contact law (walls, cutter, sand).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+
+#include "tbmdem/dem/coulomb_contact.hpp"
+#include "tbmdem/dem/elastic_brittle_bond.hpp"
+#include "tbmdem/dem/pair_kinematics.hpp"
+#include "tbmdem/dem/viscous_damping.hpp"
+
+namespace tbmdem::dem {
+
+/// Placeholder bond for laws whose pairs never bond.
+struct NoBond {
+  double youngs_modulus = 1.0;
+  double stiffness_ratio = 0.0;
+  void validate(const std::string&) const {}
+  std::uint8_t failure(double, double, double) const { return 0; }
+};
+
+template <class Bond>
+struct ContactKernel {
+  static constexpr bool kCanBond = !std::is_same_v<Bond, NoBond>;
+
+  Bond bond{};
+  CoulombContact contact{};
+  NormalViscousDamping damping{};
+
+  void validate(const std::string& prefix) const {
+    if constexpr (kCanBond) bond.validate(prefix + "bond.");
+    contact.validate(prefix + "contact.");
+    damping.validate(prefix + "damping.");
+  }
+
+  PairStiffness stiffness(double contact_radius, double length, bool bonded) const {
+    const double area = kPi * contact_radius * contact_radius;
+    const bool b = kCanBond && bonded;
+    const double kn = (b ? bond.youngs_modulus : contact.youngs_modulus) * area / length;
+    return {kn, (b ? bond.stiffness_ratio : contact.stiffness_ratio) * kn};
+  }
+
+  /// Force on i for one pair at step n; advances the tangential spring (ux, uy, uz).
+  /// Written without branches so that the pair loop vectorizes.
+  template <bool Energy>
+  inline void respond(const PairInput& in, std::uint8_t bonded_flag, double rest_length, double& ux,
+                      double& uy, double& uz, double dt, PairResponse& out) const {
+    const bool bonded = kCanBond && bonded_flag != 0;
+    const double area = kPi * in.contact_radius * in.contact_radius;
+    const double length = bonded ? rest_length : in.radius_sum;
+    const double kn = (bonded ? bond.youngs_modulus : contact.youngs_modulus) * area / length;
+    const double kt = (bonded ? bond.stiffness_ratio : contact.stiffness_ratio) * kn;
+    const double stretch = in.distance - length;  // bond: elongation (+ tension); contact: −overlap δ
+    const bool touching = bonded || stretch < 0.0;
+
+    // Keep u_t in the current tangent plane: project, then restore its length
+    // (the pair rotated; the spring rotates with it).
+    const double u_n = ux * in.nx + uy * in.ny + uz * in.nz;
+    double px = ux - u_n * in.nx, py = uy - u_n * in.ny, pz = uz - u_n * in.nz;
+    const double old2 = ux * ux + uy * uy + uz * uz;
+    const double new2 = px * px + py * py + pz * pz;
+    const double keep = new2 > 0.0 ? std::sqrt(old2 / new2) : 1.0;
+    // Advance by the tangential relative velocity at the contact point (spins included).
+    const double v_n = in.rvx * in.nx + in.rvy * in.ny + in.rvz * in.nz;
+    px = touching ? px * keep + (in.rvx - v_n * in.nx) * dt : 0.0;
+    py = touching ? py * keep + (in.rvy - v_n * in.ny) * dt : 0.0;
+    pz = touching ? pz * keep + (in.rvz - v_n * in.nz) * dt : 0.0;
+
+    // Elastic forces: eq. 12 (bond, tension positive) or eq. 16 (contact, compression only).
+    const double f_elastic = bonded ? kn * stretch : std::min(kn * stretch, 0.0);
+    double ftx = kt * px, fty = kt * py, ftz = kt * pz;
+    const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
+    const double ft = std::sqrt(ft2);
+
+    // Coulomb limit of an unbonded contact (eq. 17): slip rescales u_t.
+    const double limit = contact.friction * -f_elastic;  // ≥ 0 while touching
+    const bool slipping = !bonded && ft > limit;
+    const double scale = slipping ? (ft > 0.0 ? limit / ft : 0.0) : 1.0;
+    px *= scale;
+    py *= scale;
+    pz *= scale;
+    ftx *= scale;
+    fty *= scale;
+    ftz *= scale;
+    // Energy the slip removes from the spring: ½(|F_trial|² − |F_limit|²)/k_t.
+    out.slip_energy = slipping && kt > 0.0 ? 0.5 * (ft2 - limit * limit) / kt : 0.0;
+
+    // Bond failure (eqs. 14–15) on this step's forces; applied by the breakage stage.
+    out.broke = bonded ? bond.failure(f_elastic, ft, area) : std::uint8_t(0);
+
+    // Normal contact damping; an unbonded contact never pulls (eq. 16).
+    const double c = damping.ratio * 2.0 * std::sqrt(in.mass_eff * kn);
+    const double f_damped = f_elastic + (touching ? c * v_n : 0.0);
+    const double f_normal = bonded ? f_damped : std::min(f_damped, 0.0);
+    out.damping_power = (f_normal - f_elastic) * v_n;
+
+    out.fx = f_normal * in.nx + ftx;
+    out.fy = f_normal * in.ny + fty;
+    out.fz = f_normal * in.nz + ftz;
+    out.ftx = ftx;
+    out.fty = fty;
+    out.ftz = ftz;
+    ux = px;
+    uy = py;
+    uz = pz;
+    if constexpr (Energy) {
+      const double kt_part = 0.5 * kt * (px * px + py * py + pz * pz);
+      out.elastic_energy = touching ? 0.5 * kn * stretch * stretch + kt_part : 0.0;
+    } else {
+      out.elastic_energy = 0.0;
+    }
+  }
+};
+
+/// The paper's law: elastic-brittle bonds, then Coulomb contacts.
+using ElasticBrittleKernel = ContactKernel<ElasticBrittleBond>;
+/// Unbonded frictional contact only (boundaries, granular beds).
+using FrictionalContactKernel = ContactKernel<NoBond>;
+
+}  // namespace tbmdem::dem

@@ -1,0 +1,38 @@
+#pragma once
+// What a contact law sees of one pair at one step, and what it answers.
+// Sphere–sphere and sphere–boundary pairs use the same two structs, so every law
+// serves both (STYLE.md, LAMMPS granular).
+
+#include <cstdint>
+
+namespace tbmdem::dem {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+/// Geometry and kinematics of a pair (i, j) at step n; j may be a boundary.
+struct PairInput {
+  double nx, ny, nz;      ///< unit normal from i's centre towards j (or the boundary surface)
+  double distance;        ///< d, m: centre–centre, or centre–surface for a boundary
+  double radius_sum;      ///< r_i + r_j (r_i for a boundary), m: reference length of an unbonded contact
+  double contact_radius;  ///< r_min (r_i for a boundary), m: contact area A = π r² (DESIGN.md)
+  double rvx, rvy, rvz;   ///< velocity of j's surface relative to i's at the contact point, m/s
+  double mass_eff;        ///< m_i m_j / (m_i + m_j) (m_i for a boundary), kg
+};
+
+/// A law's answer for a pair at step n.
+struct PairResponse {
+  double fx, fy, fz;      ///< total force on i, N (j receives −F)
+  double ftx, fty, ftz;   ///< its tangential part, N (for the torques)
+  std::uint8_t broke;     ///< BreakMode: the bond reached its strength this step
+  double damping_power;   ///< W, ≥ 0: power dissipated by contact damping
+  double slip_energy;     ///< J, ≥ 0: energy dissipated by Coulomb slip this step
+  double elastic_energy;  ///< J: energy stored in the pair (only when asked for)
+};
+
+/// Normal and tangential stiffness of a pair, N/m.
+struct PairStiffness {
+  double normal;
+  double tangential;
+};
+
+}  // namespace tbmdem::dem

@@ -1,0 +1,56 @@
+#pragma once
+// Flat lists of interacting pairs (structure of arrays) and the per-particle
+// gather slots. Pairs are sorted by (i, j), i < j; their state (bonded flag, L0,
+// tangential spring u_t) survives every neighbour rebuild.
+
+#include <cstdint>
+#include <vector>
+
+namespace tbmdem::dem {
+
+/// Reasons a bond breaks (paper eqs. 14–15).
+enum class BreakMode : std::uint8_t { None = 0, Tension = 1, Shear = 2 };
+
+/// Fixed block size for every parallel pass over pairs: block boundaries never
+/// depend on the thread count, which keeps results bitwise identical.
+inline constexpr std::size_t kPairBlock = 1024;
+
+/// Particle–particle pairs.
+struct PairList {
+  std::vector<std::uint32_t> i, j;       ///< particle slots, i < j
+  std::vector<std::uint8_t> bonded;      ///< 1 while the bond is intact
+  std::vector<std::uint8_t> broke;       ///< BreakMode set by this step's force pass
+  std::vector<double> rest_length;       ///< L0 of a bond, m (centre distance at bonding)
+  std::vector<double> utx, uty, utz;     ///< tangential relative displacement of j's surface w.r.t. i's, m
+  // Per-step results; one extra zero entry at index size() is the target of padded slots.
+  std::vector<double> fx, fy, fz;        ///< force on i, N (−F on j)
+  std::vector<double> sx, sy, sz;        ///< torque lever: torque on i = r_i·S, on j = r_j·S, N
+  // Gather slots: slots_per_particle entries per particle, each (pair << 1) | side,
+  // side = 1 when the particle is the pair's j. Unused slots point at the zero entry.
+  std::uint32_t slots_per_particle = 0;
+  std::vector<std::uint32_t> slot;
+
+  std::size_t size() const { return i.size(); }
+  std::size_t blocks() const { return (size() + kPairBlock - 1) / kPairBlock; }
+  /// Resizes the state arrays to n pairs and the result arrays to n + 1.
+  void resize(std::size_t n);
+  std::size_t bytes() const;
+};
+
+/// Particle–boundary pairs (walls, platens, the disc cutter). Sorted by
+/// (particle, boundary).
+struct BoundaryPairList {
+  std::vector<std::uint32_t> particle;
+  std::vector<std::uint16_t> boundary;
+  std::vector<double> utx, uty, utz;     ///< tangential displacement of the boundary surface w.r.t. the sphere's, m
+  std::vector<double> fx, fy, fz;        ///< force on the particle, N
+  std::vector<double> tx, ty, tz;        ///< torque on the particle, N·m
+  std::vector<double> cx, cy, cz;        ///< contact point, m
+  std::vector<double> power;             ///< boundary power into the particle this step, W
+
+  std::size_t size() const { return particle.size(); }
+  void resize(std::size_t n);
+  std::size_t bytes() const;
+};
+
+}  // namespace tbmdem::dem

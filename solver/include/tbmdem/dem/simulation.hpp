@@ -1,0 +1,186 @@
+#pragma once
+// The DEM engine: spheres, pairs, boundaries and the explicit step.
+//
+// One step (DESIGN.md "Solver design"), each stage parallel over fixed blocks:
+//   1. neighbour update     — only when a sphere moved more than skin/2 (or a boundary did)
+//   2. pair forces          — every sphere pair, stored per pair
+//   3. boundary forces      — every sphere–boundary pair
+//   4. gather               — per sphere, its pairs in a fixed slot order; then boundaries
+//   5. bond breakage        — bonds that reached their strength in stage 2 break now,
+//                             so results never depend on the order pairs are visited
+//   6. integrate            — central differences (paper eqs. 9–10)
+// The engine owns no threads: it runs in the caller's tbb::task_arena. Results are
+// bitwise identical for any thread count.
+
+#include <tbb/task_arena.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "tbmdem/dem/boundary.hpp"
+#include "tbmdem/dem/contact_law.hpp"
+#include "tbmdem/dem/energy.hpp"
+#include "tbmdem/dem/neighbour_search.hpp"
+#include "tbmdem/dem/pair_list.hpp"
+#include "tbmdem/dem/particles.hpp"
+
+namespace tbmdem::dem {
+
+struct SimulationOptions {
+  double time_step = 0.0;       ///< Δt, s; 0 picks safety_factor·Δt_crit. A Δt above Δt_crit is refused.
+  double safety_factor = 0.5;   ///< Δt = safety·Δt_crit when time_step is 0; in (0, 1]
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s² (e.g. (0, 0, −9.81))
+  double local_damping = 0.0;   ///< Cundall's non-viscous local damping α in [0, 1): F −= α|F|·sign(v)
+  double skin = 0.0;            ///< Verlet skin, m; 0 = 0.1·mean radius
+  unsigned resort_every = 20;   ///< re-sort spheres along the grid every this many rebuilds (0: only the first)
+
+  void validate() const;  ///< throws InputError
+};
+
+/// Times spent in each stage, s (stage 1 includes list rebuilds and re-sorts).
+struct StageSeconds {
+  double neighbour = 0.0;
+  double pair_forces = 0.0;
+  double boundary_forces = 0.0;
+  double gather = 0.0;
+  double breakage = 0.0;
+  double integrate = 0.0;
+  double total() const { return neighbour + pair_forces + boundary_forces + gather + breakage + integrate; }
+};
+
+struct RunStatistics {
+  std::uint64_t steps = 0;
+  std::uint64_t rebuilds = 0;           ///< full neighbour-list rebuilds
+  std::uint64_t boundary_rebuilds = 0;  ///< sphere–boundary list rebuilds alone
+  std::uint64_t resorts = 0;
+  double interacting_pair_steps = 0.0;  ///< Σ over steps of pairs bonded or touching
+  double listed_pair_steps = 0.0;       ///< Σ over steps of pairs in the list
+  double min_critical_time_step = 0.0;  ///< smallest Δt_crit estimated at any rebuild, s
+  StageSeconds seconds;
+};
+
+struct BondCounts {
+  std::size_t intact = 0;
+  std::size_t broken_tension = 0;
+  std::size_t broken_shear = 0;
+  std::size_t broken() const { return broken_tension + broken_shear; }
+};
+
+/// A bond that broke: where, when and how (the damage field).
+struct BrokenBond {
+  Eigen::Vector3d position;  ///< contact point at breakage, m
+  std::uint32_t sphere_a, sphere_b;  ///< the user's indices
+  BreakMode mode;
+  std::uint64_t step;
+  double time;  ///< s
+};
+
+class Simulation {
+ public:
+  /// Validates every sphere and the law; throws InputError naming the first bad field.
+  Simulation(const std::vector<SphereSpec>& spheres, ContactLawPtr particle_law, const SimulationOptions& options = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Adds a boundary (walls, platens, cutter); returns it for motion control.
+  Boundary& add_boundary(std::unique_ptr<Boundary> boundary);
+  std::size_t boundary_count() const { return boundaries_.size(); }
+  Boundary& boundary(std::size_t k) { return *boundaries_.at(k); }
+  const Boundary& boundary(std::size_t k) const { return *boundaries_.at(k); }
+
+  /// Bonds every pair with d < range_factor·(r_i + r_j), L0 = d (stress-free).
+  /// `accept(a, b)` (user indices) may veto a pair. Returns the bonds created.
+  std::size_t bond_pairs_within(double range_factor);
+  template <class Accept>
+  std::size_t bond_pairs_within(double range_factor, Accept&& accept);
+
+  /// Advances `steps` steps in the calling thread's TBB arena, or in `arena`.
+  /// The last step measures the energy state.
+  void run(std::size_t steps);
+  void run(std::size_t steps, tbb::task_arena& arena);
+
+  double time_step() const;            ///< Δt in use, s (the first run fixes it)
+  double critical_time_step() const;   ///< Δt_crit estimate at the last rebuild, s
+  std::uint64_t step() const { return step_; }
+  double time() const { return time_; }
+
+  // State by the user's sphere index.
+  std::size_t size() const { return particles_.size(); }
+  Eigen::Vector3d position(std::size_t sphere) const;
+  Eigen::Vector3d velocity(std::size_t sphere) const;  ///< at the last half step
+  Eigen::Vector3d spin(std::size_t sphere) const;
+  Eigen::Vector3d force(std::size_t sphere) const;     ///< total force of the last step, N
+  Eigen::Vector3d torque(std::size_t sphere) const;    ///< total torque of the last step, N·m
+  double radius(std::size_t sphere) const;
+  double mass(std::size_t sphere) const;
+  Motion motion(std::size_t sphere) const;
+  void set_velocity(std::size_t sphere, const Eigen::Vector3d& v);
+  void set_spin(std::size_t sphere, const Eigen::Vector3d& w);
+  void set_motion(std::size_t sphere, Motion m);
+
+  const EnergyBudget& energy() const { return energy_; }
+  BondCounts bond_counts() const;
+  const std::vector<BrokenBond>& broken_bonds() const { return broken_; }
+  const RunStatistics& statistics() const { return stats_; }
+  /// 64-bit FNV-1a hash of positions, velocities, spins (by user index), bonds and step.
+  std::uint64_t state_hash() const;
+  /// Bytes held by particle, pair and boundary arrays.
+  std::size_t memory_bytes() const;
+
+  // Engine internals, read-only (slot order, not user order).
+  const ParticleArrays& particles() const { return particles_; }
+  const PairList& pairs() const { return pairs_; }
+  const BoundaryPairList& boundary_pairs() const { return boundary_pairs_; }
+  const ContactLaw& law() const { return *law_; }
+  const SimulationOptions& options() const { return options_; }
+  double skin() const { return skin_; }
+
+ private:
+  void initialize();
+  void step_once(bool measure_energy);
+  void rebuild_lists(bool allow_resort);
+  std::uint32_t slot(std::size_t sphere) const;
+  std::size_t bond_pairs_filtered(double range_factor, const std::function<bool(std::uint32_t, std::uint32_t)>& accept);
+
+  // stages
+  PassSums pair_forces(const StepContext& c);
+  PassSums boundary_forces(const StepContext& c, double& boundary_power);
+  void gather();
+  void breakage(const StepContext& c);
+  void integrate(bool measure_energy);
+
+  ParticleArrays particles_;
+  PairList pairs_;
+  BoundaryPairList boundary_pairs_;
+  std::vector<std::unique_ptr<Boundary>> boundaries_;
+  ContactLawPtr law_;
+  SimulationOptions options_;
+  NeighbourSearch search_;
+  std::vector<std::uint32_t> slot_of_sphere_;
+  std::vector<PassSums> block_sums_;
+
+  double skin_ = 0.0;
+  double dt_ = 0.0;
+  double dt_critical_ = 0.0;
+  double time_ = 0.0;
+  std::uint64_t step_ = 0;
+  bool initialized_ = false;
+  bool needs_rebuild_ = true;
+  unsigned rebuilds_since_resort_ = 0;
+
+  EnergyBudget energy_;
+  BondCounts bonds_;
+  std::vector<BrokenBond> broken_;
+  RunStatistics stats_;
+};
+
+template <class Accept>
+std::size_t Simulation::bond_pairs_within(double range_factor, Accept&& accept) {
+  return bond_pairs_filtered(range_factor, std::function<bool(std::uint32_t, std::uint32_t)>(accept));
+}
+
+}  // namespace tbmdem::dem

@@ -1,0 +1,124 @@
+#include "tbmdem/dem/contact_laws.hpp"
+
+#include <functional>
+#include <memory>
+
+#include "tbmdem/dem/contact_law_model.hpp"
+#include "tbmdem/models/validation.hpp"
+
+namespace tbmdem::dem {
+
+void ElasticBrittleBond::validate(const std::string& prefix) const {
+  require_positive(prefix + "youngs_modulus (Pa)", youngs_modulus);
+  require_in_range(prefix + "stiffness_ratio (k_t/k_n)", stiffness_ratio, 0.0, 1.0);
+  require_positive(prefix + "tensile_strength (Pa)", tensile_strength);
+  require_positive(prefix + "shear_strength (Pa)", shear_strength);
+}
+
+void CoulombContact::validate(const std::string& prefix) const {
+  require_positive(prefix + "youngs_modulus (Pa)", youngs_modulus);
+  require_in_range(prefix + "stiffness_ratio (k_t/k_n)", stiffness_ratio, 0.0, 1.0);
+  require_in_range(prefix + "friction", friction, 0.0, 100.0);
+}
+
+void NormalViscousDamping::validate(const std::string& prefix) const {
+  require_in_range(prefix + "ratio (fraction of critical)", ratio, 0.0, 1.0);
+}
+
+namespace {
+
+template <class Kernel>
+ContactLawPtr make_validated(const std::string& name, const Kernel& kernel) {
+  kernel.validate(name + ".");
+  return std::make_shared<ContactLawModel<Kernel>>(name, kernel);
+}
+
+/// Reads parameters from a LawParameters table, refusing unknown and missing keys.
+class ParameterReader {
+ public:
+  ParameterReader(const std::string& law, const LawParameters& p) : law_(law), p_(p) {}
+  double get(const std::string& key) {
+    used_.push_back(key);
+    const auto it = p_.find(key);
+    if (it == p_.end()) throw InputError("contact law " + law_ + " needs the parameter " + key + ", which is missing.");
+    return it->second;
+  }
+  double get_or(const std::string& key, double fallback) {
+    used_.push_back(key);
+    const auto it = p_.find(key);
+    return it == p_.end() ? fallback : it->second;
+  }
+  void finish() const {
+    for (const auto& [key, value] : p_) {
+      bool known = false;
+      for (const auto& u : used_) known = known || u == key;
+      if (!known) throw InputError("contact law " + law_ + " has no parameter " + key + " (value " + format_number(value) + ").");
+    }
+  }
+
+ private:
+  std::string law_;
+  const LawParameters& p_;
+  std::vector<std::string> used_;
+};
+
+CoulombContact read_contact(ParameterReader& r, double youngs_modulus, double ratio) {
+  return {r.get_or("contact_youngs_modulus_Pa", youngs_modulus), r.get_or("contact_stiffness_ratio", ratio),
+          r.get("friction")};
+}
+
+using Factory = std::function<ContactLawPtr(const LawParameters&)>;
+
+const std::map<std::string, Factory>& registry() {
+  static const std::map<std::string, Factory> laws = {
+      {"elastic-brittle",
+       [](const LawParameters& p) {
+         ParameterReader r("elastic-brittle", p);
+         ElasticBrittleBond bond{r.get("youngs_modulus_Pa"), r.get("stiffness_ratio"), r.get("tensile_strength_Pa"),
+                                 r.get("shear_strength_Pa")};
+         const CoulombContact contact = read_contact(r, bond.youngs_modulus, bond.stiffness_ratio);
+         const NormalViscousDamping damping{r.get_or("damping_ratio", 0.0)};
+         r.finish();
+         return make_elastic_brittle_law(bond, contact, damping);
+       }},
+      {"frictional",
+       [](const LawParameters& p) {
+         ParameterReader r("frictional", p);
+         const CoulombContact contact{r.get("youngs_modulus_Pa"), r.get("stiffness_ratio"), r.get("friction")};
+         const NormalViscousDamping damping{r.get_or("damping_ratio", 0.0)};
+         r.finish();
+         return make_frictional_contact_law(contact, damping);
+       }},
+  };
+  return laws;
+}
+
+}  // namespace
+
+ContactLawPtr make_elastic_brittle_law(const ElasticBrittleBond& bond, const CoulombContact& contact,
+                                       const NormalViscousDamping& damping) {
+  return make_validated("elastic-brittle", ElasticBrittleKernel{bond, contact, damping});
+}
+
+ContactLawPtr make_frictional_contact_law(const CoulombContact& contact, const NormalViscousDamping& damping) {
+  return make_validated("frictional", FrictionalContactKernel{NoBond{}, contact, damping});
+}
+
+ContactLawPtr make_contact_law(const std::string& name, const LawParameters& parameters) {
+  const auto& laws = registry();
+  const auto it = laws.find(name);
+  if (it == laws.end()) {
+    std::string known;
+    for (const auto& [n, f] : laws) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("contact law " + name + " is unknown: it must be one of " + known + ".");
+  }
+  return it->second(parameters);
+}
+
+std::vector<std::string> contact_law_names() {
+  std::vector<std::string> names;
+  for (const auto& [n, f] : registry()) names.push_back(n);
+  return names;
+}
+
+}  // namespace tbmdem::dem

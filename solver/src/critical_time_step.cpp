@@ -1,0 +1,52 @@
+#include "tbmdem/dem/critical_time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tbmdem::dem {
+
+namespace {
+double pair_eigenvalue(const PairStiffness& k, double inv_mi, double inv_mj, double ai2_inv_Ii, double aj2_inv_Ij) {
+  return std::max(k.normal * (inv_mi + inv_mj), k.tangential * (inv_mi + inv_mj + ai2_inv_Ii + aj2_inv_Ij));
+}
+}  // namespace
+
+double estimate_critical_time_step(const ParticleArrays& p, const PairList& pairs, const ContactLaw& law,
+                                   const BoundaryPairList& bp,
+                                   const std::vector<std::unique_ptr<Boundary>>& boundaries) {
+  const std::size_t n = p.size();
+  std::vector<double> omega2(n, 0.0);
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const std::uint32_t i = pairs.i[q], j = pairs.j[q];
+    const double ri = p.radius[i], rj = p.radius[j];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const bool bonded = pairs.bonded[q] != 0;
+    const double length = bonded ? pairs.rest_length[q] : ri + rj;
+    const double ai = std::max(d, ri + rj) * ri / (ri + rj), aj = std::max(d, ri + rj) * rj / (ri + rj);
+    const double lam = pair_eigenvalue(law.stiffness(std::min(ri, rj), length, bonded), 1.0 / p.mass[i],
+                                       1.0 / p.mass[j], ai * ai * p.inv_inertia[i], aj * aj * p.inv_inertia[j]);
+    omega2[i] += lam;
+    omega2[j] += lam;
+  }
+  for (std::size_t q = 0; q < bp.size(); ++q) {
+    const std::uint32_t i = bp.particle[q];
+    const double r = p.radius[i];
+    const auto k = boundaries[bp.boundary[q]]->law().stiffness(r, r, false);
+    omega2[i] += pair_eigenvalue(k, 1.0 / p.mass[i], 0.0, r * r * p.inv_inertia[i], 0.0);
+  }
+  double zeta = law.damping_ratio();
+  for (const auto& b : boundaries) zeta = std::max(zeta, b->law().damping_ratio());
+  double w2_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = p.radius[i], inv_m = 1.0 / p.mass[i], a2I = r * r * p.inv_inertia[i];
+    double floor = pair_eigenvalue(law.stiffness(r, 2.0 * r, false), inv_m, inv_m, a2I, a2I);
+    for (const auto& b : boundaries)
+      floor = std::max(floor, pair_eigenvalue(b->law().stiffness(r, r, false), inv_m, 0.0, a2I, 0.0));
+    w2_max = std::max(w2_max, std::max(omega2[i], floor));
+  }
+  if (!(w2_max > 0.0)) return INFINITY;
+  return 2.0 / std::sqrt(w2_max) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+}  // namespace tbmdem::dem
