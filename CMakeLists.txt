@@ -63,4 +63,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tbmdemConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tbmdemConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/tbmdemConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tbmdem)
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tbmdem)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tbmdem)
+endif()

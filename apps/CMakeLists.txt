@@ -1,8 +1,8 @@
-# apps/: the tbm program, a thin shell over the libraries.
-add_executable(tbm
-  tbm/main.cpp
-  tbm/bench_command.cpp
-)
+# apps/: the tbm program, a thin shell over the libraries. Every tbm/*.cpp is part
+# of it; a command registers itself (command.hpp).
+file(GLOB TBM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tbm/*.cpp)
+add_executable(tbm ${TBM_SOURCES})
 target_link_libraries(tbm PRIVATE tbmdem::solver tbmdem::models Boost::program_options nlohmann_json::nlohmann_json
-                      tbmdem_build_flags)
+                      tomlplusplus::tomlplusplus tbmdem_build_flags)
+include(GNUInstallDirs)
 install(TARGETS tbm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,30 @@
+# tests/: GoogleTest unit and scene tests, one executable per folder, plus the
+# install/consumer test. Scenes are small: every test finishes in seconds.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tbmdem_add_test_executable(NAME sources... LIBS libs...)
+function(tbmdem_add_test_executable name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main tbmdem_build_flags)
+  target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")
+  add_dependencies(${name} tbm)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(solver)
+foreach(folder models optimizer apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
+
+# Another CMake project finds the installed package and links the solver.
+add_test(NAME install_and_consume
+         COMMAND ${CMAKE_COMMAND}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install_and_consume PROPERTIES LABELS "no-sanitizer" TIMEOUT 600)

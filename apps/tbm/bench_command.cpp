@@ -37,6 +37,7 @@ double peak_rss_bytes() {
 
 }  // namespace
 
+namespace {
 int run_bench(const std::vector<std::string>& args) {
   std::size_t particles = 25000, steps = 2000, warmup = 200;
   int threads = tbb::info::default_concurrency();
@@ -186,5 +187,10 @@ int run_bench(const std::vector<std::string>& args) {
             << ", " << scene.packing.sweeps << " sweeps\n";
   return kExitOk;
 }
+}  // namespace
+
+const CommandRegistration kBenchCommand(
+    "bench", "engine benchmark: a bonded block pressed by a platen; particle- and pair-steps per second", run_bench,
+    900);
 
 }  // namespace tbmdem::app

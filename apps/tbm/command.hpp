@@ -1,19 +1,29 @@
 #pragma once
 // A tbm subcommand: a name, one line of help, and a function of its arguments.
-// Adding a command is one file and one line in main.cpp's table.
+// Adding a command is one file: it defines its run function and registers it
+// with a static CommandRegistration; main.cpp never changes.
 
 #include <string>
 #include <vector>
 
 namespace tbmdem::app {
 
+using CommandFunction = int (*)(const std::vector<std::string>& args);  ///< returns the exit code
+
 struct Command {
-  const char* name;
-  const char* summary;
-  int (*run)(const std::vector<std::string>& args);  ///< exit code
+  std::string name;
+  std::string summary;
+  CommandFunction run;
+  int order;  ///< position in `tbm --help` (the pipeline's order)
 };
 
-int run_bench(const std::vector<std::string>& args);
+/// Every registered command, sorted by `order`.
+const std::vector<Command>& commands();
+
+/// Registers a command at static-initialization time.
+struct CommandRegistration {
+  CommandRegistration(const char* name, const char* summary, CommandFunction run, int order);
+};
 
 /// Exit codes shared by every command.
 inline constexpr int kExitOk = 0;

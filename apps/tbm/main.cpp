@@ -1,58 +1,73 @@
 // tbm: the tbmdem command line. `tbm --help` lists the subcommands; each has --help.
 
+#include <algorithm>
 #include <boost/program_options/errors.hpp>
 #include <cstring>
 #include <exception>
+#include <iomanip>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "command.hpp"
 #include "tbmdem/models/validation.hpp"
 
+namespace tbmdem::app {
+
 namespace {
+std::vector<Command>& registry() {
+  static std::vector<Command> commands;
+  return commands;
+}
+}  // namespace
 
-using tbmdem::app::Command;
+const std::vector<Command>& commands() { return registry(); }
 
-const Command kCommands[] = {
-    {"bench", "engine benchmark: a bonded block pressed by a platen; particle- and pair-steps per second",
-     tbmdem::app::run_bench},
-};
+CommandRegistration::CommandRegistration(const char* name, const char* summary, CommandFunction run, int order) {
+  auto& r = registry();
+  r.push_back({name, summary, run, order});
+  std::stable_sort(r.begin(), r.end(), [](const Command& a, const Command& b) { return a.order < b.order; });
+}
+
+}  // namespace tbmdem::app
+
+namespace {
 
 void print_help(std::ostream& out) {
   out << "tbm — design the cutting side of a hard-rock TBM from a rock's lab data (DEM + CSM model)\n\n"
          "usage: tbm <command> [options]    (tbm <command> --help for its options)\n\ncommands:\n";
-  for (const auto& c : kCommands) out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+  for (const auto& c : tbmdem::app::commands())
+    out << "  " << std::left << std::setw(12) << c.name << c.summary << "\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  using namespace tbmdem::app;
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
-    print_help(std::cout);
-    return argc < 2 ? tbmdem::app::kExitBadInput : tbmdem::app::kExitOk;
+    print_help(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? kExitBadInput : kExitOk;
   }
   const std::string name = argv[1];
-  for (const auto& c : kCommands) {
+  for (const auto& c : commands()) {
     if (name != c.name) continue;
     const std::vector<std::string> args(argv + 2, argv + argc);
     try {
       return c.run(args);
     } catch (const tbmdem::InputError& e) {
       std::cerr << "tbm " << name << ": " << e.what() << "\n";
-      return tbmdem::app::kExitBadInput;
+      return kExitBadInput;
     } catch (const boost::program_options::error& e) {
       std::cerr << "tbm " << name << ": " << e.what() << " (see tbm " << name << " --help).\n";
-      return tbmdem::app::kExitBadInput;
+      return kExitBadInput;
     } catch (const tbmdem::SimulationError& e) {
       std::cerr << "tbm " << name << ": " << e.what() << "\n";
-      return tbmdem::app::kExitSimulation;
+      return kExitSimulation;
     } catch (const std::exception& e) {
       std::cerr << "tbm " << name << ": unexpected error: " << e.what() << "\n";
-      return tbmdem::app::kExitFailure;
+      return kExitFailure;
     }
   }
   std::cerr << "tbm: unknown command '" << name << "': it must be one of";
-  for (const auto& c : kCommands) std::cerr << " " << c.name;
+  for (const auto& c : commands()) std::cerr << " " << c.name;
   std::cerr << " (see tbm --help).\n";
-  return tbmdem::app::kExitBadInput;
+  return kExitBadInput;
 }
