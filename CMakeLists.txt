@@ -31,8 +31,9 @@ find_package(tomlplusplus 3 REQUIRED)
 add_library(tbmdem_build_flags INTERFACE)
 target_compile_options(tbmdem_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 # -fno-math-errno lets GCC vectorize sqrt in the pair pass (DESIGN.md, "What makes
-# it fast here"); it changes no IEEE result.
-target_compile_options(tbmdem_build_flags INTERFACE -fno-math-errno -fopenmp-simd)
+# it fast here"); -fno-trapping-math lets it evaluate both sides of a select (we never
+# trap on floating-point exceptions). Neither changes any IEEE result.
+target_compile_options(tbmdem_build_flags INTERFACE -fno-math-errno -fno-trapping-math -fopenmp-simd)
 if(TBMDEM_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(tbmdem_build_flags INTERFACE -march=${TBMDEM_ARCH})
 endif()

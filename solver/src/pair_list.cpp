@@ -11,13 +11,15 @@ void PairList::resize(std::size_t n) {
   utx.resize(n);
   uty.resize(n);
   utz.resize(n);
+  stiffness.resize(n);
+  damping.resize(n);
   for (auto* v : {&fx, &fy, &fz, &sx, &sy, &sz}) v->assign(n + 1, 0.0);
 }
 
 std::size_t PairList::bytes() const {
   std::size_t b = (i.capacity() + j.capacity() + slot.capacity()) * sizeof(std::uint32_t) +
                   bonded.capacity() + broke.capacity();
-  for (auto* v : {&rest_length, &utx, &uty, &utz, &fx, &fy, &fz, &sx, &sy, &sz}) b += v->capacity() * sizeof(double);
+  for (auto* v : {&rest_length, &utx, &uty, &utz, &stiffness, &damping, &fx, &fy, &fz, &sx, &sy, &sz}) b += v->capacity() * sizeof(double);
   return b;
 }
 

@@ -117,6 +117,7 @@ std::size_t Simulation::bond_pairs_filtered(double range_factor,
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   const double wide_skin = std::max(skin_, (range_factor - 1.0) * 2.0 * r_max + skin_);
   search_.rebuild_pairs(particles_, pairs_, wide_skin);
+  update_pair_constants();
   std::size_t created = 0;
   for (std::size_t q = 0; q < pairs_.size(); ++q) {
     if (pairs_.bonded[q]) continue;
@@ -133,8 +134,15 @@ std::size_t Simulation::bond_pairs_filtered(double range_factor,
     }
   }
   bonds_.intact += created;
+  update_pair_constants();
   needs_rebuild_ = true;  // back to the normal skin at the next step
   return created;
+}
+
+void Simulation::update_pair_constants() {
+  for_blocks(pairs_.size(), kPairBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
+    law_->update_constants(particles_, pairs_, begin, end);
+  });
 }
 
 void Simulation::rebuild_lists(bool allow_resort) {
@@ -147,6 +155,7 @@ void Simulation::rebuild_lists(bool allow_resort) {
     ++stats_.resorts;
   }
   search_.rebuild_pairs(particles_, pairs_, skin_);
+  update_pair_constants();
   search_.rebuild_boundary_pairs(particles_, boundaries_, boundary_pairs_, skin_);
   auto& p = particles_;
   std::copy(p.x.begin(), p.x.end(), p.x_ref.begin());
@@ -333,7 +342,18 @@ void Simulation::gather() {
   const double* __restrict SY = pairs_.sy.data();
   const double* __restrict SZ = pairs_.sz.data();
   const double gx = options_.gravity.x(), gy = options_.gravity.y(), gz = options_.gravity.z();
+  const std::uint8_t* __restrict motion = p.motion.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict radius = p.radius.data();
+  double* __restrict pfx = p.fx.data();
+  double* __restrict pfy = p.fy.data();
+  double* __restrict pfz = p.fz.data();
+  double* __restrict ptx = p.tx.data();
+  double* __restrict pty = p.ty.data();
+  double* __restrict ptz = p.tz.data();
   for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
+    // Vectorized across spheres: each lane sums its own slots in slot order.
+#pragma omp simd
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t* s = slot + i * K;
       double fx = 0.0, fy = 0.0, fz = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
@@ -348,15 +368,15 @@ void Simulation::gather() {
         sy += SY[q];
         sz += SZ[q];
       }
-      const bool free = p.motion[i] == std::uint8_t(Motion::Free);
-      const double m = free ? p.mass[i] : 0.0;  // gravity acts on free spheres only
-      p.fx[i] = fx + m * gx;
-      p.fy[i] = fy + m * gy;
-      p.fz[i] = fz + m * gz;
-      const double r = p.radius[i];
-      p.tx[i] = r * sx;
-      p.ty[i] = r * sy;
-      p.tz[i] = r * sz;
+      const bool free = motion[i] == std::uint8_t(Motion::Free);
+      const double m = free ? mass[i] : 0.0;  // gravity acts on free spheres only
+      pfx[i] = fx + m * gx;
+      pfy[i] = fy + m * gy;
+      pfz[i] = fz + m * gz;
+      const double r = radius[i];
+      ptx[i] = r * sx;
+      pty[i] = r * sy;
+      ptz[i] = r * sz;
     }
   });
   // Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
@@ -393,6 +413,7 @@ void Simulation::breakage(const StepContext& context) {
       pr.uty[q] = ut_contact[1];
       pr.utz[q] = ut_contact[2];
       pr.bonded[q] = 0;
+      law_->update_constants(p, pr, q, q + 1);
       const double ai = in.distance * p.radius[i] / in.radius_sum;
       const Eigen::Vector3d at(p.x[i] + ai * in.nx, p.y[i] + ai * in.ny, p.z[i] + ai * in.nz);
       const auto mode = BreakMode(pr.broke[q]);

@@ -22,8 +22,13 @@ struct NoBond {
   double youngs_modulus = 1.0;
   double stiffness_ratio = 0.0;
   void validate(const std::string&) const {}
-  std::uint8_t failure(double, double, double) const { return 0; }
+  std::uint8_t failure(double, double, double) const { return 0; }  // never bonded
 };
+
+// Floors that keep every division defined, so the kernel has no branches to
+// guard them (selects only) and the pair loop vectorizes. Far below any physical value.
+inline constexpr double kTinySquare = 1e-200;  // m²
+inline constexpr double kTinyForce = 1e-200;   // N
 
 template <class Bond>
 struct ContactKernel {
@@ -46,15 +51,22 @@ struct ContactKernel {
     return {kn, (b ? bond.stiffness_ratio : contact.stiffness_ratio) * kn};
   }
 
+  /// k_n = E_c·A/L (L = L0 bonded, r_i + r_j otherwise), c = c_n·2√(m_eff k_n).
+  PairConstants constants(double contact_radius, double radius_sum, double rest_length, bool bonded,
+                          double mass_eff) const {
+    const double kn = stiffness(contact_radius, kCanBond && bonded ? rest_length : radius_sum, bonded).normal;
+    return {kn, damping.ratio * 2.0 * std::sqrt(mass_eff * kn)};
+  }
+
   /// Force on i for one pair at step n; advances the tangential spring (ux, uy, uz).
   /// Written without branches so that the pair loop vectorizes.
   template <bool Energy>
-  inline void respond(const PairInput& in, std::uint8_t bonded_flag, double rest_length, double& ux,
-                      double& uy, double& uz, double dt, PairResponse& out) const {
+  inline void respond(const PairInput& in, const PairConstants& k, std::uint8_t bonded_flag, double rest_length,
+                      double& ux, double& uy, double& uz, double dt, PairResponse& out) const {
     const bool bonded = kCanBond && bonded_flag != 0;
     const double area = kPi * in.contact_radius * in.contact_radius;
     const double length = bonded ? rest_length : in.radius_sum;
-    const double kn = (bonded ? bond.youngs_modulus : contact.youngs_modulus) * area / length;
+    const double kn = k.normal_stiffness;
     const double kt = (bonded ? bond.stiffness_ratio : contact.stiffness_ratio) * kn;
     const double stretch = in.distance - length;  // bond: elongation (+ tension); contact: −overlap δ
     const bool touching = bonded || stretch < 0.0;
@@ -65,7 +77,7 @@ struct ContactKernel {
     double px = ux - u_n * in.nx, py = uy - u_n * in.ny, pz = uz - u_n * in.nz;
     const double old2 = ux * ux + uy * uy + uz * uz;
     const double new2 = px * px + py * py + pz * pz;
-    const double keep = new2 > 0.0 ? std::sqrt(old2 / new2) : 1.0;
+    const double keep = new2 > 0.0 ? std::sqrt(old2 / std::max(new2, kTinySquare)) : 1.0;
     // Advance by the tangential relative velocity at the contact point (spins included).
     const double v_n = in.rvx * in.nx + in.rvy * in.ny + in.rvz * in.nz;
     px = touching ? px * keep + (in.rvx - v_n * in.nx) * dt : 0.0;
@@ -76,27 +88,26 @@ struct ContactKernel {
     const double f_elastic = bonded ? kn * stretch : std::min(kn * stretch, 0.0);
     double ftx = kt * px, fty = kt * py, ftz = kt * pz;
     const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-    const double ft = std::sqrt(ft2);
 
     // Coulomb limit of an unbonded contact (eq. 17): slip rescales u_t.
     const double limit = contact.friction * -f_elastic;  // ≥ 0 while touching
-    const bool slipping = !bonded && ft > limit;
-    const double scale = slipping ? (ft > 0.0 ? limit / ft : 0.0) : 1.0;
+    const bool slipping = !bonded && ft2 > limit * limit;
+    const double scale = slipping ? limit / std::max(std::sqrt(ft2), kTinyForce) : 1.0;
+    // Energy the slip takes from the spring: ½k_t(|u_trial|² − |u_slipped|²).
+    const double u2_trial = px * px + py * py + pz * pz;
     px *= scale;
     py *= scale;
     pz *= scale;
     ftx *= scale;
     fty *= scale;
     ftz *= scale;
-    // Energy the slip removes from the spring: ½(|F_trial|² − |F_limit|²)/k_t.
-    out.slip_energy = slipping && kt > 0.0 ? 0.5 * (ft2 - limit * limit) / kt : 0.0;
+    out.slip_energy = slipping ? 0.5 * kt * u2_trial * (1.0 - scale * scale) : 0.0;
 
     // Bond failure (eqs. 14–15) on this step's forces; applied by the breakage stage.
-    out.broke = bonded ? bond.failure(f_elastic, ft, area) : std::uint8_t(0);
+    out.broke = bonded ? bond.failure(f_elastic, ft2, area) : std::uint8_t(0);
 
     // Normal contact damping; an unbonded contact never pulls (eq. 16).
-    const double c = damping.ratio * 2.0 * std::sqrt(in.mass_eff * kn);
-    const double f_damped = f_elastic + (touching ? c * v_n : 0.0);
+    const double f_damped = f_elastic + (touching ? k.damping_coefficient * v_n : 0.0);
     const double f_normal = bonded ? f_damped : std::min(f_damped, 0.0);
     out.damping_power = (f_normal - f_elastic) * v_n;
 

@@ -55,6 +55,12 @@ class ContactLaw {
   /// Contact damping as a fraction of critical.
   virtual double damping_ratio() const = 0;
 
+  /// Sets the per-pair constants (k_n, damping coefficient) of pairs [begin, end)
+  /// from their radii, masses and bond state. Called when pairs enter the list,
+  /// bond or break.
+  virtual void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
+                                std::size_t end) const = 0;
+
   /// Forces of sphere pairs [begin, end): writes force, torque lever and break
   /// flag per pair and advances u_t. Pure per pair: any order, any thread.
   virtual PassSums particle_pairs(const ParticleArrays& particles, PairList& pairs, std::size_t begin,

@@ -2,6 +2,7 @@
 // Turns an inlined kernel (contact_kernel.hpp) into a ContactLaw: the pair loop
 // lives here once, vectorized, for every law.
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -34,9 +35,23 @@ class ContactLawModel final : public ContactLaw {
 
   PairResponse respond(const PairInput& in, bool bonded, double rest_length, double ut[3],
                        double dt) const override {
+    const PairConstants k = kernel_.constants(in.contact_radius, in.radius_sum, rest_length, bonded, in.mass_eff);
     PairResponse r;
-    kernel_.template respond<true>(in, bonded ? 1 : 0, rest_length, ut[0], ut[1], ut[2], dt, r);
+    kernel_.template respond<true>(in, k, bonded ? 1 : 0, rest_length, ut[0], ut[1], ut[2], dt, r);
     return r;
+  }
+
+  void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
+                        std::size_t end) const override {
+    const auto& r = particles.radius;
+    const auto& m = particles.mass;
+    for (std::size_t p = begin; p < end; ++p) {
+      const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+      const PairConstants k = kernel_.constants(std::min(r[i], r[j]), r[i] + r[j], pairs.rest_length[p],
+                                                pairs.bonded[p] != 0, m[i] * m[j] / (m[i] + m[j]));
+      pairs.stiffness[p] = k.normal_stiffness;
+      pairs.damping[p] = k.damping_coefficient;
+    }
   }
 
  private:
@@ -48,6 +63,8 @@ class ContactLawModel final : public ContactLaw {
     const std::uint32_t* __restrict J = pairs.j.data();
     const std::uint8_t* __restrict bonded = pairs.bonded.data();
     const double* __restrict rest = pairs.rest_length.data();
+    const double* __restrict stiffness = pairs.stiffness.data();
+    const double* __restrict damping_coefficient = pairs.damping.data();
     double* __restrict ux = pairs.utx.data();
     double* __restrict uy = pairs.uty.data();
     double* __restrict uz = pairs.utz.data();
@@ -59,41 +76,82 @@ class ContactLawModel final : public ContactLaw {
     double* __restrict sz = pairs.sz.data();
     std::uint8_t* __restrict broke = pairs.broke.data();
     const Kernel kernel = kernel_;
-
-    double damping = 0.0, slip = 0.0, elastic = 0.0;
-    std::uint32_t breaks = 0, interacting = 0;
-#pragma omp simd reduction(+ : damping, slip, elastic, breaks, interacting)
-    for (std::size_t p = begin; p < end; ++p) {
-      const PairInput in = sphere_pair_input(pv, I[p], J[p]);
-      double u0 = ux[p], u1 = uy[p], u2 = uz[p];
-      PairResponse r;
-      kernel.template respond<Energy>(in, bonded[p], rest[p], u0, u1, u2, dt, r);
-      ux[p] = u0;
-      uy[p] = u1;
-      uz[p] = u2;
-      fx[p] = r.fx;
-      fy[p] = r.fy;
-      fz[p] = r.fz;
-      // torque on i = a_i n × F_t = r_i·S, on j = r_j·S, with S = d/(r_i+r_j)·(n × F_t)
-      const double lever = in.distance / in.radius_sum;
-      sx[p] = lever * (in.ny * r.ftz - in.nz * r.fty);
-      sy[p] = lever * (in.nz * r.ftx - in.nx * r.ftz);
-      sz[p] = lever * (in.nx * r.fty - in.ny * r.ftx);
-      broke[p] = r.broke;
-      damping += r.damping_power * dt;
-      slip += r.slip_energy;
-      elastic += r.elastic_energy;
-      breaks += r.broke != 0 ? 1u : 0u;
-      interacting += (bonded[p] != 0 || in.distance < in.radius_sum) ? 1u : 0u;
-    }
     PassSums sums;
-    sums.damping_energy = damping;
-    sums.slip_energy = slip;
-    sums.elastic_energy = elastic;
-    sums.breaks = breaks;
-    sums.interacting = interacting;
+
+    // Two loops per block: the first gathers each pair's geometry into contiguous
+    // scratch (indexed loads), the second runs the law on contiguous data only.
+    // Splitting keeps each loop's working set in registers, so both vectorize well.
+    thread_local GeometryScratch g;
+    const std::size_t count = end - begin;
+    for (std::size_t base = 0; base < count; base += kPairBlock) {
+      const std::size_t n = std::min(kPairBlock, count - base);
+      const std::size_t first = begin + base;
+#pragma omp simd
+      for (std::size_t q = 0; q < n; ++q) {
+        const PairInput in = sphere_pair_input(pv, I[first + q], J[first + q]);
+        g.nx[q] = in.nx;
+        g.ny[q] = in.ny;
+        g.nz[q] = in.nz;
+        g.distance[q] = in.distance;
+        g.radius_sum[q] = in.radius_sum;
+        g.contact_radius[q] = in.contact_radius;
+        g.rvx[q] = in.rvx;
+        g.rvy[q] = in.rvy;
+        g.rvz[q] = in.rvz;
+      }
+      double damping = 0.0, slip = 0.0, elastic = 0.0;
+      double breaks = 0.0, interacting = 0.0;  // counted in doubles: one vector width for every reduction
+#pragma omp simd reduction(+ : damping, slip, elastic, breaks, interacting)
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::size_t p = first + q;
+        PairInput in;
+        in.nx = g.nx[q];
+        in.ny = g.ny[q];
+        in.nz = g.nz[q];
+        in.distance = g.distance[q];
+        in.radius_sum = g.radius_sum[q];
+        in.contact_radius = g.contact_radius[q];
+        in.rvx = g.rvx[q];
+        in.rvy = g.rvy[q];
+        in.rvz = g.rvz[q];
+        in.mass_eff = 0.0;  // only the per-pair constants use it
+        double u0 = ux[p], u1 = uy[p], u2 = uz[p];
+        PairResponse r;
+        const PairConstants k{stiffness[p], damping_coefficient[p]};
+        kernel.template respond<Energy>(in, k, bonded[p], rest[p], u0, u1, u2, dt, r);
+        ux[p] = u0;
+        uy[p] = u1;
+        uz[p] = u2;
+        fx[p] = r.fx;
+        fy[p] = r.fy;
+        fz[p] = r.fz;
+        // torque on i = a_i n × F_t = r_i·S, on j = r_j·S, with S = d/(r_i+r_j)·(n × F_t)
+        const double lever = in.distance / in.radius_sum;
+        sx[p] = lever * (in.ny * r.ftz - in.nz * r.fty);
+        sy[p] = lever * (in.nz * r.ftx - in.nx * r.ftz);
+        sz[p] = lever * (in.nx * r.fty - in.ny * r.ftx);
+        broke[p] = r.broke;
+        damping += r.damping_power * dt;
+        slip += r.slip_energy;
+        elastic += r.elastic_energy;
+        breaks += r.broke != 0 ? 1.0 : 0.0;
+        interacting += (bonded[p] != 0 || in.distance < in.radius_sum) ? 1.0 : 0.0;
+      }
+      sums.damping_energy += damping;
+      sums.slip_energy += slip;
+      sums.elastic_energy += elastic;
+      sums.breaks += std::uint32_t(breaks);
+      sums.interacting += std::uint32_t(interacting);
+    }
     return sums;
   }
+
+  /// Per-thread scratch for one block of pairs' geometry (72 KiB, stays in L2).
+  struct GeometryScratch {
+    alignas(64) double nx[kPairBlock], ny[kPairBlock], nz[kPairBlock];
+    alignas(64) double distance[kPairBlock], radius_sum[kPairBlock], contact_radius[kPairBlock];
+    alignas(64) double rvx[kPairBlock], rvy[kPairBlock], rvz[kPairBlock];
+  };
 
   std::string name_;
   Kernel kernel_;

@@ -20,10 +20,11 @@ struct ElasticBrittleBond {
   void validate(const std::string& prefix) const;
 
   /// Failure test of eqs. 14–15: tension first (σ ≥ R_n), then shear (|τ| ≥ R_t).
-  /// normal_force is tension-positive, N; tangential_force its magnitude, N; area m².
-  std::uint8_t failure(double normal_force, double tangential_force, double area) const {
+  /// normal_force is tension-positive, N; tangential_force_squared |F_t|², N²; area m².
+  std::uint8_t failure(double normal_force, double tangential_force_squared, double area) const {
+    const double shear_limit = shear_strength * area;
     const bool tension = normal_force >= tensile_strength * area;
-    const bool shear = tangential_force >= shear_strength * area;
+    const bool shear = tangential_force_squared >= shear_limit * shear_limit;
     return tension ? std::uint8_t(BreakMode::Tension) : (shear ? std::uint8_t(BreakMode::Shear) : 0);
   }
 };

@@ -2,6 +2,7 @@
 // Builds the PairInput of a sphere pair from the particle arrays. Inlined into the
 // vectorized pair pass; the same function serves tests and the breakage stage.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -9,6 +10,8 @@
 #include "tbmdem/dem/particles.hpp"
 
 namespace tbmdem::dem {
+
+inline constexpr double kCoincidentDistance = 1e-300;  // m
 
 /// Raw, non-aliasing pointers into ParticleArrays for the hot loops.
 struct ParticleView {
@@ -36,7 +39,8 @@ inline PairInput sphere_pair_input(const ParticleView& p, std::uint32_t i, std::
   PairInput in;
   const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
   const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const double inv_d = d > 0.0 ? 1.0 / d : 0.0;  // coincident centres: no normal, no force direction
+  // Coincident centres have no normal: n = 0 (dx = 0), no division by zero.
+  const double inv_d = 1.0 / std::max(d, kCoincidentDistance);
   in.nx = dx * inv_d;
   in.ny = dy * inv_d;
   in.nz = dz * inv_d;
@@ -44,7 +48,8 @@ inline PairInput sphere_pair_input(const ParticleView& p, std::uint32_t i, std::
   const double ri = p.radius[i], rj = p.radius[j];
   in.radius_sum = ri + rj;
   in.contact_radius = std::min(ri, rj);
-  const double ai = d * ri / in.radius_sum, aj = d * rj / in.radius_sum;
+  const double lever = d / in.radius_sum;
+  const double ai = lever * ri, aj = lever * rj;
   const double sx = ai * p.wx[i] + aj * p.wx[j];
   const double sy = ai * p.wy[i] + aj * p.wy[j];
   const double sz = ai * p.wz[i] + aj * p.wz[j];

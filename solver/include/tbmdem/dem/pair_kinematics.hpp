@@ -29,6 +29,13 @@ struct PairResponse {
   double elastic_energy;  ///< J: energy stored in the pair (only when asked for)
 };
 
+/// What a law derives once per pair from its radii, masses and bond state: set
+/// when the pair enters the list, bonds or breaks — not every step.
+struct PairConstants {
+  double normal_stiffness;     ///< k_n, N/m
+  double damping_coefficient;  ///< c = c_n·2·√(m_eff·k_n), N·s/m
+};
+
 /// Normal and tangential stiffness of a pair, N/m.
 struct PairStiffness {
   double normal;

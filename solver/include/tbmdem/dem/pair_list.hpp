@@ -22,6 +22,8 @@ struct PairList {
   std::vector<std::uint8_t> broke;       ///< BreakMode set by this step's force pass
   std::vector<double> rest_length;       ///< L0 of a bond, m (centre distance at bonding)
   std::vector<double> utx, uty, utz;     ///< tangential relative displacement of j's surface w.r.t. i's, m
+  std::vector<double> stiffness;         ///< k_n for the pair's current state, N/m (ContactLaw::update_constants)
+  std::vector<double> damping;           ///< damping coefficient, N·s/m (ContactLaw::update_constants)
   // Per-step results; one extra zero entry at index size() is the target of padded slots.
   std::vector<double> fx, fy, fz;        ///< force on i, N (−F on j)
   std::vector<double> sx, sy, sz;        ///< torque lever: torque on i = r_i·S, on j = r_j·S, N

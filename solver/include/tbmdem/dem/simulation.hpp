@@ -143,6 +143,7 @@ class Simulation {
   void initialize();
   void step_once(bool measure_energy);
   void rebuild_lists(bool allow_resort);
+  void update_pair_constants();
   std::uint32_t slot(std::size_t sphere) const;
   std::size_t bond_pairs_filtered(double range_factor, const std::function<bool(std::uint32_t, std::uint32_t)>& accept);
 
