@@ -11,6 +11,10 @@ add_library(tbmdem_solver
   src/container.cpp
   src/packing.cpp
   src/benchmark_scene.cpp
+  src/specimen.cpp
+  src/platen_loading.cpp
+  src/uniaxial_compression_test.cpp
+  src/brazilian_test.cpp
 )
 add_library(tbmdem::solver ALIAS tbmdem_solver)
 set_target_properties(tbmdem_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tbmdem_solver)

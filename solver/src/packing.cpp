@@ -158,21 +158,25 @@ Packing generate_packing(const Container& container, const PackingOptions& o) {
       double worst = 0.0, disp = 0.0, sum = 0.0;
       std::size_t count = 0;
       for (std::size_t i = b; i < e; ++i) {
-        double px = 0.0, py = 0.0, pz = 0.0;
+        double px = 0.0, py = 0.0, pz = 0.0, own_worst = 0.0, own_sum = 0.0, own_count = 0.0;
+        const double xi = x[i], yi = y[i], zi = z[i], Ri = R[i];
+#pragma omp simd reduction(+ : px, py, pz, own_sum, own_count) reduction(max : own_worst)
         for (std::uint32_t k = lists.start[i]; k < lists.start[i + 1]; ++k) {
           const std::uint32_t j = lists.index[k];
-          const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+          const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
           const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-          const double overlap = scale * (R[i] + R[j]) - d;
-          if (overlap <= 0.0) continue;
-          worst = std::max(worst, overlap);
-          sum += overlap;
-          ++count;
-          const double f = d > 0.0 ? 0.5 * overlap / d : 0.0;
+          const double overlap = std::max(scale * (Ri + R[j]) - d, 0.0);
+          own_worst = std::max(own_worst, overlap);
+          own_sum += overlap;
+          own_count += overlap > 0.0 ? 1.0 : 0.0;
+          const double f = 0.5 * overlap / std::max(d, 1e-300);
           px += f * dx;
           py += f * dy;
           pz += f * dz;
         }
+        worst = std::max(worst, own_worst);
+        sum += own_sum;
+        count += std::size_t(own_count);
         const double r = scale * R[i];
         const Eigen::Vector3d c(x[i], y[i], z[i]);
         worst = std::max(worst, container.protrusion(c, r));

@@ -1,0 +1,48 @@
+#pragma once
+// Virtual Brazilian test: a bonded disc (thickness/diameter 0.5) between flat
+// platens loading it along a diameter. BTS = 2·F_max/(π·D·t). The first bonds to
+// break show where the crack starts: a valid test starts it near the centre, not
+// at the platens.
+
+#include <tbb/task_arena.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "tbmdem/dem/platen_loading.hpp"
+
+namespace tbmdem::dem {
+
+struct BrazilianTestOptions {
+  SpecimenShape shape{10.0, 0.5};  ///< diameter in particle diameters, thickness/diameter 0.5
+  PlatenLoadingOptions loading{};
+  std::uint64_t seed = 1;
+  /// How many of the first broken bonds locate the crack's start.
+  std::size_t first_cracks = 10;
+  void validate() const;
+};
+
+struct LoadDisplacementPoint {
+  double strain;  ///< platen closure / diameter
+  double load;    ///< N
+  std::size_t broken_tension, broken_shear;
+};
+
+struct BrazilianTestResult {
+  double bts = 0.0;  ///< Pa
+  double peak_load = 0.0;  ///< N
+  std::vector<LoadDisplacementPoint> curve;
+  std::vector<BrokenBond> broken_bonds;
+  std::size_t broken_tension = 0, broken_shear = 0;
+  /// Mean distance of the first cracks from the disc's centre along the loaded
+  /// diameter, as a fraction of the radius (0 centre, 1 at a platen).
+  double first_crack_offset = 0.0;
+  bool crack_starts_in_centre = false;  ///< first_crack_offset < 0.5
+  std::size_t particles = 0, bonds = 0, steps = 0;
+  double diameter = 0.0, thickness = 0.0, porosity = 0.0, time_step = 0.0, wall_seconds = 0.0;
+};
+
+BrazilianTestResult run_brazilian_test(const LabMaterial& material, const BrazilianTestOptions& options,
+                                       tbb::task_arena* arena = nullptr);
+
+}  // namespace tbmdem::dem

@@ -1,0 +1,64 @@
+#pragma once
+// The loading frame shared by the laboratory tests: a bonded specimen between two
+// rigid, flat platens normal to z that close at a constant strain rate, sampled
+// every few steps, stopped once the load has fallen well past its peak.
+
+#include <tbb/task_arena.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "tbmdem/dem/contact_law.hpp"
+#include "tbmdem/dem/simulation.hpp"
+#include "tbmdem/dem/specimen.hpp"
+
+namespace tbmdem::dem {
+
+/// A DEM material: its law, how its spheres are made, and the local damping its
+/// quasi-static tests use.
+struct LabMaterial {
+  ContactLawPtr law;
+  SphereAssembly assembly;
+  double local_damping = 0.7;  ///< Cundall α for quasi-static tests (PFC's usual 0.7), in [0, 1)
+  void validate() const;
+};
+
+struct PlatenLoadingOptions {
+  double strain_rate = 0.5;          ///< platen closing speed / initial gap, 1/s
+  double stop_fraction = 0.5;        ///< stop once the load falls below this × peak after the peak
+  double max_strain = 0.05;          ///< stop at this platen strain in any case
+  std::size_t sample_every = 20;     ///< steps between samples
+  double platen_friction = 0.0;      ///< μ between platens and spheres (0: lubricated ends)
+  double platen_stiffness = 1.0;     ///< platen E_c as a multiple of the material's bond E_c
+  double safety_factor = 0.5;        ///< Δt / Δt_crit
+  void validate() const;
+};
+
+struct PlatenSample {
+  double time = 0.0;            ///< s
+  double strain = 0.0;          ///< platen closure / initial gap (compression positive)
+  double load = 0.0;            ///< mean of the two platen forces, N (compression positive)
+  double measure = 0.0;         ///< the test's own measurement (e.g. lateral strain)
+  std::size_t broken_tension = 0;
+  std::size_t broken_shear = 0;
+};
+
+struct PlatenLoadingResult {
+  std::vector<PlatenSample> samples;
+  std::vector<BrokenBond> broken_bonds;
+  std::size_t peak_index = 0;  ///< sample with the largest load
+  std::size_t particles = 0, bonds = 0, steps = 0;
+  double time_step = 0.0;
+  double initial_gap = 0.0;    ///< m
+  double wall_seconds = 0.0;
+};
+
+/// Loads `spheres` (bonded within the assembly's bond range) between platens along
+/// z. `measure(sim)` is sampled with the load. Runs in `arena` if given.
+PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, const LabMaterial& material,
+                                       const PlatenLoadingOptions& options,
+                                       const std::function<double(const Simulation&)>& measure,
+                                       tbb::task_arena* arena = nullptr);
+
+}  // namespace tbmdem::dem

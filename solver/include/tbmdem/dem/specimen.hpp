@@ -1,0 +1,46 @@
+#pragma once
+// Bonded rock specimens for the virtual laboratory: a cylinder for the UCS test
+// (height/diameter 2, ISRM) and a disc for the Brazilian test (thickness/diameter
+// 0.5), packed with the engine's generator at the cutting block's particle size
+// distribution. Size is given in particle diameters across, so resolution is a choice.
+
+#include <cstdint>
+#include <vector>
+
+#include "tbmdem/dem/packing.hpp"
+#include "tbmdem/dem/particles.hpp"
+
+namespace tbmdem::dem {
+
+/// How a material's spheres are made and bonded (the DEM side of a material file).
+struct SphereAssembly {
+  RadiusDistribution radii;      ///< mean radius and spread
+  double porosity = 0.40;        ///< packing target
+  double bond_range = 1.05;      ///< bond pairs closer than this × (r_i + r_j)
+  double density = 2650.0;       ///< sphere density, kg/m³
+  void validate() const;
+};
+
+/// Fewest particle diameters across a specimen that the laboratory accepts: below
+/// this the specimen is a handful of spheres and its strength means nothing.
+inline constexpr double kMinParticlesAcross = 6.0;
+
+struct SpecimenShape {
+  double particles_across = 10.0;  ///< specimen diameter / mean particle diameter
+  double length_to_diameter = 2.0; ///< height/diameter (UCS 2, Brazilian disc 0.5)
+  void validate() const;
+};
+
+/// A packed cylinder with its axis along `axis` (0 x, 1 y, 2 z), base at the origin
+/// plane of that axis, centred on it.
+struct Specimen {
+  Packing packing;
+  double diameter = 0.0;  ///< m
+  double length = 0.0;    ///< along the axis, m
+  int axis = 2;
+};
+
+Specimen make_cylinder_specimen(const SphereAssembly& assembly, const SpecimenShape& shape, std::uint64_t seed,
+                                int axis = 2);
+
+}  // namespace tbmdem::dem

@@ -1,0 +1,101 @@
+#include "tbmdem/dem/platen_loading.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "tbmdem/dem/contact_law_model.hpp"
+#include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/models/validation.hpp"
+
+namespace tbmdem::dem {
+
+void LabMaterial::validate() const {
+  if (!law) throw InputError("the lab material has no contact law: it needs one.");
+  law->validate(law->name() + ".");
+  assembly.validate();
+  require_in_range("local damping", local_damping, 0.0, 1.0, true, false);
+}
+
+void PlatenLoadingOptions::validate() const {
+  require_in_range("strain rate (1/s)", strain_rate, 1e-6, 100.0);
+  require_in_range("stop fraction (of the peak load)", stop_fraction, 0.05, 0.99);
+  require_in_range("max strain", max_strain, 1e-5, 0.5);
+  require_in_range("sample every (steps)", double(sample_every), 1.0, 1e6);
+  require_in_range("platen friction", platen_friction, 0.0, 10.0);
+  require_in_range("platen stiffness (multiple of E_c)", platen_stiffness, 0.01, 100.0);
+  require_in_range("safety factor", safety_factor, 0.0, 1.0, false, true);
+}
+
+PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, const LabMaterial& material,
+                                       const PlatenLoadingOptions& o,
+                                       const std::function<double(const Simulation&)>& measure,
+                                       tbb::task_arena* arena) {
+  material.validate();
+  o.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  PlatenLoadingResult result;
+  auto body = [&] {
+    SimulationOptions so;
+    so.local_damping = material.local_damping;
+    so.safety_factor = o.safety_factor;
+    Simulation sim(spheres, material.law, so);
+    result.bonds = sim.bond_pairs_within(material.assembly.bond_range);
+    result.particles = sim.size();
+
+    double z_lo = INFINITY, z_hi = -INFINITY;
+    for (const auto& s : spheres) {
+      z_lo = std::min(z_lo, s.position.z() - s.radius);
+      z_hi = std::max(z_hi, s.position.z() + s.radius);
+    }
+    const double gap = z_hi - z_lo;
+    result.initial_gap = gap;
+    // The platens: frictional walls as stiff as the bonds (or a multiple).
+    const PairStiffness bond = material.law->stiffness(1.0, 1.0, true);  // E_c·π for r = L = 1
+    const double platen_modulus = o.platen_stiffness * bond.normal / kPi;
+    const auto platen_law = make_frictional_contact_law(
+        CoulombContact{platen_modulus, bond.tangential / bond.normal, o.platen_friction},
+        NormalViscousDamping{material.law->damping_ratio()});
+    Boundary& bottom = sim.add_boundary(
+        std::make_unique<PlanarWall>("bottom platen", platen_law, Eigen::Vector3d(0, 0, z_lo), Eigen::Vector3d(0, 0, 1)));
+    Boundary& top = sim.add_boundary(
+        std::make_unique<PlanarWall>("top platen", platen_law, Eigen::Vector3d(0, 0, z_hi), Eigen::Vector3d(0, 0, -1)));
+    const double speed = 0.5 * o.strain_rate * gap;
+    bottom.set_velocity(Eigen::Vector3d(0, 0, speed));
+    top.set_velocity(Eigen::Vector3d(0, 0, -speed));
+
+    double peak = 0.0;
+    while (true) {
+      sim.run(o.sample_every);
+      PlatenSample s;
+      s.time = sim.time();
+      s.strain = (gap - (top.pivot().z() - bottom.pivot().z())) / gap;
+      s.load = 0.5 * (top.loads().force.z() - bottom.loads().force.z());
+      s.measure = measure ? measure(sim) : 0.0;
+      const BondCounts counts = sim.bond_counts();
+      s.broken_tension = counts.broken_tension;
+      s.broken_shear = counts.broken_shear;
+      if (!std::isfinite(s.load) || !std::isfinite(s.measure))
+        throw SimulationError("the platen load became non-finite at step " + std::to_string(sim.step()) +
+                              ": the time step is too large for the stiffness.");
+      result.samples.push_back(s);
+      if (s.load > peak) {
+        peak = s.load;
+        result.peak_index = result.samples.size() - 1;
+      }
+      const bool past_peak = result.samples.size() - 1 > result.peak_index && peak > 0.0;
+      if ((past_peak && s.load < o.stop_fraction * peak) || s.strain >= o.max_strain) break;
+    }
+    result.broken_bonds = sim.broken_bonds();
+    result.steps = sim.step();
+    result.time_step = sim.time_step();
+  };
+  if (arena)
+    arena->execute(body);
+  else
+    body();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tbmdem::dem
