@@ -5,6 +5,7 @@ add_library(tbmdem_solver
   src/pair_list.cpp
   src/contact_laws.cpp
   src/boundary.cpp
+  src/curved_jaw.cpp
   src/neighbour_search.cpp
   src/critical_time_step.cpp
   src/simulation.cpp

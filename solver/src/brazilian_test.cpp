@@ -9,7 +9,8 @@
 namespace tbmdem::dem {
 
 namespace {
-constexpr double kCentralOffset = 0.5;  // first cracks within half a radius of the centre: a valid test
+constexpr double kCentralOffset = 0.5;    // first cracks within half a radius of the centre: a valid test
+constexpr double kJawRadiusFactor = 1.5;  // ISRM: jaw radius of curvature 1.5 × the disc radius
 }
 
 void BrazilianTestOptions::validate() const {
@@ -29,7 +30,11 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
   if (arena) arena->execute(pack); else pack();
   const std::vector<SphereSpec> spheres = make_spheres(disc.packing, material.assembly.density);
 
-  const PlatenLoadingResult run = run_platen_loading(spheres, material, o.loading, {}, arena);
+  PlatenLoadingOptions loading = o.loading;
+  if (loading.shape == PlatenShape::CurvedJaw && loading.jaw_radius == 0.0)
+    loading.jaw_radius = kJawRadiusFactor * 0.5 * disc.diameter;
+  loading.jaw_axis = 1;
+  const PlatenLoadingResult run = run_platen_loading(spheres, material, loading, {}, arena);
   BrazilianTestResult r;
   r.diameter = disc.diameter;
   r.thickness = disc.length;

@@ -6,6 +6,7 @@
 
 #include "tbmdem/dem/contact_law_model.hpp"
 #include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/dem/curved_jaw.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
@@ -25,6 +26,11 @@ void PlatenLoadingOptions::validate() const {
   require_in_range("platen friction", platen_friction, 0.0, 10.0);
   require_in_range("platen stiffness (multiple of E_c)", platen_stiffness, 0.01, 100.0);
   require_in_range("safety factor", safety_factor, 0.0, 1.0, false, true);
+  if (shape == PlatenShape::CurvedJaw) {
+    require_non_negative("jaw radius (m)", jaw_radius);  // 0: the test picks 1.5 × the disc radius
+    require_in_range("jaw half angle (rad)", jaw_half_angle, 0.05, 1.5);
+    require_in_range("jaw axis (0 = x, 1 = y)", jaw_axis, 0, 1);
+  }
 }
 
 PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, const LabMaterial& material,
@@ -56,10 +62,25 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
     const auto platen_law = make_frictional_contact_law(
         CoulombContact{platen_modulus, bond.tangential / bond.normal, o.platen_friction},
         NormalViscousDamping{material.law->damping_ratio()});
-    Boundary& bottom = sim.add_boundary(
-        std::make_unique<PlanarWall>("bottom platen", platen_law, Eigen::Vector3d(0, 0, z_lo), Eigen::Vector3d(0, 0, 1)));
-    Boundary& top = sim.add_boundary(
-        std::make_unique<PlanarWall>("top platen", platen_law, Eigen::Vector3d(0, 0, z_hi), Eigen::Vector3d(0, 0, -1)));
+    if (o.shape == PlatenShape::CurvedJaw) require_positive("jaw radius (m)", o.jaw_radius);
+    std::unique_ptr<Boundary> lower, upper;
+    if (o.shape == PlatenShape::Flat) {
+      lower = std::make_unique<PlanarWall>("bottom platen", platen_law, Eigen::Vector3d(0, 0, z_lo),
+                                           Eigen::Vector3d(0, 0, 1));
+      upper = std::make_unique<PlanarWall>("top platen", platen_law, Eigen::Vector3d(0, 0, z_hi),
+                                           Eigen::Vector3d(0, 0, -1));
+    } else {
+      // Jaw axes parallel to the disc's, the concave arcs touching its top and bottom.
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+      axis[o.jaw_axis] = 1.0;
+      lower = std::make_unique<CurvedJaw>("bottom jaw", platen_law, Eigen::Vector3d(0, 0, z_lo + o.jaw_radius), axis,
+                                          Eigen::Vector3d(0, 0, -1), o.jaw_radius, o.jaw_half_angle);
+      upper = std::make_unique<CurvedJaw>("top jaw", platen_law, Eigen::Vector3d(0, 0, z_hi - o.jaw_radius), axis,
+                                          Eigen::Vector3d(0, 0, 1), o.jaw_radius, o.jaw_half_angle);
+    }
+    Boundary& bottom = sim.add_boundary(std::move(lower));
+    Boundary& top = sim.add_boundary(std::move(upper));
+    const double separation0 = top.pivot().z() - bottom.pivot().z();
     const double speed = 0.5 * o.strain_rate * gap;
     bottom.set_velocity(Eigen::Vector3d(0, 0, speed));
     top.set_velocity(Eigen::Vector3d(0, 0, -speed));
@@ -69,7 +90,7 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
       sim.run(o.sample_every);
       PlatenSample s;
       s.time = sim.time();
-      s.strain = (gap - (top.pivot().z() - bottom.pivot().z())) / gap;
+      s.strain = (separation0 - (top.pivot().z() - bottom.pivot().z())) / gap;
       s.load = 0.5 * (top.loads().force.z() - bottom.loads().force.z());
       s.measure = measure ? measure(sim) : 0.0;
       const BondCounts counts = sim.bond_counts();
@@ -83,7 +104,10 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
         peak = s.load;
         result.peak_index = result.samples.size() - 1;
       }
-      const bool past_peak = result.samples.size() - 1 > result.peak_index && peak > 0.0;
+      // Past the peak only once the specimen has started to fail: contact settling
+      // at the start may wobble the load before any bond breaks.
+      const bool failing = s.broken_tension + s.broken_shear > 0;
+      const bool past_peak = failing && result.samples.size() - 1 > result.peak_index && peak > 0.0;
       if ((past_peak && s.load < o.stop_fraction * peak) || s.strain >= o.max_strain) break;
     }
     result.broken_bonds = sim.broken_bonds();

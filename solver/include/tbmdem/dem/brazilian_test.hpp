@@ -13,9 +13,16 @@
 
 namespace tbmdem::dem {
 
+inline PlatenLoadingOptions curved_jaws() {
+  PlatenLoadingOptions o;
+  o.shape = PlatenShape::CurvedJaw;
+  return o;
+}
+
 struct BrazilianTestOptions {
   SpecimenShape shape{10.0, 0.5};  ///< diameter in particle diameters, thickness/diameter 0.5
-  PlatenLoadingOptions loading{};
+  /// Loading frame; the default is ISRM's curved jaws (radius 1.5 × the disc's).
+  PlatenLoadingOptions loading = curved_jaws();
   std::uint64_t seed = 1;
   /// How many of the first broken bonds locate the crack's start.
   std::size_t first_cracks = 10;

@@ -24,7 +24,14 @@ struct LabMaterial {
   void validate() const;
 };
 
+/// Flat platens (UCS) or ISRM curved jaws (Brazilian).
+enum class PlatenShape { Flat, CurvedJaw };
+
 struct PlatenLoadingOptions {
+  PlatenShape shape = PlatenShape::Flat;
+  double jaw_radius = 0.0;           ///< curved jaws: radius of curvature, m (ISRM: 1.5 × disc radius)
+  double jaw_half_angle = 0.5;       ///< curved jaws: half the arc, rad
+  int jaw_axis = 1;                  ///< curved jaws: axis parallel to the disc's (0 x, 1 y)
   double strain_rate = 0.5;          ///< platen closing speed / initial gap, 1/s
   double stop_fraction = 0.5;        ///< stop once the load falls below this × peak after the peak
   double max_strain = 0.05;          ///< stop at this platen strain in any case
