@@ -4,6 +4,7 @@
 #include <tbb/task_arena.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "tbmdem/dem/benchmark_scene.hpp"

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "test_scenes.hpp"
 
@@ -66,4 +67,6 @@ TEST(TwoSphereBond, TangentialOscillationPeriodAndAmplitudeMatchClosedForm) {
   EXPECT_NEAR(sim.velocity(0).y(), -sim.velocity(1).y(), 1e-9 * u);
   EXPECT_NEAR(sim.spin(0).z(), sim.spin(1).z(), 1e-9 * std::abs(spin));
   EXPECT_NEAR(sim.spin(1).z(), -m * a / inertia * sim.velocity(1).y(), 1e-6 * std::abs(spin));
+  std::printf("shear mode: period %.3e relative error, amplitude %.3e relative error, stretch/q_max %.1e\n",
+              measured / period - 1.0, torque_max / torque_expected - 1.0, stretch_max / q_max);
 }
