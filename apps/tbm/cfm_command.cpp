@@ -43,7 +43,8 @@ int run_cfm(const std::vector<std::string>& args) {
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(options).run(), vm);
+  const po::positional_options_description no_positional;  // every argument is a flag
+  po::store(po::command_line_parser(args).options(options).positional(no_positional).run(), vm);
   if (vm.count("help")) {
     std::cout << options << "\n";
     return kExitOk;

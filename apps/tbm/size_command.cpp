@@ -4,6 +4,7 @@
 // machine's and the cutter's limits.
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -119,7 +120,8 @@ int run_size(const std::vector<std::string>& args) {
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(options).run(), vm);
+  const po::positional_options_description no_positional;  // every argument is a flag
+  po::store(po::command_line_parser(args).options(options).positional(no_positional).run(), vm);
   if (vm.count("help")) {
     std::cout << options << "\n";
     return kExitOk;
@@ -147,11 +149,16 @@ int run_size(const std::vector<std::string>& args) {
   geometry.penetration = units::from_mm(penetration_mm);
   geometry.validate(cutter.value, "--spacing-mm", "--penetration-mm");
 
+  require_in_range("--centre-cutters (centre cutter count)", centre_cutters, 0, kMaxCentreCutters);
+  if (vm.count("gauge-cutters"))
+    require_in_range("--gauge-cutters (gauge cutter count)", gauge_cutters, kMinGaugeCutters, kMaxGaugeCutters);
+  require_in_range("--gauge-spacing-ratio (ratio of successive gauge spacings)", gauge_ratio, kMinGaugeSpacingRatio,
+                   kMaxGaugeSpacingRatio);
+  require_in_range("--max-gauge-tilt-deg (tilt of the outermost gauge cutter)", max_tilt_deg, 0.0, kMaxGaugeTiltDeg);
   LayoutOptions layout_options;
   layout_options.centre_cutters = centre_cutters;
   if (vm.count("gauge-cutters")) layout_options.gauge_cutters = gauge_cutters;
   layout_options.gauge_spacing_ratio = gauge_ratio;
-  require_in_range("--max-gauge-tilt-deg (tilt of the outermost gauge cutter)", max_tilt_deg, 0.0, 75.0);
   layout_options.max_gauge_tilt = units::from_deg(max_tilt_deg);
 
   CutterLoads loads;
@@ -275,7 +282,10 @@ int run_size(const std::vector<std::string>& args) {
   print_row(out, "η implied by p·RPM", table_number(s.implied_efficiency, 3), "");
   print_row(out, "advance rate", table_number(per_day(s.advance_rate)),
             "m/day (utilization " + table_number(m.utilization, 3) + ")");
-  print_row(out, "head: net in-plane force", table_number(units::to_kN(s.head_loads.in_plane_force.norm())), "kN");
+  // Round-off (1e-14 kN from cancelling pairs) prints as 0; --json keeps the raw value.
+  const auto denoise = [&](double v) { return std::abs(v) < 1e-9 * units::to_kN(s.thrust) ? 0.0 : v; };
+  print_row(out, "head: net in-plane force", table_number(denoise(units::to_kN(s.head_loads.in_plane_force.norm()))),
+            "kN");
   print_row(out, "head: overturning moment", table_number(units::to_kNm(s.head_loads.overturning_moment.norm())),
             "kN·m");
 

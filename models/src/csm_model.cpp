@@ -19,7 +19,7 @@ ResultantAngleRule parse_resultant_angle_rule(std::string_view text, std::string
 void CsmOptions::validate() const {
   require_in_range("psi (pressure distribution constant)", psi, kMinPressureDistributionPsi,
                    kMaxPressureDistributionPsi);
-  require_in_range("coefficient (crushed-zone pressure constant C)", coefficient, 0.0, 10.0, false, true);
+  require_in_range("coefficient (crushed-zone pressure constant C)", coefficient, 0.1, 10.0);
   if (beta_rule != ResultantAngleRule::HalfContactAngle && beta_rule != ResultantAngleRule::PressureDistribution)
     throw InputError("beta_rule = " + std::to_string(int(beta_rule)) + " is not allowed: it must be 'half' or 'psi'.");
 }
@@ -37,7 +37,9 @@ CsmForces csm_forces(const Rock& rock, const DiscCutter& cutter, const CuttingGe
   const double p = geometry.penetration;
 
   CsmForces f;
-  f.contact_angle = std::acos((R - p) / R);  // in (0, π/2) since 0 < p < R
+  // φ = acos((R − p)/R), written as 2·asin(√(p/2R)) (1 − cos φ = 2 sin²(φ/2) = p/R),
+  // which stays exact for p << R where (R − p)/R rounds towards 1.
+  f.contact_angle = 2.0 * std::asin(std::sqrt(p / (2.0 * R)));
   const double phi = f.contact_angle;
   f.crushed_zone_pressure =
       options.coefficient * std::cbrt(S * rock.ucs * rock.ucs * rock.bts / (phi * std::sqrt(R * T)));

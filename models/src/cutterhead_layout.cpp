@@ -20,7 +20,6 @@ using Complex = std::complex<double>;
 const double kGoldenAngle = units::kPi * (3.0 - std::sqrt(5.0));
 inline constexpr int kMinAutomaticGaugeCutters = 4;
 inline constexpr int kMaxAutomaticGaugeCutters = 12;
-inline constexpr int kMaxGaugeCutters = 30;
 inline constexpr double kMetresPerAutomaticGaugeCutter = 1.0;
 
 double wrap_angle(double angle) {
@@ -65,10 +64,13 @@ int automatic_gauge_cutters(double diameter) {
 }
 
 void LayoutOptions::validate() const {
-  require_in_range("centre_cutters (centre cutter count)", centre_cutters, 0, 64);
-  if (gauge_cutters) require_in_range("gauge_cutters (gauge cutter count)", *gauge_cutters, 1, kMaxGaugeCutters);
-  require_in_range("gauge_spacing_ratio (ratio of successive gauge spacings)", gauge_spacing_ratio, 0.5, 1.0);
-  require_in_range("max_gauge_tilt_deg (tilt of the outermost gauge cutter)", units::to_deg(max_gauge_tilt), 0.0, 75.0);
+  require_in_range("centre_cutters (centre cutter count)", centre_cutters, 0, kMaxCentreCutters);
+  if (gauge_cutters)
+    require_in_range("gauge_cutters (gauge cutter count)", *gauge_cutters, kMinGaugeCutters, kMaxGaugeCutters);
+  require_in_range("gauge_spacing_ratio (ratio of successive gauge spacings)", gauge_spacing_ratio,
+                   kMinGaugeSpacingRatio, kMaxGaugeSpacingRatio);
+  require_in_range("max_gauge_tilt_deg (tilt of the outermost gauge cutter)", units::to_deg(max_gauge_tilt), 0.0,
+                   kMaxGaugeTiltDeg);
 }
 
 std::size_t CutterheadLayout::count(CutterRole role) const {

@@ -16,10 +16,10 @@ void CuttingGeometry::validate(const DiscCutter& cutter, std::string_view spacin
   const double R = cutter.radius();
   const double T = cutter.tip_width;
   const double p_max = kMaxPenetrationToRadius * R;
-  if (!(std::isfinite(penetration) && penetration > 0.0 && penetration <= p_max)) {
+  if (!(std::isfinite(penetration) && penetration >= kMinPenetration && penetration <= p_max)) {
     throw InputError(std::string(penetration_label) + " (penetration) = " + mm(penetration) +
-                     " is not allowed: it must be in (0, " + mm(p_max) + "], above zero and at most a quarter of " +
-                     "the disc radius R = " + mm(R) + " mm.");
+                     " is not allowed: it must be in [" + mm(kMinPenetration) + ", " + mm(p_max) +
+                     "], at most a quarter of the disc radius R = " + mm(R) + " mm.");
   }
   if (!(std::isfinite(spacing) && spacing >= T && spacing <= 2.0 * R)) {
     throw InputError(std::string(spacing_label) + " (spacing) = " + mm(spacing) + " is not allowed: it must be in [" +

@@ -9,17 +9,18 @@ namespace tbmdem::models {
 namespace {
 // Ranges cover every disc cutter in use (6.5-inch, 165 mm, to 20-inch, 508 mm,
 // with margin) and catch a wrong unit (a diameter typed in inches or metres).
+// Closed lower bounds above zero keep every model result finite.
 const std::array<QuantityField<DiscCutter>, 6> kDiscCutterFields{{
     {"diameter_mm", "disc diameter", &DiscCutter::diameter, units::from_mm, units::to_mm, 100.0, 700.0, true, true},
-    {"tip_width_mm", "tip width", &DiscCutter::tip_width, units::from_mm, units::to_mm, 0.0, 50.0, false, true},
+    {"tip_width_mm", "tip width", &DiscCutter::tip_width, units::from_mm, units::to_mm, 1.0, 50.0, true, true},
     {"tip_fillet_radius_mm", "tip fillet radius", &DiscCutter::tip_fillet_radius, units::from_mm, units::to_mm, 0.0,
      25.0, true, true},
     {"flank_half_angle_deg", "flank half-angle", &DiscCutter::flank_half_angle, units::from_deg, units::to_deg, 0.0,
      60.0, true, true},
-    {"rated_load_kN", "rated cutter load", &DiscCutter::rated_load, units::from_kN, units::to_kN, 0.0, 1000.0, false,
+    {"rated_load_kN", "rated cutter load", &DiscCutter::rated_load, units::from_kN, units::to_kN, 10.0, 1000.0, true,
      true},
     {"max_rim_speed_m_min", "maximum rim speed", &DiscCutter::max_rim_speed, units::from_m_per_min, units::to_m_per_min,
-     0.0, 600.0, false, true},
+     10.0, 600.0, true, true},
 }};
 
 const std::array<TextField<DiscCutter>, 2> kDiscCutterTextFields{{

@@ -8,12 +8,13 @@ namespace tbmdem::models {
 
 namespace {
 // Ranges are what any rock a TBM bores can have, wide enough for every real rock
-// and narrow enough to catch a wrong unit (a UCS typed in Pa or in psi).
+// and narrow enough to catch a wrong unit (a UCS typed in Pa or in psi). Closed
+// lower bounds above zero keep every model result finite (no underflow to 0).
 const std::array<QuantityField<Rock>, 6> kRockFields{{
-    {"ucs_MPa", "uniaxial compressive strength", &Rock::ucs, units::from_MPa, units::to_MPa, 0.0, 1000.0, false, true},
-    {"bts_MPa", "Brazilian tensile strength", &Rock::bts, units::from_MPa, units::to_MPa, 0.0, 100.0, false, true},
-    {"youngs_modulus_MPa", "Young's modulus", &Rock::youngs_modulus, units::from_MPa, units::to_MPa, 0.0, 300000.0,
-     false, true},
+    {"ucs_MPa", "uniaxial compressive strength", &Rock::ucs, units::from_MPa, units::to_MPa, 1.0, 1000.0, true, true},
+    {"bts_MPa", "Brazilian tensile strength", &Rock::bts, units::from_MPa, units::to_MPa, 0.1, 100.0, true, true},
+    {"youngs_modulus_MPa", "Young's modulus", &Rock::youngs_modulus, units::from_MPa, units::to_MPa, 100.0, 300000.0,
+     true, true},
     {"poisson_ratio", "Poisson's ratio", &Rock::poisson_ratio, units::identity, units::identity, 0.0, 0.5, false,
      false},
     {"density_kg_m3", "density", &Rock::density, units::identity, units::identity, 1000.0, 6000.0, true, true},

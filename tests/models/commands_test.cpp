@@ -143,7 +143,7 @@ TEST(CfmCommand, HumanOutputIsATableWithUnits) {
 
 TEST(CfmCommand, BadInputIsRefusedWithOneSentence) {
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 0"),
-                 "tbm cfm: --penetration-mm (penetration) = 0 is not allowed: it must be in (0, 54]");
+                 "tbm cfm: --penetration-mm (penetration) = 0 is not allowed: it must be in [0.01, 54]");
   expect_refused(tbm("cfm --spacing-mm 10 --penetration-mm 6"),
                  "tbm cfm: --spacing-mm (spacing) = 10 is not allowed: it must be in [19, 432]");
   expect_refused(tbm("cfm --spacing-mm nan --penetration-mm 6"), "tbm cfm: --spacing-mm (spacing) = NaN");
@@ -152,12 +152,12 @@ TEST(CfmCommand, BadInputIsRefusedWithOneSentence) {
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --beta-rule third"),
                  "tbm cfm: --beta-rule = 'third' is not allowed");
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --ucs-MPa -1"),
-                 "tbm cfm: --ucs-MPa (uniaxial compressive strength) = -1 is not allowed: it must be in (0, 1000].");
+                 "tbm cfm: --ucs-MPa (uniaxial compressive strength) = -1 is not allowed: it must be in [1, 1000].");
   expect_refused(tbm("cfm --rock data/rocks/granite.toml --spacing-mm 80 --penetration-mm 6 --bts-MPa 90 --ucs-MPa 80"),
                  "tbm cfm: data/rocks/granite.toml with --ucs-MPa/--bts-MPa: bts_MPa (Brazilian tensile strength) = "
                  "90 is not allowed: it must be less than ucs_MPa = 80.");
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --tip-width-mm 60"),
-                 "tbm cfm: --tip-width-mm (tip width) = 60 is not allowed: it must be in (0, 50].");
+                 "tbm cfm: --tip-width-mm (tip width) = 60 is not allowed: it must be in [1, 50].");
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --disc-diameter-mm 17"),
                  "tbm cfm: --disc-diameter-mm (disc diameter) = 17 is not allowed: it must be in [100, 700].");
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --rock basalt"),
@@ -167,6 +167,7 @@ TEST(CfmCommand, BadInputIsRefusedWithOneSentence) {
   expect_refused(tbm("cfm --penetration-mm 6"), "tbm cfm: the option '--spacing-mm' is required but missing");
   expect_refused(tbm("cfm --spacing-mm eighty --penetration-mm 6"), "tbm cfm: the argument ('eighty')");
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --json --colour red"), "tbm cfm: unrecognised option");
+  expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 extra"), "tbm cfm: too many positional options");
 }
 
 TEST(CfmCommand, HelpExitsCleanly) {
@@ -237,14 +238,23 @@ TEST(SizeCommand, BadInputIsRefusedWithOneSentence) {
                  "tbm size: --rolling-kN is missing, which is not allowed");
   expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 --normal-kN 200 --rolling-kN 20 --rock granite"),
                  "tbm size: --rock is not allowed with --normal-kN and --rolling-kN");
-  expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 --normal-kN -200 --rolling-kN 20"),
-                 "tbm size: --normal-kN (normal force per cutter) = -200 is not allowed: it must be in (0, 10000].");
+  expect_refused(
+      tbm("size --spacing-mm 80 --penetration-mm 6 --normal-kN -200 --rolling-kN 20"),
+      "tbm size: --normal-kN (normal force per cutter) = -200 is not allowed: it must be in [0.001, 10000].");
   expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 --normal-kN 200 --rolling-kN inf"),
                  "tbm size: --rolling-kN (rolling force per cutter) = infinity is not allowed");
   expect_refused(tbm("size --spacing-mm 500 --penetration-mm 6"),
                  "tbm size: --spacing-mm (spacing) = 500 is not allowed: it must be in [19, 432]");
   expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 --gauge-cutters 0"),
-                 "tbm size: gauge_cutters (gauge cutter count) = 0 is not allowed: it must be in [1, 30].");
+                 "tbm size: --gauge-cutters (gauge cutter count) = 0 is not allowed: it must be in [1, 30].");
+  expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 --centre-cutters -4"),
+                 "tbm size: --centre-cutters (centre cutter count) = -4 is not allowed: it must be in [0, 64].");
+  expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 extra"), "tbm size: too many positional options");
+  expect_refused(tbm("size --spacing-mm 3000 --penetration-mm 6 --disc-diameter-mm 700 --tip-width-mm 20 --machine "
+                     "gripper_6.2m"),
+                 "tbm size: --spacing-mm (spacing) = 3000 is not allowed: it must be in [20, 700]");
+  expect_refused(tbm("size --spacing-mm 600 --penetration-mm 6 --disc-diameter-mm 700 --machine gripper_6.2m"),
+                 "tbm size: spacing_mm (cutter spacing) = 600 is not allowed for a 6.2 m head");
   expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 --machine nosuch"),
                  "tbm size: machine file 'nosuch' was not found");
   expect_refused(tbm("size --spacing-mm 80 --penetration-mm 6 --max-gauge-tilt-deg 90"),

@@ -89,7 +89,7 @@ TEST(CsmModel, ScalesAsTheFormulaSays) {
 
 TEST(CsmModel, ForcesRiseWithPenetrationAndSpacingOverTheValidRange) {
   // Property: over the whole valid range of the 17-inch disc (T = 19 <= S <= 432 mm,
-  // 0 < p <= R/4 = 54 mm), for every ψ and β rule, F_N and F_R grow strictly with p and S.
+  // 0.01 mm <= p <= R/4 = 54 mm), for every ψ and β rule, F_N and F_R grow strictly with p and S.
   const Rock rock = granite();
   const DiscCutter cutter = cutter_17in();
   for (const double psi : {-0.2, 0.0, 0.2}) {
@@ -123,8 +123,10 @@ TEST(CsmModel, ForcesRiseWithPenetrationAndSpacingOverTheValidRange) {
 TEST(CsmModel, RefusesPenetrationOutsideTheValidRange) {
   const DiscCutter c = cutter_17in();
   EXPECT_EQ(input_error([&] { csm_forces(granite(), c, geometry_mm(80, 0)); }),
-            "penetration_mm (penetration) = 0 is not allowed: it must be in (0, 54], above zero and at most a "
-            "quarter of the disc radius R = 216 mm.");
+            "penetration_mm (penetration) = 0 is not allowed: it must be in [0.01, 54], at most a quarter of the "
+            "disc radius R = 216 mm.");
+  EXPECT_NO_THROW(csm_forces(granite(), c, geometry_mm(80, 0.01)));
+  EXPECT_THROW(csm_forces(granite(), c, geometry_mm(80, 0.0099)), tbmdem::InputError);
   EXPECT_NO_THROW(csm_forces(granite(), c, geometry_mm(80, 54)));
   const std::string deep = input_error([&] { csm_forces(granite(), c, geometry_mm(80, 54.5)); });
   EXPECT_NE(deep.find("penetration_mm (penetration) = 54.5 "), std::string::npos) << deep;
@@ -156,7 +158,7 @@ TEST(CsmModel, RefusesOptionsOutsideTheirRange) {
   o.psi = 0.0;
   o.coefficient = 0.0;
   EXPECT_EQ(input_error([&] { o.validate(); }),
-            "coefficient (crushed-zone pressure constant C) = 0 is not allowed: it must be in (0, 10].");
+            "coefficient (crushed-zone pressure constant C) = 0 is not allowed: it must be in [0.1, 10].");
   EXPECT_EQ(input_error([&] { parse_resultant_angle_rule("third", "--beta-rule"); }),
             "--beta-rule = 'third' is not allowed: it must be 'half' (beta = phi/2) or 'psi' (beta = phi/(2 + psi)).");
   EXPECT_EQ(parse_resultant_angle_rule("psi"), ResultantAngleRule::PressureDistribution);

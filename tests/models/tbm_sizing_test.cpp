@@ -126,7 +126,7 @@ TEST(TbmSizing, RefusesBadLoads) {
   CutterLoads loads = kLoads;
   loads.rolling = 0.0;
   EXPECT_EQ(input_error([&] { size_tbm(machine_8m(), cutter_17in(), kGeometry, loads); }),
-            "--rolling-kN (rolling force per cutter) = 0 is not allowed: it must be in (0, 10000].");
+            "--rolling-kN (rolling force per cutter) = 0 is not allowed: it must be in [0.001, 10000].");
   loads = kLoads;
   loads.normal = NAN;
   const std::string m = input_error([&] { size_tbm(machine_8m(), cutter_17in(), kGeometry, loads); });

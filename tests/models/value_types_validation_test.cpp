@@ -58,7 +58,7 @@ TEST(RockValidation, MessageReadsAsOneSentence) {
   Rock r = granite();
   r.ucs = units::from_MPa(-5.0);
   EXPECT_EQ(input_error([&] { r.validate("granite.toml"); }),
-            "granite.toml: ucs_MPa (uniaxial compressive strength) = -5 is not allowed: it must be in (0, 1000].");
+            "granite.toml: ucs_MPa (uniaxial compressive strength) = -5 is not allowed: it must be in [1, 1000].");
 }
 
 TEST(RockValidation, PoissonRatioMustLieStrictlyBetweenZeroAndHalf) {
@@ -76,6 +76,8 @@ TEST(RockValidation, TensileStrengthMustBeBelowCompressiveStrength) {
   r.ucs = units::from_MPa(40.0);
   EXPECT_EQ(input_error([&] { r.validate("rock"); }),
             "rock: bts_MPa (Brazilian tensile strength) = 50 is not allowed: it must be less than ucs_MPa = 40.");
+  r.bts = r.ucs;  // equal is refused too
+  EXPECT_THROW(r.validate(), tbmdem::InputError);
 }
 
 TEST(DiscCutterValidation, FilletMustFitOnTheTip) {

@@ -45,7 +45,7 @@ inline constexpr double kMaxPressureDistributionPsi = 0.2;
 struct CsmOptions {
   double psi = kDefaultPressureDistributionPsi;  ///< ψ, in [−0.2, 0.2]
   ResultantAngleRule beta_rule = ResultantAngleRule::HalfContactAngle;
-  double coefficient = kCrushedZonePressureCoefficient;  ///< C, in (0, 10]
+  double coefficient = kCrushedZonePressureCoefficient;  ///< C, in [0.1, 10]
 
   /// Throws InputError naming the option (psi, coefficient), its value and range.
   void validate() const;
@@ -53,7 +53,7 @@ struct CsmOptions {
 
 /// One cutter's forces from the CSM model, SI.
 struct CsmForces {
-  double contact_angle = 0.0;          ///< φ, rad, in (0, acos(3/4)] for p in (0, R/4]
+  double contact_angle = 0.0;          ///< φ, rad, at most acos(3/4) = 0.7227 for p <= R/4
   double crushed_zone_pressure = 0.0;  ///< P0, Pa
   double resultant = 0.0;              ///< F_t, N (eq. 18)
   double resultant_angle = 0.0;        ///< β, rad from the vertical
@@ -64,7 +64,7 @@ struct CsmForces {
 };
 
 /// The CSM forces for `rock` cut by `cutter` at `geometry`. Validates all four
-/// inputs first (InputError): rock and cutter fields, 0 < p <= R/4, T <= S <= 2R, ψ.
+/// inputs first (InputError): rock and cutter fields, 0.01 mm <= p <= R/4, T <= S <= 2R, ψ.
 CsmForces csm_forces(const Rock& rock, const DiscCutter& cutter, const CuttingGeometry& geometry,
                      const CsmOptions& options = {});
 

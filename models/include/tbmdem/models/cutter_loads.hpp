@@ -14,8 +14,8 @@ struct CutterLoads {
   double rolling = 0.0;  ///< F_R, N
   double side = 0.0;     ///< F_S, N
 
-  /// Throws InputError unless F_N > 0, F_R > 0 and F_S is finite (each at most
-  /// 10 000 kN, far beyond any disc). Labels default to the command-line flags.
+  /// Throws InputError unless F_N and F_R are in [1 N, 10 000 kN] and |F_S| <=
+  /// 10 000 kN (far beyond any disc). Labels default to the command-line flags.
   void validate(std::string_view normal_label = "--normal-kN", std::string_view rolling_label = "--rolling-kN",
                 std::string_view side_label = "--side-kN") const;
 };

@@ -61,6 +61,14 @@ struct CutterPosition {
 /// gets 8, a typical count for a gauge zone about 0.3 m wide with 17-inch discs).
 int automatic_gauge_cutters(double diameter);
 
+/// Ranges of LayoutOptions (commands check their flags against the same numbers).
+inline constexpr int kMaxCentreCutters = 64;
+inline constexpr int kMinGaugeCutters = 1;
+inline constexpr int kMaxGaugeCutters = 30;
+inline constexpr double kMinGaugeSpacingRatio = 0.5;
+inline constexpr double kMaxGaugeSpacingRatio = 1.0;
+inline constexpr double kMaxGaugeTiltDeg = 75.0;
+
 struct LayoutOptions {
   int centre_cutters = 4;                         ///< innermost tracks cut by the centre block, >= 0 (4: a quad block)
   std::optional<int> gauge_cutters;               ///< N_g in [1, 30]; empty: automatic_gauge_cutters(D)

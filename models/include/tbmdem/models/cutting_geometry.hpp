@@ -11,12 +11,14 @@ namespace tbmdem::models {
 
 /// Largest penetration, as a share of the disc radius R.
 inline constexpr double kMaxPenetrationToRadius = 0.25;
+/// Smallest penetration, m: 10 µm, below the roughness of a sawn rock surface.
+inline constexpr double kMinPenetration = 10e-6;
 
 struct CuttingGeometry {
   double spacing = 0.0;      ///< S, m
   double penetration = 0.0;  ///< p, m (per cutterhead revolution on a TBM)
 
-  /// The range where the CSM model and the LCT make sense: 0 < p <= R/4 and
+  /// The range where the CSM model and the LCT make sense: 0.01 mm <= p <= R/4 and
   /// T <= S <= 2R. Geometry alone needs p < R (φ = acos((R − p)/R) < π/2); R/4
   /// (54 mm for a 17-inch disc) is far beyond any TBM penetration (2–20 mm per
   /// revolution), would already bury the ring's flanks, and keeps the CSM trend
