@@ -22,6 +22,9 @@ double estimate_critical_time_step(const ParticleArrays& p, const PairList& pair
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
     const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
     const bool bonded = pairs.bonded[q] != 0;
+    // Pairs merely listed (within the skin, not touching) do not count: the
+    // estimate must not depend on the skin. Every sphere still gets the floor below.
+    if (!bonded && d >= ri + rj) continue;
     const double length = bonded ? pairs.rest_length[q] : ri + rj;
     const double ai = std::max(d, ri + rj) * ri / (ri + rj), aj = std::max(d, ri + rj) * rj / (ri + rj);
     const double lam = pair_eigenvalue(law.stiffness(std::min(ri, rj), length, bonded), 1.0 / p.mass[i],

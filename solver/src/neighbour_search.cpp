@@ -189,12 +189,14 @@ void NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, do
         fresh.j[q] = j;
         if (old >= 0) {
           fresh.bonded[q] = pairs.bonded[old];
+          fresh.fresh[q] = pairs.fresh[old];
           fresh.rest_length[q] = pairs.rest_length[old];
           fresh.utx[q] = pairs.utx[old];
           fresh.uty[q] = pairs.uty[old];
           fresh.utz[q] = pairs.utz[old];
         } else {
           fresh.bonded[q] = 0;
+          fresh.fresh[q] = 0;
           fresh.rest_length[q] = 0.0;
           fresh.utx[q] = fresh.uty[q] = fresh.utz[q] = 0.0;
         }
@@ -267,6 +269,7 @@ void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairLis
   reorder(pairs.i);
   reorder(pairs.j);
   reorder(pairs.bonded);
+  reorder(pairs.fresh);
   reorder(pairs.rest_length);
   reorder(pairs.utx);
   reorder(pairs.uty);

@@ -6,6 +6,7 @@ void PairList::resize(std::size_t n) {
   i.resize(n);
   j.resize(n);
   bonded.resize(n);
+  fresh.resize(n);
   broke.assign(n, 0);
   rest_length.resize(n);
   utx.resize(n);
@@ -18,7 +19,7 @@ void PairList::resize(std::size_t n) {
 
 std::size_t PairList::bytes() const {
   std::size_t b = (i.capacity() + j.capacity() + slot.capacity()) * sizeof(std::uint32_t) +
-                  bonded.capacity() + broke.capacity();
+                  bonded.capacity() + fresh.capacity() + broke.capacity();
   for (auto* v : {&rest_length, &utx, &uty, &utz, &stiffness, &damping, &fx, &fy, &fz, &sx, &sy, &sz}) b += v->capacity() * sizeof(double);
   return b;
 }

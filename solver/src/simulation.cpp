@@ -128,6 +128,7 @@ std::size_t Simulation::bond_pairs_filtered(double range_factor,
     const double reach = range_factor * (particles_.radius[i] + particles_.radius[j]);
     if (d < reach && (!accept || accept(particles_.id[i], particles_.id[j]))) {
       pairs_.bonded[q] = 1;
+      pairs_.fresh[q] = 1;
       pairs_.rest_length[q] = d;
       pairs_.utx[q] = pairs_.uty[q] = pairs_.utz[q] = 0.0;
       ++created;

@@ -78,13 +78,10 @@ TEST(BondBreakage, TensionBreaksAtFirstStepWhereNormalForceReachesStrength) {
 // n_b = ⌈R_t/(k_t V Δt)⌉ = 3001 by the choice of Δt; mode Shear, intact at n_b − 1.
 // The normal force stays far below R_n (stretch ≈ y²/4r, and σ_b is unreachable).
 //
-// DISABLED: the engine breaks the bond one step early (at 3000). Its tangential
-// spring is advanced by the stored velocity v(n−½)·Δt *before* the force of step n
-// is taken, also at step 0, where no motion has happened yet (contact_kernel.hpp,
-// `px = touching ? px * keep + (in.rvx - v_n * in.nx) * dt`). So u_t(n) = (n+1)VΔt:
-// the spring holds one step of displacement that the positions never made, and
-// F_t ≠ 0 at step 0 of a stress-free bond. See the report for the fix.
-TEST(BondBreakage, DISABLED_ShearBreaksAtFirstStepWhereTangentialForceReachesStrength) {
+// This pins the first step of a new bond: the spheres' velocity v(−½) moved them
+// before the bond existed, so the tangential spring starts at zero (PairList::fresh);
+// without that the bond broke one step early, at 3000.
+TEST(BondBreakage, ShearBreaksAtFirstStepWhereTangentialForceReachesStrength) {
   const double kt = kRatio * normal_stiffness(kEc, kRadius, bond_length());
   const double rt = kStrength * area();
   const double dt = rt / (kt * kSpeed * kStepsToThreshold);

@@ -58,8 +58,10 @@ struct ContactKernel {
     return {kn, damping.ratio * 2.0 * std::sqrt(mass_eff * kn)};
   }
 
-  /// Force on i for one pair at step n; advances the tangential spring (ux, uy, uz).
-  /// Written without branches so that the pair loop vectorizes.
+  /// Force on i for one pair at step n; advances the tangential spring (ux, uy, uz)
+  /// by the relative surface velocity v(n−½) times dt (the motion from x(n−1) to
+  /// x(n); the pass gives dt = 0 on a bond's first step). Written without branches
+  /// so that the pair loop vectorizes.
   template <bool Energy>
   inline void respond(const PairInput& in, const PairConstants& k, std::uint8_t bonded_flag, double rest_length,
                       double& ux, double& uy, double& uz, double dt, PairResponse& out) const {

@@ -62,6 +62,7 @@ class ContactLawModel final : public ContactLaw {
     const std::uint32_t* __restrict I = pairs.i.data();
     const std::uint32_t* __restrict J = pairs.j.data();
     const std::uint8_t* __restrict bonded = pairs.bonded.data();
+    std::uint8_t* __restrict fresh = pairs.fresh.data();
     const double* __restrict rest = pairs.rest_length.data();
     const double* __restrict stiffness = pairs.stiffness.data();
     const double* __restrict damping_coefficient = pairs.damping.data();
@@ -118,7 +119,10 @@ class ContactLawModel final : public ContactLaw {
         double u0 = ux[p], u1 = uy[p], u2 = uz[p];
         PairResponse r;
         const PairConstants k{stiffness[p], damping_coefficient[p]};
-        kernel.template respond<Energy>(in, k, bonded[p], rest[p], u0, u1, u2, dt, r);
+        // A bond created at these positions has no tangential increment yet.
+        const double increment_dt = fresh[p] ? 0.0 : dt;
+        fresh[p] = 0;
+        kernel.template respond<Energy>(in, k, bonded[p], rest[p], u0, u1, u2, increment_dt, r);
         ux[p] = u0;
         uy[p] = u1;
         uz[p] = u2;

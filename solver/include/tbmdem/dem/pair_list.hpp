@@ -19,6 +19,9 @@ inline constexpr std::size_t kPairBlock = 1024;
 struct PairList {
   std::vector<std::uint32_t> i, j;       ///< particle slots, i < j
   std::vector<std::uint8_t> bonded;      ///< 1 while the bond is intact
+  /// 1 for a bond created at the current positions: its first step adds no
+  /// tangential increment (the velocity v(n−½) moved the spheres before it existed).
+  std::vector<std::uint8_t> fresh;
   std::vector<std::uint8_t> broke;       ///< BreakMode set by this step's force pass
   std::vector<double> rest_length;       ///< L0 of a bond, m (centre distance at bonding)
   std::vector<double> utx, uty, utz;     ///< tangential relative displacement of j's surface w.r.t. i's, m

@@ -99,7 +99,9 @@ class Simulation {
   std::size_t bond_pairs_within(double range_factor, Accept&& accept);
 
   /// Advances `steps` steps in the calling thread's TBB arena, or in `arena`.
-  /// The last step measures the energy state.
+  /// The last step measures the energy state. The first call fixes Δt and refuses
+  /// (InputError) a time_step above the critical estimate: the bonds must exist
+  /// before the estimate can be made.
   void run(std::size_t steps);
   void run(std::size_t steps, tbb::task_arena& arena);
 
@@ -108,7 +110,9 @@ class Simulation {
   std::uint64_t step() const { return step_; }
   double time() const { return time_; }
 
-  // State by the user's sphere index.
+  // State by the user's sphere index. After run(), position() is x(n+1) and
+  // velocity()/spin() the half step v(n+½) that led there, while force()/torque()
+  // are those of step n (computed at x(n) = x(n+1) − Δt·v(n+½)).
   std::size_t size() const { return particles_.size(); }
   Eigen::Vector3d position(std::size_t sphere) const;
   Eigen::Vector3d velocity(std::size_t sphere) const;  ///< at the last half step
