@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "tbmdem/dem/benchmark_scene.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -65,12 +66,7 @@ int run_bench(const std::vector<std::string>& args) {
       ("safety", po::value(&safety)->default_value(safety), "time step as a fraction of the critical step")
       ("json", po::bool_switch(&json), "print one JSON object on stdout");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(options).run(), vm);
-  if (vm.count("help")) {
-    std::cout << options << "\n";
-    return kExitOk;
-  }
-  po::notify(vm);
+  if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
   require_in_range("--steps", double(steps), 1, 1e9);
   require_in_range("--skin-radii", skin_radii, 0.0, 2.0, false, true);

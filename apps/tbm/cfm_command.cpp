@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/specific_energy.hpp"
@@ -43,13 +44,7 @@ int run_cfm(const std::vector<std::string>& args) {
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
-  const po::positional_options_description no_positional;  // every argument is a flag
-  po::store(po::command_line_parser(args).options(options).positional(no_positional).run(), vm);
-  if (vm.count("help")) {
-    std::cout << options << "\n";
-    return kExitOk;
-  }
-  po::notify(vm);
+  if (!parse_flags(args, options, vm)) return kExitOk;
 
   const auto rock = load_rock_input(vm, rock_flags);
   const auto cutter = load_cutter_input(vm, cutter_flags);

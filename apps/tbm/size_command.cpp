@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/data_files.hpp"
@@ -120,13 +121,7 @@ int run_size(const std::vector<std::string>& args) {
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
-  const po::positional_options_description no_positional;  // every argument is a flag
-  po::store(po::command_line_parser(args).options(options).positional(no_positional).run(), vm);
-  if (vm.count("help")) {
-    std::cout << options << "\n";
-    return kExitOk;
-  }
-  po::notify(vm);
+  if (!parse_flags(args, options, vm)) return kExitOk;
 
   const bool has_normal = vm.count("normal-kN") > 0, has_rolling = vm.count("rolling-kN") > 0;
   if (has_normal != has_rolling)
