@@ -177,35 +177,40 @@ void NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, do
   if (total >= (std::uint64_t(1) << 31))
     throw SimulationError("the pair list would hold " + std::to_string(total) + " pairs, more than the engine's 2^31 limit.");
 
-  PairList fresh;
-  fresh.resize(total);
+  PairList rebuilt;
+  rebuilt.resize_state(total);
   for_blocks(n, kParticleBlock, [&](std::size_t b, std::size_t e) {
     std::vector<std::uint32_t> cand;
     for (std::size_t i = b; i < e; ++i) {
       candidates(std::uint32_t(i), cand);
       std::size_t q = count[i];
       merge(std::uint32_t(i), cand, [&](std::uint32_t j, std::int64_t old) {
-        fresh.i[q] = std::uint32_t(i);
-        fresh.j[q] = j;
+        rebuilt.i[q] = std::uint32_t(i);
+        rebuilt.j[q] = j;
         if (old >= 0) {
-          fresh.bonded[q] = pairs.bonded[old];
-          fresh.fresh[q] = pairs.fresh[old];
-          fresh.rest_length[q] = pairs.rest_length[old];
-          fresh.utx[q] = pairs.utx[old];
-          fresh.uty[q] = pairs.uty[old];
-          fresh.utz[q] = pairs.utz[old];
+          rebuilt.bonded[q] = pairs.bonded[old];
+          rebuilt.fresh[q] = pairs.fresh[old];
+          rebuilt.rest_length[q] = pairs.rest_length[old];
+          rebuilt.utx[q] = pairs.utx[old];
+          rebuilt.uty[q] = pairs.uty[old];
+          rebuilt.utz[q] = pairs.utz[old];
         } else {
-          fresh.bonded[q] = 0;
-          fresh.fresh[q] = 0;
-          fresh.rest_length[q] = 0.0;
-          fresh.utx[q] = fresh.uty[q] = fresh.utz[q] = 0.0;
+          rebuilt.bonded[q] = 0;
+          rebuilt.fresh[q] = 0;
+          rebuilt.rest_length[q] = 0.0;
+          rebuilt.utx[q] = rebuilt.uty[q] = rebuilt.utz[q] = 0.0;
         }
         ++q;
       });
     }
   });
-  std::swap(pairs, fresh);
-  fresh = PairList();  // release the old list before the slots are built
+  // Peak memory: the old list plus the new state only. The per-step arrays are
+  // recomputed anyway, so the new list reuses the old one's storage for them.
+  rebuilt.take_results(pairs);
+  std::swap(pairs, rebuilt);
+  rebuilt = PairList();  // frees the old state before the results and slots grow
+  pairs.slot = std::vector<std::uint32_t>();
+  pairs.resize_results(total);
   build_gather_slots(n, pairs);
 }
 

@@ -3,18 +3,38 @@
 namespace tbmdem::dem {
 
 void PairList::resize(std::size_t n) {
+  resize_state(n);
+  resize_results(n);
+}
+
+void PairList::resize_state(std::size_t n) {
   i.resize(n);
   j.resize(n);
   bonded.resize(n);
   fresh.resize(n);
-  broke.assign(n, 0);
   rest_length.resize(n);
   utx.resize(n);
   uty.resize(n);
   utz.resize(n);
+}
+
+void PairList::resize_results(std::size_t n) {
+  broke.assign(n, 0);
   stiffness.resize(n);
   damping.resize(n);
   for (auto* v : {&fx, &fy, &fz, &sx, &sy, &sz}) v->assign(n + 1, 0.0);
+}
+
+void PairList::take_results(PairList& other) {
+  broke.swap(other.broke);
+  stiffness.swap(other.stiffness);
+  damping.swap(other.damping);
+  fx.swap(other.fx);
+  fy.swap(other.fy);
+  fz.swap(other.fz);
+  sx.swap(other.sx);
+  sy.swap(other.sy);
+  sz.swap(other.sz);
 }
 
 std::size_t PairList::bytes() const {

@@ -39,6 +39,12 @@ struct PairList {
   std::size_t blocks() const { return (size() + kPairBlock - 1) / kPairBlock; }
   /// Resizes the state arrays to n pairs and the result arrays to n + 1.
   void resize(std::size_t n);
+  /// Only what survives a rebuild: i, j, bonded, fresh, rest_length, u_t.
+  void resize_state(std::size_t n);
+  /// Only what is recomputed: constants, break flags, forces (zeroed, n + 1).
+  void resize_results(std::size_t n);
+  /// Moves the recomputed arrays (their storage, not their meaning) from `other`.
+  void take_results(PairList& other);
   std::size_t bytes() const;
 };
 
