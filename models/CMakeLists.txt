@@ -3,6 +3,8 @@ include(GNUInstallDirs)
 add_library(tbmdem_models
   src/validation.cpp
   src/rock.cpp
+  src/dem_material.cpp
+  src/atomic_write.cpp
   src/disc_cutter.cpp
   src/machine.cpp
   src/cutting_geometry.cpp

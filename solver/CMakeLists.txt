@@ -16,6 +16,7 @@ add_library(tbmdem_solver
   src/platen_loading.cpp
   src/uniaxial_compression_test.cpp
   src/brazilian_test.cpp
+  src/material.cpp
 )
 add_library(tbmdem::solver ALIAS tbmdem_solver)
 set_target_properties(tbmdem_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tbmdem_solver)

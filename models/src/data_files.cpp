@@ -37,6 +37,8 @@ std::string_view kind_name(PresetKind kind) {
       return "cutter";
     case PresetKind::Machine:
       return "machine";
+    case PresetKind::Material:
+      return "material";
   }
   return "preset";
 }
@@ -51,6 +53,8 @@ std::string_view preset_folder(PresetKind kind) {
       return "cutters";
     case PresetKind::Machine:
       return "machines";
+    case PresetKind::Material:
+      return "materials";
   }
   return "";
 }

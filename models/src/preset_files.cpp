@@ -3,7 +3,7 @@
 // toml++ is compiled into this one file (header-only mode), so the installed
 // library carries no toml++ dependency and no other file sees its headers.
 #define TOML_HEADER_ONLY 1
-#define TOML_ENABLE_FORMATTERS 0
+#define TOML_ENABLE_FORMATTERS 1  // a material's [provenance] table is kept as TOML text
 #if __has_include(<toml++/toml.hpp>)
 #include <toml++/toml.hpp>
 #else
@@ -65,7 +65,8 @@ std::string_view type_name(const toml::node& node) {
 
 template <class T>
 T parse_preset(std::string_view text, std::string_view source, std::string_view kind,
-               std::span<const QuantityField<T>> fields, std::span<const TextField<T>> text_fields) {
+               std::span<const QuantityField<T>> fields, std::span<const TextField<T>> text_fields,
+               std::span<const std::string_view> free_tables = {}) {
   const std::string where(source);
   toml::table table;
   try {
@@ -84,6 +85,7 @@ T parse_preset(std::string_view text, std::string_view source, std::string_view 
   for (const auto& [key, node] : table) {
     const std::string_view k = key.str();
     if (std::find(keys.begin(), keys.end(), k) != keys.end()) continue;
+    if (node.is_table() && std::find(free_tables.begin(), free_tables.end(), k) != free_tables.end()) continue;
     std::string_view nearest;
     std::size_t best = k.size() / 3 + 2;
     for (const auto candidate : keys) {
@@ -157,6 +159,23 @@ DiscCutter parse_disc_cutter(std::string_view toml, std::string_view source_name
 }
 Machine parse_machine(std::string_view toml, std::string_view source_name) {
   return parse_preset<Machine>(toml, source_name, "machine", machine_fields(), machine_text_fields());
+}
+
+DemMaterial parse_dem_material(std::string_view toml, std::string_view source_name) {
+  static constexpr std::string_view kFreeTables[] = {"provenance"};
+  DemMaterial material = parse_preset<DemMaterial>(toml, source_name, "material", dem_material_fields(),
+                                                   dem_material_text_fields(), kFreeTables);
+  const toml::table table = toml::parse(toml, std::string(source_name));  // valid: parsed above
+  if (const toml::table* provenance = table["provenance"].as_table()) {
+    std::ostringstream text;
+    text << *provenance;
+    material.provenance = text.str();
+  }
+  return material;
+}
+
+DemMaterial load_dem_material(const std::filesystem::path& file) {
+  return parse_dem_material(read_file(file), file.string());
 }
 
 Rock load_rock(const std::filesystem::path& file) { return parse_rock(read_file(file), file.string()); }

@@ -15,9 +15,9 @@
 
 namespace tbmdem::models {
 
-enum class PresetKind { Rock, DiscCutter, Machine };
+enum class PresetKind { Rock, DiscCutter, Machine, Material };
 
-/// "rocks", "cutters", "machines": the folder under a data directory.
+/// "rocks", "cutters", "machines", "materials": the folder under a data directory.
 std::string_view preset_folder(PresetKind kind);
 
 /// The data directories that exist, in search order.

@@ -12,13 +12,17 @@
 #include <filesystem>
 #include <string_view>
 
+#include "tbmdem/models/dem_material.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
 #include "tbmdem/models/machine.hpp"
 #include "tbmdem/models/rock.hpp"
 
 namespace tbmdem::models {
 
-/// Reads and validates a file; InputError names the file.
+/// Reads and validates a file; InputError names the file. A material file may
+/// also hold a [provenance] table, kept as text in DemMaterial::provenance.
+DemMaterial load_dem_material(const std::filesystem::path& file);
+DemMaterial parse_dem_material(std::string_view toml, std::string_view source_name);
 Rock load_rock(const std::filesystem::path& file);
 DiscCutter load_disc_cutter(const std::filesystem::path& file);
 Machine load_machine(const std::filesystem::path& file);

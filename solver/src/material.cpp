@@ -1,0 +1,39 @@
+#include "tbmdem/dem/material.hpp"
+
+#include "tbmdem/dem/contact_laws.hpp"
+
+namespace tbmdem::dem {
+
+ContactLawPtr make_contact_law(const models::DemMaterial& m) {
+  m.validate(m.name.empty() ? "material" : m.name);
+  LawParameters parameters{{"youngs_modulus_Pa", m.bond_youngs_modulus},
+                           {"stiffness_ratio", m.stiffness_ratio},
+                           {"friction", m.friction},
+                           {"damping_ratio", m.damping_ratio}};
+  if (m.law != "frictional") {
+    parameters["tensile_strength_Pa"] = m.bond_tensile_strength;
+    parameters["shear_strength_Pa"] = m.bond_shear_strength;
+  }
+  return tbmdem::dem::make_contact_law(m.law, parameters);
+}
+
+SphereAssembly make_sphere_assembly(const models::DemMaterial& m) {
+  SphereAssembly a;
+  a.radii = {m.radius_mean, m.radius_spread};
+  a.porosity = m.porosity;
+  a.bond_range = m.bond_range;
+  a.density = m.density;
+  a.validate();
+  return a;
+}
+
+LabMaterial make_lab_material(const models::DemMaterial& m) {
+  LabMaterial lab;
+  lab.law = make_contact_law(m);
+  lab.assembly = make_sphere_assembly(m);
+  lab.local_damping = m.local_damping;
+  lab.validate();
+  return lab;
+}
+
+}  // namespace tbmdem::dem
