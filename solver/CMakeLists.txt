@@ -6,6 +6,8 @@ add_library(tbmdem_solver
   src/contact_laws.cpp
   src/boundary.cpp
   src/curved_jaw.cpp
+  src/disc_cutter_profile.cpp
+  src/disc_cutter_tool.cpp
   src/neighbour_search.cpp
   src/critical_time_step.cpp
   src/simulation.cpp
@@ -16,6 +18,7 @@ add_library(tbmdem_solver
   src/platen_loading.cpp
   src/uniaxial_compression_test.cpp
   src/brazilian_test.cpp
+  src/diametral_compression.cpp
   src/material.cpp
 )
 add_library(tbmdem::solver ALIAS tbmdem_solver)

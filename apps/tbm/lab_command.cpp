@@ -89,9 +89,10 @@ nlohmann::ordered_json run_ucs(const LabMaterial& material, const LabFlags& f, t
   if (const std::string file = file_for(f.curve_file, "ucs", both); !file.empty()) {
     std::ostringstream csv;
     csv << std::setprecision(9)
-        << "axial_strain,lateral_strain,axial_stress_MPa,broken_bonds_tension,broken_bonds_shear\n";
+        << "axial_strain,lateral_strain,axial_stress_MPa,platen_strain,broken_bonds_tension,broken_bonds_shear\n";
     for (const auto& p : r.curve)
-      csv << p.axial_strain << ',' << p.lateral_strain << ',' << p.axial_stress / 1e6 << ',' << p.broken_tension
+      csv << p.axial_strain << ',' << p.lateral_strain << ',' << p.axial_stress / 1e6 << ',' << p.platen_strain << ','
+          << p.broken_tension
           << ',' << p.broken_shear << '\n';
     write_file_atomically(file, csv.str());
     j["curve_file"] = file;

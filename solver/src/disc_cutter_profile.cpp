@@ -15,18 +15,23 @@ constexpr double kHalfPi = 1.57079632679489661923;
 struct Candidate {
   double rho, zeta;   // closest point of the piece, m
   double nr, nz;      // the piece's outward normal there
-  double distance;    // unsigned, m
-  bool corner;        // the point is a corner of the piece (a clamped segment end or a
-                      // sharp vertex): outside, the normal is then the direction to the point
+  double distance2;   // squared distance, m² (one square root at the end, for the winner)
+  bool corner;        // the point is a sharp corner of the profile (a convex vertex):
+                      // outside, the normal is then the direction to the point
 };
 
-/// Closest point of the segment a + s·e, s ∈ [0, length] (e unit), with outward normal n.
+/// Closest point of the segment a + s·e, s ∈ [0, length] (e unit), with outward
+/// normal n. `sharp_start`/`sharp_end`: whether that end is a sharp corner of the
+/// profile. A smooth end (shared with an arc, or the mid-plane and axle where the
+/// mirror image continues the piece) keeps the piece's normal: the neighbour
+/// answers that region, and a tie must not turn the normal.
 Candidate segment(double pr, double pz, double ar, double az, double er, double ez, double length, double nr,
-                  double nz) {
+                  double nz, bool sharp_start, bool sharp_end) {
   const double s = (pr - ar) * er + (pz - az) * ez;
   const double t = std::clamp(s, 0.0, length);
   const double qr = ar + t * er, qz = az + t * ez;
-  return {qr, qz, nr, nz, std::hypot(pr - qr, pz - qz), s < 0.0 || s > length};
+  const double dr = pr - qr, dz = pz - qz;
+  return {qr, qz, nr, nz, dr * dr + dz * dz, (sharp_start && s < 0.0) || (sharp_end && s > length)};
 }
 }  // namespace
 
@@ -73,7 +78,7 @@ bool DiscCutterProfile::contains(double rho, double zeta) const {
   // in the wedge of the arc seen from its centre C and farther than r_f from C.
   const double wr = p - (radius_ - fillet_), wz = z - fillet_centre_zeta_;
   const bool in_wedge = wz >= 0.0 && wr * cos_ - wz * sin_ >= 0.0;
-  return !(in_wedge && std::hypot(wr, wz) > fillet_);
+  return !(in_wedge && wr * wr + wz * wz > fillet_ * fillet_);
 }
 
 double DiscCutterProfile::distance_lower_bound(double rho, double zeta) const {
@@ -93,44 +98,48 @@ ProfilePoint DiscCutterProfile::closest(double rho, double zeta) const {
 
   Candidate best{0.0, 0.0, 0.0, 0.0, std::numeric_limits<double>::infinity(), false};
   auto consider = [&best](const Candidate& c) {
-    if (c.distance < best.distance) best = c;
+    if (c.distance2 < best.distance2) best = c;
   };
 
   // Tip: ρ = R, ζ ∈ [0, ζ_c] (the other half of the flat is the mirror).
-  consider(segment(p, z, radius_, 0.0, 0.0, 1.0, fillet_centre_zeta_, 1.0, 0.0));
+  const bool sharp_tip = !(fillet_ > 0.0), sharp_hub = sin_ > 0.0;
+  consider(segment(p, z, radius_, 0.0, 0.0, 1.0, fillet_centre_zeta_, 1.0, 0.0, false, sharp_tip));
   // Fillet arc: only for points in its wedge (normal angles 0 … π/2 − α seen from C);
   // elsewhere its end points A and B are covered by the tip and the flank.
   {
     const double wr = p - rc, wz = z - fillet_centre_zeta_;
     if (wz >= 0.0 && wr * cos_ - wz * sin_ >= 0.0) {
-      const double len = std::hypot(wr, wz);
+      const double len = std::sqrt(wr * wr + wz * wz);
       // At C itself every arc point is r_f away: take A (the tip gives the same).
       const double ur = len > 0.0 ? wr / len : 1.0, uz = len > 0.0 ? wz / len : 0.0;
       // r_f = 0 leaves the sharp corner K, a vertex: its normal is the direction to the point.
-      consider({rc + fillet_ * ur, fillet_centre_zeta_ + fillet_ * uz, ur, uz, std::abs(len - fillet_), false});
+      consider({rc + fillet_ * ur, fillet_centre_zeta_ + fillet_ * uz, ur, uz, (len - fillet_) * (len - fillet_),
+                false});
     }
   }
   // Flank: from B along (−cos α, sin α) to D.
-  consider(segment(p, z, flank_start_rho_, flank_start_zeta_, -cos_, sin_, flank_length_, sin_, cos_));
+  consider(segment(p, z, flank_start_rho_, flank_start_zeta_, -cos_, sin_, flank_length_, sin_, cos_, sharp_tip,
+                   sharp_hub));
   // Hub corner D: a convex vertex with normals from the flank's (sin α, cos α) to the
   // side's (0, 1); with α = 0 the two are one line and D is no corner.
-  if (sin_ > 0.0) {
+  if (sharp_hub) {
     const double wr = p - rd, wz = z - side_zeta_;
-    const double len = std::hypot(wr, wz);
-    if (len > 0.0 && wr >= 0.0 && wz * sin_ - wr * cos_ >= 0.0) consider({rd, side_zeta_, wr / len, wz / len, len, false});
+    if (wr >= 0.0 && wz * sin_ - wr * cos_ >= 0.0 && wr * wr + wz * wz > 0.0)
+      consider({rd, side_zeta_, 0.0, 1.0, wr * wr + wz * wz, true});
   }
   // Side of the hub disc: ζ = ζ_D, ρ from D in to the axle.
-  consider(segment(p, z, rd, side_zeta_, -1.0, 0.0, rd, 0.0, 1.0));
+  consider(segment(p, z, rd, side_zeta_, -1.0, 0.0, rd, 0.0, 1.0, sharp_hub, false));
 
+  const double distance = std::sqrt(best.distance2);
   const bool inside = contains(p, z);
   double nr = best.nr, nz = best.nz;
-  // Outside and closest to a corner (a segment end not shared with an arc, or a
-  // vertex): the normal is the direction from the corner to the point.
-  if (!inside && best.corner && best.distance > 0.0) {
-    nr = (p - best.rho) / best.distance;
-    nz = (z - best.zeta) / best.distance;
+  // Outside and closest to a sharp corner: the normal is the direction from the
+  // corner to the point (any direction of the corner's normal fan is one).
+  if (!inside && best.corner && distance > 0.0) {
+    nr = (p - best.rho) / distance;
+    nz = (z - best.zeta) / distance;
   }
-  return {rs * best.rho, zs * best.zeta, rs * nr, zs * nz, inside ? -best.distance : best.distance};
+  return {rs * best.rho, zs * best.zeta, rs * nr, zs * nz, inside ? -distance : distance};
 }
 
 double DiscCutterProfile::half_width_at(double depth) const {

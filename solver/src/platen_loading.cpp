@@ -35,7 +35,7 @@ void PlatenLoadingOptions::validate() const {
 
 PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, const LabMaterial& material,
                                        const PlatenLoadingOptions& o,
-                                       const std::function<double(const Simulation&)>& measure,
+                                       const std::function<Gauges(const Simulation&)>& gauges,
                                        tbb::task_arena* arena) {
   material.validate();
   o.validate();
@@ -70,12 +70,23 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
       upper = std::make_unique<PlanarWall>("top platen", platen_law, Eigen::Vector3d(0, 0, z_hi),
                                            Eigen::Vector3d(0, 0, -1));
     } else {
-      // Jaw axes parallel to the disc's, the concave arcs touching its top and bottom.
+      // Jaw axes parallel to the disc's, each arc brought down (up) until it meets
+      // the first sphere: the jaw axis sits where no sphere overlaps the arc,
+      // |c − axis| + r ≤ R_j, so the test starts without a contact impact.
       Eigen::Vector3d axis = Eigen::Vector3d::Zero();
       axis[o.jaw_axis] = 1.0;
-      lower = std::make_unique<CurvedJaw>("bottom jaw", platen_law, Eigen::Vector3d(0, 0, z_lo + o.jaw_radius), axis,
+      const int across = 1 - o.jaw_axis;  // the in-plane horizontal axis (x when the jaw axis is y)
+      double top_axis = z_hi - o.jaw_radius, bottom_axis = z_lo + o.jaw_radius;
+      for (const auto& sp : spheres) {
+        const double h = sp.position[across], reach = o.jaw_radius - sp.radius;
+        if (std::abs(h) >= reach) continue;
+        const double rise = std::sqrt(reach * reach - h * h);
+        top_axis = std::max(top_axis, sp.position.z() - rise);
+        bottom_axis = std::min(bottom_axis, sp.position.z() + rise);
+      }
+      lower = std::make_unique<CurvedJaw>("bottom jaw", platen_law, Eigen::Vector3d(0, 0, bottom_axis), axis,
                                           Eigen::Vector3d(0, 0, -1), o.jaw_radius, o.jaw_half_angle);
-      upper = std::make_unique<CurvedJaw>("top jaw", platen_law, Eigen::Vector3d(0, 0, z_hi - o.jaw_radius), axis,
+      upper = std::make_unique<CurvedJaw>("top jaw", platen_law, Eigen::Vector3d(0, 0, top_axis), axis,
                                           Eigen::Vector3d(0, 0, 1), o.jaw_radius, o.jaw_half_angle);
     }
     Boundary& bottom = sim.add_boundary(std::move(lower));
@@ -92,11 +103,11 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
       s.time = sim.time();
       s.strain = (separation0 - (top.pivot().z() - bottom.pivot().z())) / gap;
       s.load = 0.5 * (top.loads().force.z() - bottom.loads().force.z());
-      s.measure = measure ? measure(sim) : 0.0;
+      if (gauges) s.gauges = gauges(sim);
       const BondCounts counts = sim.bond_counts();
       s.broken_tension = counts.broken_tension;
       s.broken_shear = counts.broken_shear;
-      if (!std::isfinite(s.load) || !std::isfinite(s.measure))
+      if (!std::isfinite(s.load) || !std::isfinite(s.gauges[0]) || !std::isfinite(s.gauges[1]))
         throw SimulationError("the platen load became non-finite at step " + std::to_string(sim.step()) +
                               ": the time step is too large for the stiffness.");
       result.samples.push_back(s);

@@ -13,9 +13,11 @@
 
 namespace tbmdem::dem {
 
+/// ISRM curved jaws, with some friction so that a cored (rough) rim stays centred.
 inline PlatenLoadingOptions curved_jaws() {
   PlatenLoadingOptions o;
   o.shape = PlatenShape::CurvedJaw;
+  o.platen_friction = 0.3;
   return o;
 }
 
@@ -32,6 +34,7 @@ struct BrazilianTestOptions {
 struct LoadDisplacementPoint {
   double strain;  ///< platen closure / diameter
   double load;    ///< N
+  double gauge_reading;  ///< fitted ∂u_x/∂x of the central gauge spheres (see brazilian_youngs_modulus)
   std::size_t broken_tension, broken_shear;
 };
 
@@ -45,9 +48,20 @@ struct BrazilianTestResult {
   /// diameter, as a fraction of the radius (0 centre, 1 at a platen).
   double first_crack_offset = 0.0;
   bool crack_starts_in_centre = false;  ///< first_crack_offset < 0.5
+  /// dF/d(gauge reading) over 40–60 % of the peak load (before it), N; with ν and
+  /// the gauge's closed-form readings it gives E (brazilian_youngs_modulus).
+  double diametral_stiffness = 0.0;
+  double gauge_integral_x = 0.0, gauge_integral_z = 0.0;  ///< closed-form gauge readings per unit P/E, 1/m²
+  std::size_t gauge_spheres = 0;
   std::size_t particles = 0, bonds = 0, steps = 0;
   double diameter = 0.0, thickness = 0.0, porosity = 0.0, time_step = 0.0, wall_seconds = 0.0;
 };
+
+/// Young's modulus from the Brazilian set-up: the horizontal displacements of the
+/// spheres within R/2 of the centre are fitted to the closed-form plane-stress field
+/// (DiametralCompression), u_x = (P/E)(Ix − ν Iz), so E = (h_x − ν h_z)·dP/dg.
+/// Needs ν (from the UCS test).
+double brazilian_youngs_modulus(const BrazilianTestResult& result, double poisson_ratio);
 
 BrazilianTestResult run_brazilian_test(const LabMaterial& material, const BrazilianTestOptions& options,
                                        tbb::task_arena* arena = nullptr);

@@ -5,6 +5,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -42,11 +43,14 @@ struct PlatenLoadingOptions {
   void validate() const;
 };
 
+/// Up to two readings a test takes of its specimen with each sample.
+using Gauges = std::array<double, 2>;
+
 struct PlatenSample {
   double time = 0.0;            ///< s
   double strain = 0.0;          ///< platen closure / initial gap (compression positive)
   double load = 0.0;            ///< mean of the two platen forces, N (compression positive)
-  double measure = 0.0;         ///< the test's own measurement (e.g. lateral strain)
+  Gauges gauges{};              ///< the test's own readings (e.g. axial and lateral strain)
   std::size_t broken_tension = 0;
   std::size_t broken_shear = 0;
 };
@@ -62,10 +66,10 @@ struct PlatenLoadingResult {
 };
 
 /// Loads `spheres` (bonded within the assembly's bond range) between platens along
-/// z. `measure(sim)` is sampled with the load. Runs in `arena` if given.
+/// z. `gauges(sim)` is read with each sample of the load. Runs in `arena` if given.
 PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, const LabMaterial& material,
                                        const PlatenLoadingOptions& options,
-                                       const std::function<double(const Simulation&)>& measure,
+                                       const std::function<Gauges(const Simulation&)>& gauges,
                                        tbb::task_arena* arena = nullptr);
 
 }  // namespace tbmdem::dem

@@ -40,7 +40,12 @@ struct Specimen {
   int axis = 2;
 };
 
+/// How the specimen is made: cored from a wider slab packed between walls normal to
+/// the axis (flat ends, a bulk-like mantle, as a drilled rock core), or moulded in a
+/// cylindrical container (smooth mantle: loading jaws meet it on a clean arc).
+enum class SpecimenMaking { Cored, Moulded };
+
 Specimen make_cylinder_specimen(const SphereAssembly& assembly, const SpecimenShape& shape, std::uint64_t seed,
-                                int axis = 2);
+                                int axis = 2, SpecimenMaking making = SpecimenMaking::Cored);
 
 }  // namespace tbmdem::dem

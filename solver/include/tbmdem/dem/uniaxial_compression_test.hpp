@@ -1,7 +1,9 @@
 #pragma once
-// Virtual UCS test (ISRM): a bonded cylinder, height/diameter 2, between rigid
-// platens closing at a constant strain rate. Axial stress = platen load / (π D²/4),
-// axial strain from the platens, lateral strain from the spheres of the mantle.
+// Virtual UCS test (ISRM): a bonded cylinder, height/diameter 2, cored from a slab,
+// between rigid platens closing at a constant strain rate. Axial stress = platen
+// load / π(R − r̄/2)² (the cut mantle's half-bonded shell bears like half a radius less);
+// axial and lateral strain from gauges on the middle half of the specimen (as ISRM
+// strain gauges, clear of the platens' end effects).
 // E is the tangent modulus at 50 % of the peak, ν the ratio of lateral to axial
 // strain there (both fitted over 40–60 % of the peak, before it); UCS is the peak.
 
@@ -22,9 +24,10 @@ struct UniaxialTestOptions {
 };
 
 struct StressStrainPoint {
-  double axial_strain;    ///< compression positive
-  double lateral_strain;  ///< expansion positive
-  double axial_stress;    ///< Pa, compression positive
+  double axial_strain;    ///< mid-height gauge (1/4 to 3/4 of H), compression positive
+  double lateral_strain;  ///< mantle of the middle half, expansion positive
+  double axial_stress;    ///< platen load / load-bearing section, Pa, compression positive
+  double platen_strain;   ///< platen closure / initial height
   std::size_t broken_tension, broken_shear;
 };
 
