@@ -15,9 +15,10 @@
 //   side    ζ = ζ_D = T/2 + H tan α, from D in to the axle   outward normal (0, 1)
 // so below the hub depth H the solid is a plain disc of half-width ζ_D, which
 // closes the shape (only the outer tens of mm ever touch rock).
-// T is the width of the flat tip between the sharp corners K (where the tip line
-// meets the flank lines), as a ring drawing dimensions it; the fillet trims each
-// corner K, so the flat that remains is 2ζ_c with
+// T is the width of the tip between the sharp corners K (where the tip line meets
+// the flank lines): the reading under which r_f ≤ T/2, the models' invariant, is
+// what makes the two fillets fit for every α ≥ 0. The fillet trims each corner K,
+// so the flat that remains is 2ζ_c with
 //   ζ_c = T/2 − r_f tan(π/4 − α/2) = T/2 − r_f (1 − sin α)/cos α.
 // Invariants (checked on construction): R > 0, T > 0, 0 ≤ r_f ≤ T/2 (hence ζ_c ≥ 0:
 // the two fillets never overlap), 0 ≤ α < π/2, r_f (1 − sin α) < H < R (a flank
