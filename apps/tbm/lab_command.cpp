@@ -117,6 +117,8 @@ nlohmann::ordered_json run_brazilian(const LabMaterial& material, const LabFlags
   j["peak_load_kN"] = r.peak_load / 1e3;
   j["first_crack_offset"] = r.first_crack_offset;
   j["crack_starts_in_centre"] = r.crack_starts_in_centre;
+  j["jaw_breaks_before_centre"] = r.jaw_breaks_before_centre;
+  j["centre_crack_load_fraction"] = r.centre_crack_load_fraction;
   j["first_cracks"] = crack_list(std::vector<BrokenBond>(
       r.broken_bonds.begin(), r.broken_bonds.begin() + std::min<std::size_t>(o.first_cracks, r.broken_bonds.size())));
   j["broken_bonds_tension"] = r.broken_tension;
@@ -171,6 +173,8 @@ void print_table(const nlohmann::ordered_json& j) {
       row("peak load", r["peak_load_kN"], "kN");
       row("first cracks from centre", r["first_crack_offset"], "of the radius");
       row("crack starts in centre", r["crack_starts_in_centre"], "");
+      row("jaw breaks before centre", r["jaw_breaks_before_centre"], "");
+      row("first central break at", r["centre_crack_load_fraction"], "of the peak load");
     }
     row("broken bonds (tension)", r["broken_bonds_tension"], "");
     row("broken bonds (shear)", r["broken_bonds_shear"], "");

@@ -10,7 +10,7 @@
 namespace tbmdem::dem {
 
 namespace {
-constexpr double kCentralOffset = 0.5;    // first cracks within half a radius of the centre: a valid test
+constexpr double kCentralZone = 0.5;      // the central zone: within half a radius of the centre along the load
 constexpr double kJawRadiusFactor = 1.5;  // ISRM: jaw radius of curvature 1.5 × the disc radius
 }
 
@@ -95,7 +95,7 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
   r.diameter = disc.diameter;
   r.thickness = disc.length;
   for (const auto& s : run.samples)
-    r.curve.push_back({s.strain, s.load, s.gauges[0], s.broken_tension, s.broken_shear});
+    r.curve.push_back({s.time, s.strain, s.load, s.gauges[0], s.broken_tension, s.broken_shear});
   r.peak_load = run.samples.at(run.peak_index).load;
   r.bts = 2.0 * r.peak_load / (kPi * r.diameter * r.thickness);
   r.broken_bonds = run.broken_bonds;
@@ -105,7 +105,21 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
   double offset = 0.0;
   for (std::size_t q = 0; q < k; ++q) offset += std::abs(r.broken_bonds[q].position.z()) / (0.5 * r.diameter);
   r.first_crack_offset = k ? offset / double(k) : 1.0;
-  r.crack_starts_in_centre = k > 0 && r.first_crack_offset < kCentralOffset;
+  // The first break in the central zone: how much jaw damage came before it, and at
+  // what load (the last sample taken at or before it).
+  const double half = 0.5 * r.diameter;
+  for (const auto& b : r.broken_bonds) {
+    if (std::abs(b.position.z()) >= kCentralZone * half) {
+      ++r.jaw_breaks_before_centre;
+      continue;
+    }
+    double load = 0.0;
+    for (const auto& p : r.curve)
+      if (p.time <= b.time) load = p.load;
+    r.centre_crack_load_fraction = r.peak_load > 0.0 ? load / r.peak_load : 1.0;
+    break;
+  }
+  r.crack_starts_in_centre = !r.broken_bonds.empty() && r.jaw_breaks_before_centre == 0;
   // dF/dΔD_h over 40–60 % of the peak load, before the peak (least squares).
   {
     double sx = 0, sy = 0, sxx_fit = 0, sxy = 0, n = 0;

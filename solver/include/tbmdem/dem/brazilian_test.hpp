@@ -32,6 +32,7 @@ struct BrazilianTestOptions {
 };
 
 struct LoadDisplacementPoint {
+  double time;    ///< s
   double strain;  ///< platen closure / diameter
   double load;    ///< N
   double gauge_reading;  ///< fitted ∂u_x/∂x of the central gauge spheres (see brazilian_youngs_modulus)
@@ -45,9 +46,15 @@ struct BrazilianTestResult {
   std::vector<BrokenBond> broken_bonds;
   std::size_t broken_tension = 0, broken_shear = 0;
   /// Mean distance of the first cracks from the disc's centre along the loaded
-  /// diameter, as a fraction of the radius (0 centre, 1 at a platen).
+  /// diameter, as a fraction of the radius (0 centre, 1 at a jaw).
   double first_crack_offset = 0.0;
-  bool crack_starts_in_centre = false;  ///< first_crack_offset < 0.5
+  /// The very first bond to break lies in the central zone (within R/2 of the
+  /// centre along the loaded diameter): the splitting crack started there, not at a jaw.
+  bool crack_starts_in_centre = false;
+  /// Bonds broken near the jaws (beyond R/2) before the first central one.
+  std::size_t jaw_breaks_before_centre = 0;
+  /// Load at the first central break as a fraction of the peak (1 if none before it).
+  double centre_crack_load_fraction = 1.0;
   /// dF/d(gauge reading) over 40–60 % of the peak load (before it), N; with ν and
   /// the gauge's closed-form readings it gives E (brazilian_youngs_modulus).
   double diametral_stiffness = 0.0;
