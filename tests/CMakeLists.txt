@@ -3,19 +3,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tbmdem_add_test_executable(NAME sources... LIBS libs...)
+# tbmdem_add_test_executable(NAME SOURCES sources... LIBS libs... [LABELS labels...])
 function(tbmdem_add_test_executable name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main tbmdem_build_flags)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
   target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")
   add_dependencies(${name} tbm)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${T_LABELS}")
 endfunction()
 
 add_subdirectory(solver)
-foreach(folder models optimizer apps)
+foreach(folder models lab optimizer apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -119,6 +119,7 @@ nlohmann::ordered_json run_brazilian(const LabMaterial& material, const LabFlags
   j["crack_starts_in_centre"] = r.crack_starts_in_centre;
   j["jaw_breaks_before_centre"] = r.jaw_breaks_before_centre;
   j["centre_crack_load_fraction"] = r.centre_crack_load_fraction;
+  j["splits_from_centre"] = r.splits_from_centre;
   j["first_cracks"] = crack_list(std::vector<BrokenBond>(
       r.broken_bonds.begin(), r.broken_bonds.begin() + std::min<std::size_t>(o.first_cracks, r.broken_bonds.size())));
   j["broken_bonds_tension"] = r.broken_tension;
@@ -175,6 +176,7 @@ void print_table(const nlohmann::ordered_json& j) {
       row("crack starts in centre", r["crack_starts_in_centre"], "");
       row("jaw breaks before centre", r["jaw_breaks_before_centre"], "");
       row("first central break at", r["centre_crack_load_fraction"], "of the peak load");
+      row("splits from the centre", r["splits_from_centre"], "(jaw crushing before it <= 1 % of bonds)");
     }
     row("broken bonds (tension)", r["broken_bonds_tension"], "");
     row("broken bonds (shear)", r["broken_bonds_shear"], "");

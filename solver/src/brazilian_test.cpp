@@ -10,6 +10,7 @@
 namespace tbmdem::dem {
 
 namespace {
+constexpr double kLocalCrushing = 0.01;   // jaw breaks before the central crack, at most this share of bonds
 constexpr double kCentralZone = 0.5;      // the central zone: within half a radius of the centre along the load
 constexpr double kJawRadiusFactor = 1.5;  // ISRM: jaw radius of curvature 1.5 × the disc radius
 }
@@ -120,6 +121,8 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
     break;
   }
   r.crack_starts_in_centre = !r.broken_bonds.empty() && r.jaw_breaks_before_centre == 0;
+  r.splits_from_centre = r.jaw_breaks_before_centre < r.broken_bonds.size() && r.centre_crack_load_fraction < 1.0 &&
+                         double(r.jaw_breaks_before_centre) <= kLocalCrushing * double(run.bonds);
   // dF/dΔD_h over 40–60 % of the peak load, before the peak (least squares).
   {
     double sx = 0, sy = 0, sxx_fit = 0, sxy = 0, n = 0;

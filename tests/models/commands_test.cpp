@@ -12,74 +12,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/tbm_program.hpp"
 #include "model_fixtures.hpp"
 #include "tbmdem/models/csm_model.hpp"
 
 using namespace tbmdem::models;
 using namespace tbmdem::models::testing;
+using namespace tbmdem::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct ProgramRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs `tbm <args>` from the source tree's root (so data/... paths work as typed).
-ProgramRun tbm(const std::string& args) {
-  static int counter = 0;
-  const fs::path base =
-      fs::temp_directory_path() / ("tbmdem_cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string command = "cd '" + std::string(TBMDEM_SOURCE_DIR) + "' && '" + TBMDEM_TBM_PROGRAM + "' " + args +
-                              " > '" + base.string() + ".out' 2> '" + base.string() + ".err'";
-  const int status = std::system(command.c_str());
-  ProgramRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(base.string() + ".out");
-  r.err = slurp(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
-  return r;
-}
-
-nlohmann::json parse_json(const ProgramRun& r) {
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(r.err.empty()) << r.err;
-  return nlohmann::json::parse(r.out);  // throws (fails the test) unless stdout is exactly one JSON value
-}
-
-void expect_finite_numbers(const nlohmann::json& j, const std::string& where = "") {
-  if (j.is_object()) {
-    for (const auto& [k, v] : j.items()) expect_finite_numbers(v, where + "." + k);
-  } else if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i) expect_finite_numbers(j[i], where + "[" + std::to_string(i) + "]");
-  } else {
-    EXPECT_FALSE(j.is_null()) << where << " is null (a NaN or infinity)";
-    if (j.is_number()) {
-      EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
-    }
-  }
-}
-
-/// Exit code 2, nothing on stdout, one sentence on one line of stderr starting with `start`.
-void expect_refused(const ProgramRun& r, const std::string& start) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.back(), '\n');
-  const std::string line = r.err.substr(0, r.err.size() - 1);
-  EXPECT_EQ(line.find('\n'), std::string::npos) << "one line: " << r.err;
-  EXPECT_EQ(line.back(), '.') << r.err;
-  EXPECT_EQ(line.rfind(start, 0), 0u) << r.err;
-}
 
 const std::string kCfm =
     "cfm --rock data/rocks/granite.toml --cutter data/cutters/ccs_17in_432mm.toml --spacing-mm 80 "

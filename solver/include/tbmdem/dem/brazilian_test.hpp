@@ -55,6 +55,10 @@ struct BrazilianTestResult {
   std::size_t jaw_breaks_before_centre = 0;
   /// Load at the first central break as a fraction of the peak (1 if none before it).
   double centre_crack_load_fraction = 1.0;
+  /// A valid test in ISRM's sense: the splitting crack opens in the central zone
+  /// before the peak, and what broke at the jaws before it is local crushing (at
+  /// most 1 % of the bonds).
+  bool splits_from_centre = false;
   /// dF/d(gauge reading) over 40–60 % of the peak load (before it), N; with ν and
   /// the gauge's closed-form readings it gives E (brazilian_youngs_modulus).
   double diametral_stiffness = 0.0;

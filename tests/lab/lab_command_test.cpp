@@ -1,0 +1,42 @@
+// End to end: `tbm lab` as a user runs it, on the shipped first-guess granite.
+#include <gtest/gtest.h>
+
+#include "common/tbm_program.hpp"
+
+using namespace tbmdem::test;
+
+TEST(LabCommand, AllReportsTheFourPropertiesAndWritesTheCurves) {
+  const fs::path dir = fs::temp_directory_path() / ("tbmdem_lab_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const ProgramRun r = tbm("lab all --material granite-initial --particles-across 8 --strain-rate 1 --threads 2 --json"
+                           " --curve " + (dir / "curve.csv").string() + " --cracks " + (dir / "cracks.csv").string());
+  const nlohmann::json j = parse_json(r);
+  expect_finite_numbers(j);
+  for (const char* key : {"ucs_MPa", "bts_MPa", "youngs_modulus_GPa", "poisson_ratio", "broken_bonds_tension",
+                          "broken_bonds_shear", "particles", "wall_seconds", "ucs_to_bts"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GT(j["ucs_MPa"].get<double>(), j["bts_MPa"].get<double>());
+  EXPECT_GT(j["poisson_ratio"].get<double>(), 0.0);
+  EXPECT_LT(j["poisson_ratio"].get<double>(), 0.5);
+  EXPECT_GT(j["broken_bonds_tension"].get<int>() + j["broken_bonds_shear"].get<int>(), 0);
+  for (const char* file : {"curve-ucs.csv", "curve-brazilian.csv", "cracks-ucs.csv", "cracks-brazilian.csv"}) {
+    const std::string text = slurp(dir / file);
+    EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 10) << file;
+  }
+  EXPECT_EQ(slurp(dir / "curve-ucs.csv").rfind("axial_strain,lateral_strain,axial_stress_MPa", 0), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(LabCommand, SingleTestPutsItsKeysOnTop) {
+  const nlohmann::json j = parse_json(tbm("lab ucs --particles-across 6 --strain-rate 2 --json"));
+  for (const char* key : {"ucs_MPa", "youngs_modulus_GPa", "poisson_ratio", "particles", "wall_seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.contains("bts_MPa"));
+}
+
+TEST(LabCommand, BadInputIsRefusedWithOneSentence) {
+  expect_refused(tbm("lab triaxial"), "tbm lab: tbm lab needs the test as its first word");
+  expect_refused(tbm("lab ucs --particles-across 3"), "tbm lab: particles across the specimen = 3 is not allowed");
+  expect_refused(tbm("lab ucs --material no-such-material"), "tbm lab: material file 'no-such-material' was not found");
+  expect_refused(tbm("lab brazilian --strain-rate -1"), "tbm lab: strain rate (1/s) = -1 is not allowed");
+}
