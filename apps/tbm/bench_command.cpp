@@ -43,7 +43,7 @@ int run_bench(const std::vector<std::string>& args) {
   std::size_t particles = 25000, steps = 2000, warmup = 200;
   int threads = tbb::info::default_concurrency();
   std::uint64_t seed = 1;
-  double bond_range = kDefaultBondRange, platen_speed = 1.0, skin_radii = 0.1, safety = 0.5;
+  double bond_range = kDefaultBondRange, platen_speed = 0.4, skin_radii = 0.1, safety = 0.5;
   std::string packing_file, write_packing_file;
   bool json = false;
 

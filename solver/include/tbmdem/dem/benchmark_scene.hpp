@@ -30,7 +30,7 @@ struct BenchmarkSceneOptions {
   std::uint64_t seed = 1;
   double bond_range = kDefaultBondRange;
   std::string packing_file;            ///< if set, spheres come from this "x y z r" file instead
-  double platen_speed = 1.0;           ///< m/s, downward speed of the top layer
+  double platen_speed = 0.4;           ///< m/s, downward speed of the top layer (bonds start to break after ~1,000 steps)
   SimulationOptions simulation{};
   void validate() const;
 };
