@@ -8,9 +8,11 @@ add_library(tbmdem_solver
   src/curved_jaw.cpp
   src/disc_cutter_profile.cpp
   src/disc_cutter_tool.cpp
+  src/vtk_output.cpp
   src/neighbour_search.cpp
   src/critical_time_step.cpp
   src/simulation.cpp
+  src/simulation_checkpoint.cpp
   src/container.cpp
   src/packing.cpp
   src/benchmark_scene.cpp
@@ -20,6 +22,7 @@ add_library(tbmdem_solver
   src/brazilian_test.cpp
   src/diametral_compression.cpp
   src/material.cpp
+  src/linear_cutting_test.cpp
 )
 add_library(tbmdem::solver ALIAS tbmdem_solver)
 set_target_properties(tbmdem_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tbmdem_solver)

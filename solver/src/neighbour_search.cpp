@@ -71,10 +71,10 @@ void CellGrid::build(const double* px, const double* py, const double* pz, std::
           return a;
         });  // min/max are exact: the result never depends on the split
     for (int k = 0; k < 3; ++k) {
-      lo[k] = box[k];
-      hi[k] = box[k + 3];
-      if (!std::isfinite(lo[k]) || !std::isfinite(hi[k]))
+      if (!std::isfinite(box[k]) || !std::isfinite(box[k + 3]))
         throw SimulationError("a particle position is not finite: the simulation became unstable.");
+      lo[k] = std::max(box[k], limit_lo_[k]);
+      hi[k] = std::max(lo[k], std::min(box[k + 3], limit_hi_[k]));
     }
   }
   // Cubic cells of edge >= cell_size; coarsen if the box is so sparse that cells
@@ -120,7 +120,7 @@ void CellGrid::build(const double* px, const double* py, const double* pz, std::
   for (std::size_t k = 0; k < n; ++k) order_[fill[cell_[k]]++] = std::uint32_t(k);
 }
 
-void NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, double skin) {
+std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, double skin) {
   const std::size_t n = p.size();
   const double r_max = n ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   grid_.build(p, 2.0 * r_max + skin);
@@ -131,11 +131,13 @@ void NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, do
   for (std::size_t k = 0; k < n; ++k) old_start[k + 1] += old_start[k];
 
   // Candidates j > i of particle i, sorted.
+  const std::uint8_t removed = std::uint8_t(Motion::Removed);
   auto candidates = [&](std::uint32_t i, std::vector<std::uint32_t>& out) {
     out.clear();
+    if (p.motion[i] == removed) return;
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
     grid_.for_each_near(grid_.cell_of_particle(i), [&](std::uint32_t j) {
-      if (j <= i) return;
+      if (j <= i || p.motion[j] == removed) return;
       const double dx = p.x[j] - xi, dy = p.y[j] - yi, dz = p.z[j] - zi;
       const double cut = ri + p.radius[j] + skin;
       if (dx * dx + dy * dy + dz * dz < cut * cut) out.push_back(j);
@@ -150,7 +152,8 @@ void NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, do
     const std::size_t b_end = old_start[i + 1];
     while (a < cand.size() || b < b_end) {
       if (b < b_end && (a == cand.size() || pairs.j[b] < cand[a])) {
-        if (pairs.bonded[b]) emit(pairs.j[b], std::int64_t(b));
+        // Old bonded pairs stay however far apart, unless a sphere was removed.
+        if (pairs.bonded[b] && p.motion[i] != removed && p.motion[pairs.j[b]] != removed) emit(pairs.j[b], std::int64_t(b));
         ++b;
       } else if (b < b_end && pairs.j[b] == cand[a]) {
         emit(cand[a], std::int64_t(b));
@@ -163,6 +166,9 @@ void NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, do
     }
   };
 
+  std::size_t bonds_dropped = 0;  // bonds of removed spheres leave with them
+  for (std::size_t q = 0; q < pairs.size(); ++q)
+    bonds_dropped += pairs.bonded[q] && (p.motion[pairs.i[q]] == removed || p.motion[pairs.j[q]] == removed);
   std::vector<std::uint32_t> count(n, 0);
   for_blocks(n, kParticleBlock, [&](std::size_t b, std::size_t e) {
     std::vector<std::uint32_t> cand;
@@ -212,6 +218,7 @@ void NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, do
   pairs.slot = std::vector<std::uint32_t>();
   pairs.resize_results(total);
   build_gather_slots(n, pairs);
+  return bonds_dropped;
 }
 
 void build_gather_slots(std::size_t n, PairList& pairs) {
@@ -317,7 +324,7 @@ void NeighbourSearch::rebuild_boundary_pairs(const ParticleArrays& p,
     std::size_t o = old_start[i];
     for (std::size_t b = 0; b < nb; ++b) {
       while (o < old_start[i + 1] && list.boundary[o] < b) ++o;
-      if (!boundaries[b]->may_touch(c, p.radius[i], skin)) continue;
+      if (p.motion[i] == std::uint8_t(Motion::Removed) || !boundaries[b]->may_touch(c, p.radius[i], skin)) continue;
       const bool kept = o < old_start[i + 1] && list.boundary[o] == b;
       emit(b, kept ? std::int64_t(o) : std::int64_t(-1));
     }

@@ -87,6 +87,7 @@ Simulation::Simulation(const std::vector<SphereSpec>& spheres, ContactLawPtr law
     radius_sum += s.radius;
   }
   skin_ = options_.skin > 0.0 ? options_.skin : 0.1 * radius_sum / double(n);
+  if (options_.has_domain()) search_.limit_grid_to(options_.domain_lower, options_.domain_upper);
   slot_of_sphere_.resize(n);
   for (std::size_t k = 0; k < n; ++k) slot_of_sphere_[k] = std::uint32_t(k);
 }
@@ -155,7 +156,9 @@ void Simulation::rebuild_lists(bool allow_resort) {
     rebuilds_since_resort_ = 0;
     ++stats_.resorts;
   }
-  search_.rebuild_pairs(particles_, pairs_, skin_);
+  const std::size_t dropped = search_.rebuild_pairs(particles_, pairs_, skin_);
+  bonds_.intact -= dropped;
+  bonds_.removed_with_spheres += dropped;
   update_pair_constants();
   search_.rebuild_boundary_pairs(particles_, boundaries_, boundary_pairs_, skin_);
   auto& p = particles_;
@@ -204,6 +207,14 @@ void Simulation::run(std::size_t steps) {
 
 void Simulation::run(std::size_t steps, tbb::task_arena& arena) {
   arena.execute([&] { run(steps); });
+}
+
+void Simulation::run(std::size_t steps, const std::function<void(const Simulation&)>& after_step) {
+  if (!initialized_) initialize();
+  for (std::size_t s = 0; s < steps; ++s) {
+    step_once(s + 1 == steps);
+    if (after_step) after_step(*this);
+  }
 }
 
 void Simulation::step_once(bool measure_energy) {
@@ -433,7 +444,11 @@ void Simulation::integrate(bool measure_energy) {
   const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
   struct Sums {
     double kinetic = 0, potential = 0, prescribed_power = 0, local_damping = 0, max_disp2 = 0;
+    std::uint64_t ejected = 0;
+    double ejected_kinetic = 0;
   };
+  const bool limited = options_.has_domain();
+  const Eigen::Vector3d lo = options_.domain_lower, hi = options_.domain_upper;
   std::vector<Sums> sums(blocks);
   const double dt = dt_, alpha = options_.local_damping;
   const Eigen::Vector3d g = options_.gravity;
@@ -470,6 +485,16 @@ void Simulation::integrate(bool measure_energy) {
         p.x[i] += dt * p.vx[i];  // eq. 9
         p.y[i] += dt * p.vy[i];
         p.z[i] += dt * p.vz[i];
+        if (limited && (p.x[i] < lo.x() || p.x[i] > hi.x() || p.y[i] < lo.y() || p.y[i] > hi.y() ||
+                        p.z[i] < lo.z() || p.z[i] > hi.z())) {
+          // Ejected: removed from the scene at the next list rebuild (now); its
+          // kinetic energy is booked as gone.
+          s.ejected_kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                               0.5 / inv_I * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+          p.motion[i] = std::uint8_t(Motion::Removed);
+          p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+          ++s.ejected;
+        }
       } else if (motion == Motion::Prescribed) {
         // The agent holding the velocity does work −F·v on the rest of the system.
         s.prescribed_power -= p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i] +
@@ -495,7 +520,11 @@ void Simulation::integrate(bool measure_energy) {
     total.prescribed_power += s.prescribed_power;
     total.local_damping += s.local_damping;
     total.max_disp2 = std::max(total.max_disp2, s.max_disp2);
+    total.ejected += s.ejected;
+    total.ejected_kinetic += s.ejected_kinetic;
   }
+  energy_.ejected_kinetic += total.ejected_kinetic;
+  stats_.ejected += total.ejected;
   energy_.prescribed_work += total.prescribed_power * dt;
   energy_.local_damping_dissipated += total.local_damping;
   if (measure_energy) {
@@ -505,7 +534,7 @@ void Simulation::integrate(bool measure_energy) {
   if (!std::isfinite(total.max_disp2))
     throw SimulationError("a sphere position became non-finite at step " + std::to_string(step_) +
                           ": the time step is too large for the stiffness or a force diverged.");
-  needs_rebuild_ = total.max_disp2 > 0.25 * skin_ * skin_;
+  needs_rebuild_ = total.max_disp2 > 0.25 * skin_ * skin_ || total.ejected > 0;
 }
 
 std::uint32_t Simulation::slot(std::size_t sphere) const {

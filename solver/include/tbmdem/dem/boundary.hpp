@@ -27,8 +27,16 @@ struct BoundaryLoads {
   double work = 0.0;  ///< cumulative work the boundary did on the spheres, J
 };
 
+/// Everything of a boundary that evolves during a run: what a checkpoint saves
+/// (checkpoint.hpp). The shape and the law are the constructor's and are not part of it.
+struct BoundaryState {
+  Eigen::Vector3d pivot, pivot_at_build, velocity, angular_velocity;
+  BoundaryLoads loads;
+};
+
 class Boundary {
  public:
+  static constexpr double kMovedFar = 1e6;  ///< m: forces a contact-list rebuild after move_to
   Boundary(std::string name, ContactLawPtr law, const Eigen::Vector3d& pivot);
   virtual ~Boundary() = default;
 
@@ -51,12 +59,25 @@ class Boundary {
   /// Moves the pivot by v·dt; the shape follows. Rotation is about the pivot and,
   /// for the shapes here (planes, discs about their axle), leaves the surface in place.
   virtual void advance(double dt) { pivot_ += velocity_ * dt; }
+  /// Puts the pivot at `p` at once (e.g. the cutter lifted and set down for the next
+  /// pass); the next step rebuilds this boundary's contact list.
+  void move_to(const Eigen::Vector3d& p) { pivot_ = p; pivot_at_build_ = p + Eigen::Vector3d::Constant(kMovedFar); }
   /// Distance the pivot moved since the last neighbour build, m.
   double moved_since_build() const { return (pivot_ - pivot_at_build_).norm(); }
   void mark_neighbour_build() { pivot_at_build_ = pivot_; }
 
   const BoundaryLoads& loads() const { return loads_; }
   BoundaryLoads& mutable_loads() { return loads_; }
+  /// The evolving state, and putting it back bit for bit (checkpoints). A shape that
+  /// adds evolving state of its own must add it to BoundaryState.
+  BoundaryState state() const { return {pivot_, pivot_at_build_, velocity_, angular_velocity_, loads_}; }
+  void set_state(const BoundaryState& s) {
+    pivot_ = s.pivot;
+    pivot_at_build_ = s.pivot_at_build;
+    velocity_ = s.velocity;
+    angular_velocity_ = s.angular_velocity;
+    loads_ = s.loads;
+  }
 
  private:
   std::string name_;

@@ -4,6 +4,8 @@
 // the list is rebuilt only when some sphere moved more than skin/2 (the Simulation
 // decides). Rebuilding keeps the state (bonded, L0, u_t) of surviving pairs.
 
+#include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -22,6 +24,12 @@ class CellGrid {
   void build(const ParticleArrays& particles, double cell_size);
   /// The same for bare centre arrays of n points.
   void build(const double* x, const double* y, const double* z, std::size_t n, double cell_size);
+  /// Limits the grid to a box (points outside are binned in its edge cells), so a
+  /// few spheres flung far away do not stretch the grid over empty space.
+  void limit_to(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) {
+    limit_lo_ = lower;
+    limit_hi_ = upper;
+  }
 
   std::size_t cells() const { return start_.size() - 1; }
   /// Particle slots in cell order (stable within a cell).
@@ -32,6 +40,7 @@ class CellGrid {
   void for_each_near(std::uint32_t c, F&& f) const;
 
  private:
+  Eigen::Vector3d limit_lo_ = Eigen::Vector3d::Constant(-INFINITY), limit_hi_ = Eigen::Vector3d::Constant(INFINITY);
   double lo_[3] = {0, 0, 0};
   double edge_ = 1.0;
   int n_[3] = {1, 1, 1};     // cells per axis
@@ -55,8 +64,9 @@ void CellGrid::for_each_near(std::uint32_t c, F&& f) const {
 /// Builds and maintains the pair lists.
 class NeighbourSearch {
  public:
-  /// Rebuilds `pairs` for the current positions with the given skin (m).
-  void rebuild_pairs(const ParticleArrays& particles, PairList& pairs, double skin);
+  /// Rebuilds `pairs` for the current positions with the given skin (m). Pairs of
+  /// removed spheres are dropped; returns how many of them were bonded.
+  std::size_t rebuild_pairs(const ParticleArrays& particles, PairList& pairs, double skin);
   /// Reorders particles along the grid (longest axis slowest), remaps the pair
   /// list (swapping i, j where needed, which flips u_t) and the boundary pairs.
   void resort(ParticleArrays& particles, PairList& pairs, BoundaryPairList& boundary_pairs, double skin);
@@ -66,6 +76,8 @@ class NeighbourSearch {
                               BoundaryPairList& list, double skin);
 
   const CellGrid& grid() const { return grid_; }
+  /// See CellGrid::limit_to.
+  void limit_grid_to(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) { grid_.limit_to(lower, upper); }
 
  private:
   CellGrid grid_;

@@ -9,8 +9,9 @@
 namespace tbmdem::dem {
 
 /// How a sphere moves. Free spheres follow Newton (paper eqs. 7–10); fixed ones
-/// never move; prescribed ones move at their given velocity and spin.
-enum class Motion : std::uint8_t { Free = 0, Fixed = 1, Prescribed = 2 };
+/// never move; prescribed ones move at their given velocity and spin. Removed ones
+/// (spheres ejected from the domain) take part in nothing any more.
+enum class Motion : std::uint8_t { Free = 0, Fixed = 1, Prescribed = 2, Removed = 3 };
 
 /// One sphere as the user describes it.
 struct SphereSpec {

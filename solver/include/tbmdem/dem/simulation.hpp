@@ -17,7 +17,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "tbmdem/dem/boundary.hpp"
@@ -36,6 +38,12 @@ struct SimulationOptions {
   double local_damping = 0.0;   ///< Cundall's non-viscous local damping α in [0, 1): F −= α|F|·sign(v)
   double skin = 0.0;            ///< Verlet skin, m; 0 = 0.1·mean radius
   unsigned resort_every = 20;   ///< re-sort spheres along the grid every this many rebuilds (0: only the first)
+  /// The region that matters, m. A free sphere that leaves it (a chip flung away) is
+  /// held still where it is and counted as ejected; the neighbour grid covers only
+  /// this box. Unset (lower ≥ upper): no limit.
+  Eigen::Vector3d domain_lower = Eigen::Vector3d::Zero();
+  Eigen::Vector3d domain_upper = Eigen::Vector3d::Zero();
+  bool has_domain() const { return (domain_lower.array() < domain_upper.array()).all(); }
 
   void validate() const;  ///< throws InputError
 };
@@ -56,6 +64,7 @@ struct RunStatistics {
   std::uint64_t rebuilds = 0;           ///< full neighbour-list rebuilds
   std::uint64_t boundary_rebuilds = 0;  ///< sphere–boundary list rebuilds alone
   std::uint64_t resorts = 0;
+  std::uint64_t ejected = 0;            ///< free spheres that left the domain and were stopped
   double interacting_pair_steps = 0.0;  ///< Σ over steps of pairs bonded or touching
   double listed_pair_steps = 0.0;       ///< Σ over steps of pairs in the list
   double min_critical_time_step = 0.0;  ///< smallest Δt_crit estimated at any rebuild, s
@@ -66,6 +75,7 @@ struct BondCounts {
   std::size_t intact = 0;
   std::size_t broken_tension = 0;
   std::size_t broken_shear = 0;
+  std::size_t removed_with_spheres = 0;  ///< intact bonds of spheres ejected from the domain
   std::size_t broken() const { return broken_tension + broken_shear; }
 };
 
@@ -104,6 +114,9 @@ class Simulation {
   /// before the estimate can be made.
   void run(std::size_t steps);
   void run(std::size_t steps, tbb::task_arena& arena);
+  /// The same, calling `after_step(*this)` after every step (probes that average
+  /// over steps, e.g. the cutter's forces). The last step measures the energy.
+  void run(std::size_t steps, const std::function<void(const Simulation&)>& after_step);
 
   double time_step() const;            ///< Δt in use, s (the first run fixes it)
   double critical_time_step() const;   ///< Δt_crit estimate at the last rebuild, s
@@ -135,6 +148,15 @@ class Simulation {
   /// Bytes held by particle, pair and boundary arrays.
   std::size_t memory_bytes() const;
 
+  /// Checkpoints (checkpoint.hpp, simulation_checkpoint.cpp): save_state writes every
+  /// field that evolves in a run; restore_state reads them into a Simulation built from
+  /// the same spheres, law, options and boundaries, which then continues bitwise as the
+  /// saved one would. `scene_tag` is the caller's opaque check that both belong to the
+  /// same inputs. restore_state refuses (InputError, the Simulation unchanged) a stream
+  /// that is no checkpoint, damaged, truncated, or of another scene or tag.
+  void save_state(std::ostream& out, std::string_view scene_tag = {}) const;
+  void restore_state(std::istream& in, std::string_view scene_tag = {});
+
   // Engine internals, read-only (slot order, not user order).
   const ParticleArrays& particles() const { return particles_; }
   const PairList& pairs() const { return pairs_; }
@@ -144,6 +166,7 @@ class Simulation {
   double skin() const { return skin_; }
 
  private:
+  friend struct SimulationCheckpoint;  // simulation_checkpoint.cpp: the list of serialized fields
   void initialize();
   void step_once(bool measure_energy);
   void rebuild_lists(bool allow_resort);

@@ -1,0 +1,125 @@
+#pragma once
+// The linear cutting test in DEM (paper §1, §3.6, Figs. 14–16): a disc cutter rolls
+// over a bonded rock block at penetration p, first along y0 (pass 1, unrelieved),
+// then beside that groove along y0 + S (pass 2, relieved: "the force at spacing S").
+//
+// Frame (DESIGN.md): cutting along +x, the cutter's axle along y, up +z; the rock's
+// top face is z = 0 and the block spans x ∈ [0, L], y ∈ [0, W], z ∈ [−H, 0]. The
+// cutter's lowest point runs at z = −p. Forces are the reactions on the cutter:
+// F_N = +F_z (upward, positive), F_R = −F_x (against the cut, positive), F_S = F_y.
+//
+// The block is sized from the scene (DESIGN.md "model only what a scene requires"):
+// length = entry (the contact chord √(2Rp)) + steady part + exit, width = both
+// grooves plus side margins, depth = p plus a margin below; its top is cut from a
+// deeper packing (no wall-ordered skin where the cutter works), its base fixed.
+
+#include <tbb/task_arena.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tbmdem/dem/platen_loading.hpp"
+#include "tbmdem/dem/simulation.hpp"
+#include "tbmdem/models/disc_cutter.hpp"
+
+namespace tbmdem::dem {
+
+/// Margins of the scene-sized block, m (0 picks the default named beside it).
+struct BlockMargins {
+  double steady_length = 0.12;  ///< length of each pass's steady part
+  double exit = 0.0;            ///< beyond the steady part; default: half the contact chord
+  double side = 0.0;            ///< beyond each outer groove edge; default max(S, 40 mm)
+  double below = 0.0;           ///< below the cut's depth p; default max(5p, 25 mm)
+  void validate() const;
+};
+
+/// The paper's block (§3.6): 0.4 × 0.2 × 0.05 m.
+struct FixedBlock {
+  double length = 0.4, width = 0.2, depth = 0.05;  ///< m
+};
+
+struct LinearCuttingOptions {
+  double spacing = 0.08;        ///< S, m
+  double penetration = 0.006;   ///< p, m
+  double speed = 2.0;           ///< cutter translation speed v, m/s (rolling spin v/R)
+  bool paper_block = false;     ///< the paper's fixed 0.4 × 0.2 × 0.05 m block instead of a scene-sized one
+  BlockMargins margins{};
+  FixedBlock paper{};
+  double cutter_youngs_modulus = 0.0;  ///< cutter–sphere contact E, Pa; 0: the rock's bond E_c
+  double cutter_friction = 0.3;        ///< cutter–sphere friction (steel on rock)
+  bool gravity = true;
+  /// Cundall local damping α in the cut; < 0 takes the material's (the value its lab
+  /// tests, and so its calibration, used). Without it the released bond energy
+  /// throws single spheres out at 10–20 m/s and shatters the block far from the cutter.
+  double local_damping = -1.0;
+  bool sleeping = true;                ///< particles far from the cutter and at rest are not integrated
+  std::size_t sample_every = 20;       ///< steps per force sample (forces are averaged over them)
+  std::uint64_t seed = 1;              ///< packing seed
+  double safety_factor = 0.5;          ///< Δt / Δt_crit
+  void validate(const models::DiscCutter& cutter) const;
+};
+
+/// Statistics of one force component over a pass's steady part, N.
+struct ForceStatistics {
+  double mean = 0.0, standard_deviation = 0.0, maximum = 0.0, percentile95 = 0.0;
+};
+
+struct ForceSample {
+  int pass;             ///< 1 or 2
+  double time;          ///< s
+  double cutter_x;      ///< x of the cutter's lowest point, m
+  double normal;        ///< F_N, N (mean over the sample's steps)
+  double rolling;       ///< F_R, N
+  double side;          ///< F_S, N
+  std::size_t broken_bonds;
+  std::size_t contacts; ///< spheres touching the cutter
+};
+
+struct PassResult {
+  ForceStatistics normal, rolling, side;
+  double steady_from = 0.0, steady_to = 0.0;  ///< x of the cutter's lowest point, m
+  std::size_t steady_samples = 0;
+  double specific_energy = 0.0;        ///< SE = mean F_R/(p S), J/m³ (eq. 1)
+  double cutter_work = 0.0;            ///< J done by the cutter during the pass
+  double excavated_volume = 0.0;       ///< m³ of spheres that lost their last bond during the pass
+  double specific_energy_by_volume = 0.0;  ///< work / excavated volume, J/m³
+  std::size_t broken_bonds_tension = 0, broken_bonds_shear = 0;
+  std::size_t detached_particles = 0;
+  std::size_t steps = 0;
+  double wall_seconds = 0.0;
+};
+
+struct LinearCuttingProgress {
+  int pass;
+  double cutter_x, pass_end_x;  ///< m
+  double simulated_time, wall_seconds, eta_seconds;
+  std::size_t step;
+};
+
+struct LinearCuttingResult {
+  PassResult pass1, pass2;
+  std::vector<ForceSample> history;
+  std::vector<BrokenBond> broken_bonds;
+  std::size_t particles = 0, bonds = 0, steps = 0;
+  double block_length = 0.0, block_width = 0.0, block_depth = 0.0;  ///< m
+  double first_cut_y = 0.0, second_cut_y = 0.0;                        ///< m
+  double time_step = 0.0, wall_seconds = 0.0, packing_seconds = 0.0;
+  double awake_fraction = 1.0;  ///< mean share of spheres integrated per step (sleeping)
+};
+
+/// Runs both passes. `progress` (if set) is called every few hundred steps.
+LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const models::DiscCutter& cutter,
+                                            const LinearCuttingOptions& options, tbb::task_arena* arena = nullptr,
+                                            const std::function<void(const LinearCuttingProgress&)>& progress = {});
+
+/// The steady part of one pass, found from its force history: the moving average of
+/// F_N (over one contact chord) first and last reaching 80 % of its median while the
+/// cutter is fully inside the block. Returns the sample index range [first, last).
+std::pair<std::size_t, std::size_t> find_steady_part(const std::vector<ForceSample>& pass_samples, double chord,
+                                                     double block_length);
+
+ForceStatistics force_statistics(std::vector<double> values);
+
+}  // namespace tbmdem::dem

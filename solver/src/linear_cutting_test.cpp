@@ -1,0 +1,286 @@
+#include "tbmdem/dem/linear_cutting_test.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/dem/disc_cutter_tool.hpp"
+#include "tbmdem/models/validation.hpp"
+
+namespace tbmdem::dem {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+constexpr double kGravity = 9.81;             // m/s²
+constexpr double kDefaultSideMargin = 0.04;   // m, at least, beyond each outer groove edge
+constexpr double kDefaultDepthFactor = 5.0;   // default margin below the cut: 5 p ...
+constexpr double kDefaultDepthMargin = 0.025; // ... but at least 25 mm
+constexpr double kCarveLayers = 3.0;          // mean radii of packing above z = 0, cut away
+constexpr double kClearance = 2.0;            // mean radii between the cutter and the block at the start/end
+constexpr double kSteadyLevel = 0.8;          // steady part: moving average ≥ 80 % of its median
+constexpr std::size_t kProgressSteps = 2000;  // steps between progress reports
+constexpr double kEjectionMargin = 0.25;      // spheres beyond R/4 of the block (54 mm for a 17-inch disc) are ejected
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+void BlockMargins::validate() const {
+  require_in_range("steady length (m)", steady_length, 0.005, 10.0);
+  require_in_range("exit margin (m)", exit, 0.0, 10.0);
+  require_in_range("side margin (m)", side, 0.0, 10.0);
+  require_in_range("margin below the cut (m)", below, 0.0, 10.0);
+}
+
+void LinearCuttingOptions::validate(const models::DiscCutter& cutter) const {
+  const double R = cutter.radius();
+  require_in_range("penetration (m)", penetration, 1e-4, 0.1 * R);
+  require_in_range("spacing (m)", spacing, cutter.tip_width, 2.0 * R);
+  require_in_range("cutter speed (m/s)", speed, 1e-3, 50.0);
+  require_non_negative("cutter Young's modulus (Pa)", cutter_youngs_modulus);
+  require_in_range("cutter friction", cutter_friction, 0.0, 10.0);
+  require_in_range("sample every (steps)", double(sample_every), 1.0, 1e6);
+  require_in_range("safety factor", safety_factor, 0.0, 1.0, false, true);
+  if (local_damping >= 0.0) require_in_range("local damping", local_damping, 0.0, 1.0, true, false);
+  margins.validate();
+  if (paper_block) {
+    require_positive("block length (m)", paper.length);
+    require_positive("block width (m)", paper.width);
+    require_in_range("block depth (m)", paper.depth, penetration * 1.5, 10.0);
+    if (spacing + cutter.tip_width >= paper.width)
+      throw InputError("spacing = " + format_number(spacing) + " m does not fit the " + format_number(paper.width) +
+                       " m wide paper block: two grooves need S + T < the width; use a scene-sized block.");
+  }
+}
+
+ForceStatistics force_statistics(std::vector<double> v) {
+  ForceStatistics s;
+  if (v.empty()) return s;
+  const double n = double(v.size());
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  double var = 0.0;
+  for (double x : v) var += (x - s.mean) * (x - s.mean);
+  s.standard_deviation = v.size() > 1 ? std::sqrt(var / (n - 1.0)) : 0.0;
+  std::sort(v.begin(), v.end());
+  s.maximum = v.back();
+  // Nearest-rank 95th percentile.
+  const std::size_t rank = std::size_t(std::ceil(0.95 * n));
+  s.percentile95 = v[std::min(v.size(), std::max<std::size_t>(rank, 1)) - 1];
+  return s;
+}
+
+std::pair<std::size_t, std::size_t> find_steady_part(const std::vector<ForceSample>& samples, double chord,
+                                                     double block_length) {
+  const std::size_t n = samples.size();
+  if (n < 3) return {0, n};
+  // Moving average of F_N over one contact chord of travel (centred).
+  std::vector<double> average(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t q = 0; q < n; ++q)
+      if (std::abs(samples[q].cutter_x - samples[k].cutter_x) <= 0.5 * chord) sum += samples[q].normal, ++count;
+    average[k] = sum / double(count);
+  }
+  // The cutter is wholly in the block while its lowest point is past x = 0 and its
+  // front (a chord ahead) short of the far end.
+  std::vector<double> inside;
+  for (std::size_t k = 0; k < n; ++k)
+    if (samples[k].cutter_x >= 0.0 && samples[k].cutter_x + chord <= block_length) inside.push_back(average[k]);
+  if (inside.empty()) return {0, 0};
+  std::nth_element(inside.begin(), inside.begin() + inside.size() / 2, inside.end());
+  const double level = kSteadyLevel * inside[inside.size() / 2];
+  std::size_t first = n, last = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (samples[k].cutter_x < 0.0 || samples[k].cutter_x + chord > block_length) continue;
+    if (average[k] >= level) {
+      first = std::min(first, k);
+      last = k + 1;
+    }
+  }
+  if (first >= last) return {0, 0};
+  return {first, last};
+}
+
+LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const models::DiscCutter& cutter,
+                                            const LinearCuttingOptions& o, tbb::task_arena* arena,
+                                            const std::function<void(const LinearCuttingProgress&)>& progress) {
+  material.validate();
+  cutter.validate("cutter");
+  o.validate(cutter);
+  const auto t0 = Clock::now();
+  LinearCuttingResult result;
+  auto body = [&] {
+    const DiscCutterProfile profile = DiscCutterTool::profile_from(cutter);
+    const double R = profile.max_radius(), p = o.penetration, S = o.spacing;
+    const double r_mean = material.assembly.radii.mean;
+    const double chord = std::sqrt(2.0 * R * p - p * p);  // contact length at depth p
+    const double groove = profile.half_width_at(p);        // half the groove's width at the surface
+
+    // The block and the two cut lines.
+    double L, W, H, y1, y2;
+    if (o.paper_block) {
+      L = o.paper.length;
+      W = o.paper.width;
+      H = o.paper.depth;
+      y1 = 0.5 * (W - S);
+      y2 = y1 + S;
+    } else {
+      const double side = o.margins.side > 0.0 ? o.margins.side : std::max(S, kDefaultSideMargin);
+      const double exit = o.margins.exit > 0.0 ? o.margins.exit : 0.5 * chord;
+      const double below =
+          o.margins.below > 0.0 ? o.margins.below : std::max(kDefaultDepthFactor * p, kDefaultDepthMargin);
+      L = chord + o.margins.steady_length + exit;
+      W = 2.0 * (side + groove) + S;
+      H = p + below;
+      y1 = side + groove;
+      y2 = y1 + S;
+    }
+    result.block_length = L;
+    result.block_width = W;
+    result.block_depth = H;
+    result.first_cut_y = y1;
+    result.second_cut_y = y2;
+
+    // Pack a box a little taller than the block and cut its top at z = 0 (centres
+    // below it): the cutter meets bulk-like rock, not a wall-ordered skin.
+    PackingOptions po;
+    po.radii = material.assembly.radii;
+    po.porosity = material.assembly.porosity;
+    po.seed = o.seed;
+    const Packing box = generate_packing(
+        BoxContainer(Eigen::Vector3d(0, 0, -H), Eigen::Vector3d(L, W, kCarveLayers * r_mean)), po);
+    result.packing_seconds = box.seconds;
+    Packing block;
+    for (std::size_t k = 0; k < box.size(); ++k)
+      if (box.centres[k].z() <= 0.0) block.centres.push_back(box.centres[k]), block.radii.push_back(box.radii[k]);
+    std::vector<SphereSpec> spheres = make_spheres(block, material.assembly.density);
+    double z_low = INFINITY;
+    for (const auto& s : spheres) z_low = std::min(z_low, s.position.z());
+    for (auto& s : spheres)
+      if (s.position.z() < z_low + r_mean) s.motion = Motion::Fixed;  // the base
+
+    SimulationOptions so;
+    so.safety_factor = o.safety_factor;
+    so.local_damping = o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
+    if (o.gravity) so.gravity = Eigen::Vector3d(0, 0, -kGravity);
+    // Chips flung further than this from the block stop mattering: they are held still.
+    const double reach = kEjectionMargin * R;
+    so.domain_lower = Eigen::Vector3d(-reach, -reach, -H - reach);
+    so.domain_upper = Eigen::Vector3d(L + reach, W + reach, reach);
+    Simulation sim(spheres, material.law, so);
+    result.bonds = sim.bond_pairs_within(material.assembly.bond_range);
+    result.particles = sim.size();
+
+    // Bonds per sphere at the start, for detachment (a sphere that lost its last bond).
+    std::vector<std::uint32_t> initial_bonds(sim.size(), 0);
+    auto count_bonds = [&](std::vector<std::uint32_t>& per_sphere) {
+      std::fill(per_sphere.begin(), per_sphere.end(), 0u);
+      const auto& pr = sim.pairs();
+      const auto& id = sim.particles().id;
+      for (std::size_t q = 0; q < pr.size(); ++q)
+        if (pr.bonded[q]) ++per_sphere[id[pr.i[q]]], ++per_sphere[id[pr.j[q]]];
+    };
+    count_bonds(initial_bonds);
+    std::vector<std::uint32_t> bonds_now(sim.size(), 0);
+    auto detached = [&](double& volume) {
+      count_bonds(bonds_now);
+      std::size_t n = 0;
+      volume = 0.0;
+      for (std::size_t k = 0; k < sim.size(); ++k)
+        if (initial_bonds[k] > 0 && bonds_now[k] == 0) {
+          ++n;
+          volume += 4.0 / 3.0 * kPi * std::pow(sim.radius(k), 3);
+        }
+      return n;
+    };
+
+    // The cutter: its own stiffness and friction, rolling at ω = v/R.
+    const PairStiffness bond = material.law->stiffness(1.0, 1.0, true);
+    const double cutter_modulus = o.cutter_youngs_modulus > 0.0 ? o.cutter_youngs_modulus : bond.normal / kPi;
+    const auto cutter_law = make_frictional_contact_law(
+        CoulombContact{cutter_modulus, bond.tangential / bond.normal, o.cutter_friction},
+        NormalViscousDamping{material.law->damping_ratio()});
+    const double x_start = -chord - kClearance * r_mean, x_end = L + kClearance * r_mean;
+    auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(std::make_unique<DiscCutterTool>(
+        "cutter", cutter_law, Eigen::Vector3d(x_start, y1, R - p), profile)));
+    tool.set_rolling(Eigen::Vector3d(o.speed, 0, 0));
+
+    for (int pass = 1; pass <= 2; ++pass) {
+      const auto pass_clock = Clock::now();
+      const std::uint64_t step0 = sim.step();
+      if (pass == 2) tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
+      const double work0 = tool.loads().work;
+      const BondCounts bonds0 = sim.bond_counts();
+      double volume0 = 0.0;
+      const std::size_t detached0 = detached(volume0);
+      const std::size_t first_sample = result.history.size();
+      std::size_t since_progress = 0;
+      while (tool.lowest_point().x() < x_end) {
+        Eigen::Vector3d force = Eigen::Vector3d::Zero();
+        std::size_t contacts = 0;
+        sim.run(o.sample_every, [&](const Simulation&) {
+          force += tool.loads().force;
+          contacts = tool.loads().contacts;
+        });
+        force /= double(o.sample_every);
+        const BondCounts b = sim.bond_counts();
+        result.history.push_back({pass, sim.time(), tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() *
+                                                                              double(o.sample_every),
+                                  force.z(), -force.x(), force.y(), b.broken(), contacts});
+        since_progress += o.sample_every;
+        if (progress && since_progress >= kProgressSteps) {
+          since_progress = 0;
+          const double done = (tool.lowest_point().x() - x_start) / (x_end - x_start);
+          const double wall = seconds_since(t0);
+          const double pass_wall = seconds_since(pass_clock);
+          const double eta = done > 0.0 ? pass_wall * (1.0 - done) / done + (pass == 1 ? pass_wall / done : 0.0) : 0.0;
+          progress({pass, tool.lowest_point().x(), x_end, sim.time(), wall, eta, std::size_t(sim.step())});
+        }
+      }
+      // The pass's results.
+      PassResult& r = pass == 1 ? result.pass1 : result.pass2;
+      const std::vector<ForceSample> samples(result.history.begin() + std::ptrdiff_t(first_sample),
+                                             result.history.end());
+      const auto [a, b] = find_steady_part(samples, chord, L);
+      std::vector<double> fn, fr, fs;
+      for (std::size_t k = a; k < b; ++k) {
+        fn.push_back(samples[k].normal);
+        fr.push_back(samples[k].rolling);
+        fs.push_back(samples[k].side);
+      }
+      r.normal = force_statistics(fn);
+      r.rolling = force_statistics(fr);
+      r.side = force_statistics(fs);
+      r.steady_samples = b - a;
+      if (b > a) {
+        r.steady_from = samples[a].cutter_x;
+        r.steady_to = samples[b - 1].cutter_x;
+      }
+      r.specific_energy = r.rolling.mean / (p * S);
+      r.cutter_work = tool.loads().work - work0;
+      double volume1 = 0.0;
+      r.detached_particles = detached(volume1) - detached0;
+      r.excavated_volume = volume1 - volume0;
+      r.specific_energy_by_volume = r.excavated_volume > 0.0 ? r.cutter_work / r.excavated_volume : 0.0;
+      const BondCounts bonds1 = sim.bond_counts();
+      r.broken_bonds_tension = bonds1.broken_tension - bonds0.broken_tension;
+      r.broken_bonds_shear = bonds1.broken_shear - bonds0.broken_shear;
+      r.steps = std::size_t(sim.step() - step0);
+      r.wall_seconds = seconds_since(pass_clock);
+    }
+    result.broken_bonds = sim.broken_bonds();
+    result.steps = std::size_t(sim.step());
+    result.time_step = sim.time_step();
+  };
+  if (arena)
+    arena->execute(body);
+  else
+    body();
+  result.wall_seconds = seconds_since(t0);
+  return result;
+}
+
+}  // namespace tbmdem::dem
