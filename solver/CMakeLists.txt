@@ -23,6 +23,7 @@ add_library(tbmdem_solver
   src/diametral_compression.cpp
   src/material.cpp
   src/linear_cutting_test.cpp
+  src/cutting_presets.cpp
 )
 add_library(tbmdem::solver ALIAS tbmdem_solver)
 set_target_properties(tbmdem_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tbmdem_solver)

@@ -22,6 +22,8 @@ constexpr double kCarveLayers = 3.0;          // mean radii of packing above z =
 constexpr double kClearance = 2.0;            // mean radii between the cutter and the block at the start/end
 constexpr double kSteadyLevel = 0.8;          // steady part: moving average ≥ 80 % of its median
 constexpr std::size_t kProgressSteps = 2000;  // steps between progress reports
+constexpr double kSleepSpeedFraction = 2e-3;  // at rest: slower than 0.2 % of the cutter speed
+constexpr double kWakeChords = 1.0;           // spheres within one contact chord of the cutter stay awake
 constexpr double kEjectionMargin = 0.25;      // spheres beyond R/4 of the block (54 mm for a 17-inch disc) are ejected
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -170,6 +172,10 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     const double reach = kEjectionMargin * R;
     so.domain_lower = Eigen::Vector3d(-reach, -reach, -H - reach);
     so.domain_upper = Eigen::Vector3d(L + reach, W + reach, reach);
+    // Sleeping: spheres far from the cutter and at rest are not integrated.
+    so.sleep.enabled = o.sleeping;
+    so.sleep.sleep_speed = kSleepSpeedFraction * o.speed;
+    so.sleep.wake_distance = kWakeChords * chord;
     Simulation sim(spheres, material.law, so);
     result.bonds = sim.bond_pairs_within(material.assembly.bond_range);
     result.particles = sim.size();
@@ -273,6 +279,9 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     }
     result.broken_bonds = sim.broken_bonds();
     result.steps = std::size_t(sim.step());
+    const auto& st = sim.statistics();
+    result.awake_fraction = st.free_sphere_steps > 0.0 ? st.awake_sphere_steps / st.free_sphere_steps : 1.0;
+    result.ejected = st.ejected;
     result.time_step = sim.time_step();
   };
   if (arena)

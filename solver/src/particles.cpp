@@ -32,6 +32,8 @@ void for_each_array(ParticleArrays& p, F&& f) {
     f(*v);
   f(p.id);
   f(p.motion);
+  f(p.asleep);
+  f(p.calm);
 }
 }  // namespace
 

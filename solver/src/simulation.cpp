@@ -18,6 +18,7 @@ namespace tbmdem::dem {
 namespace {
 
 constexpr std::size_t kParticleBlock = 1024;
+constexpr std::size_t kSleepChunk = 128;  // spheres or pairs skipped together when all are at rest
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point& t) {
@@ -42,7 +43,17 @@ void for_blocks(std::size_t n, std::size_t block, Body&& body) {
 
 }  // namespace
 
+void SleepOptions::validate() const {
+  if (!enabled) return;
+  require_in_range("sleep check every (steps)", double(check_every), 1.0, 1e6);
+  require_in_range("sleep calm checks", double(calm_checks), 1.0, 60000.0);
+  require_positive("sleep speed (m/s)", sleep_speed);
+  require_non_negative("wake speed (m/s)", wake_speed);
+  require_non_negative("wake distance (m)", wake_distance);
+}
+
 void SimulationOptions::validate() const {
+  sleep.validate();
   require_non_negative("time_step (s)", time_step);
   require_in_range("safety_factor", safety_factor, 0.0, 1.0, false, true);
   for (int k = 0; k < 3; ++k) require_finite("gravity[" + std::to_string(k) + "] (m/s2)", gravity[k]);
@@ -84,6 +95,7 @@ Simulation::Simulation(const std::vector<SphereSpec>& spheres, ContactLawPtr law
     p.z_ref[k] = p.z[k];
     p.id[k] = std::uint32_t(k);
     p.motion[k] = std::uint8_t(s.motion);
+    free_spheres_ += s.motion == Motion::Free ? 1 : 0;
     radius_sum += s.radius;
   }
   skin_ = options_.skin > 0.0 ? options_.skin : 0.1 * radius_sum / double(n);
@@ -160,6 +172,7 @@ void Simulation::rebuild_lists(bool allow_resort) {
   bonds_.intact -= dropped;
   bonds_.removed_with_spheres += dropped;
   update_pair_constants();
+  update_sleep(false);  // the pair chunks changed
   search_.rebuild_boundary_pairs(particles_, boundaries_, boundary_pairs_, skin_);
   auto& p = particles_;
   std::copy(p.x.begin(), p.x.end(), p.x_ref.begin());
@@ -259,6 +272,7 @@ void Simulation::step_once(bool measure_energy) {
   integrate(measure_energy);
   for (auto& b : boundaries_) b->advance(dt_);
   ++step_;
+  if (options_.sleep.enabled && step_ % options_.sleep.check_every == 0) update_sleep(true);
   ++stats_.steps;
   time_ += dt_;
   sec.integrate += seconds_since(clock);
@@ -267,8 +281,19 @@ void Simulation::step_once(bool measure_energy) {
 PassSums Simulation::pair_forces(const StepContext& context) {
   const std::size_t np = pairs_.size();
   block_sums_.assign(pairs_.blocks(), PassSums{});
+  const bool skip = options_.sleep.enabled && !context.measure_energy && !dormant_pair_chunk_.empty();
   for_blocks(np, kPairBlock, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    block_sums_[b] = law_->particle_pairs(particles_, pairs_, begin, end, context);
+    if (!skip) {
+      block_sums_[b] = law_->particle_pairs(particles_, pairs_, begin, end, context);
+      return;
+    }
+    // Pairs whose spheres are all at rest keep last step's forces: nothing moved.
+    PassSums sums;
+    for (std::size_t c = begin; c < end; c += kSleepChunk) {
+      if (dormant_pair_chunk_[c / kSleepChunk]) continue;
+      sums += law_->particle_pairs(particles_, pairs_, c, std::min(end, c + kSleepChunk), context);
+    }
+    block_sums_[b] = sums;
   });
   PassSums total;
   for (const auto& s : block_sums_) total += s;  // fixed order
@@ -363,7 +388,13 @@ void Simulation::gather() {
   double* __restrict ptx = p.tx.data();
   double* __restrict pty = p.ty.data();
   double* __restrict ptz = p.tz.data();
-  for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
+  const bool skip = options_.sleep.enabled && !dormant_particle_chunk_.empty();
+  for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t block_begin, std::size_t block_end) {
+   for (std::size_t begin = block_begin; begin < block_end; begin += kSleepChunk) {
+    const std::size_t end = std::min(block_end, begin + kSleepChunk);
+    // Sleeping, fixed and removed spheres are not integrated: their sums can wait
+    // (a fixed sphere's reported reaction is then that of its last awake step).
+    if (skip && dormant_particle_chunk_[begin / kSleepChunk]) continue;
     // Vectorized across spheres: each lane sums its own slots in slot order.
 #pragma omp simd
     for (std::size_t i = begin; i < end; ++i) {
@@ -390,6 +421,7 @@ void Simulation::gather() {
       pty[i] = r * sy;
       ptz[i] = r * sz;
     }
+   }
   });
   // Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
   const auto& bp = boundary_pairs_;
@@ -444,7 +476,7 @@ void Simulation::integrate(bool measure_energy) {
   const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
   struct Sums {
     double kinetic = 0, potential = 0, prescribed_power = 0, local_damping = 0, max_disp2 = 0;
-    std::uint64_t ejected = 0;
+    std::uint64_t ejected = 0, awake = 0;
     double ejected_kinetic = 0;
   };
   const bool limited = options_.has_domain();
@@ -456,7 +488,9 @@ void Simulation::integrate(bool measure_energy) {
     Sums s;
     for (std::size_t i = begin; i < end; ++i) {
       const auto motion = Motion(p.motion[i]);
+      if (motion == Motion::Free && p.asleep[i]) continue;  // at rest: not integrated
       if (motion == Motion::Free) {
+        ++s.awake;
         double f[3] = {p.fx[i], p.fy[i], p.fz[i]}, t[3] = {p.tx[i], p.ty[i], p.tz[i]};
         double* v[3] = {&p.vx[i], &p.vy[i], &p.vz[i]};
         double* w[3] = {&p.wx[i], &p.wy[i], &p.wz[i]};
@@ -522,7 +556,10 @@ void Simulation::integrate(bool measure_energy) {
     total.max_disp2 = std::max(total.max_disp2, s.max_disp2);
     total.ejected += s.ejected;
     total.ejected_kinetic += s.ejected_kinetic;
+    total.awake += s.awake;
   }
+  stats_.awake_sphere_steps += double(total.awake);
+  stats_.free_sphere_steps += double(free_spheres_);
   energy_.ejected_kinetic += total.ejected_kinetic;
   stats_.ejected += total.ejected;
   energy_.prescribed_work += total.prescribed_power * dt;
@@ -535,6 +572,71 @@ void Simulation::integrate(bool measure_energy) {
     throw SimulationError("a sphere position became non-finite at step " + std::to_string(step_) +
                           ": the time step is too large for the stiffness or a force diverged.");
   needs_rebuild_ = total.max_disp2 > 0.25 * skin_ * skin_ || total.ejected > 0;
+}
+
+void Simulation::update_sleep(bool decide) {
+  const SleepOptions& so = options_.sleep;
+  if (!so.enabled) return;
+  auto& p = particles_;
+  const std::size_t n = p.size();
+  const std::uint8_t free = std::uint8_t(Motion::Free);
+  if (decide) {
+    const double sleep2 = so.sleep_speed * so.sleep_speed;
+    const double wake = so.wake_speed > 0.0 ? so.wake_speed : 10.0 * so.sleep_speed;
+    const double wake2 = wake * wake;
+    const std::uint32_t K = pairs_.slots_per_particle;
+    const std::uint32_t pad = std::uint32_t(pairs_.size());
+    auto speed2 = [&](std::size_t i) {
+      const double r = p.radius[i];
+      return p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i] +
+             r * r * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+    };
+    // Decide from the current states into new ones (no order dependence), then apply.
+    std::vector<std::uint8_t> next(n, 0);
+    std::vector<double> stopped((n + kParticleBlock - 1) / kParticleBlock, 0.0);
+    for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (p.motion[i] != free) continue;
+        const Eigen::Vector3d c(p.x[i], p.y[i], p.z[i]);
+        bool near = false;
+        for (const auto& b : boundaries_) near = near || (b->wakes_sleepers() && b->may_touch(c, p.radius[i], so.wake_distance));
+        if (p.asleep[i]) {
+          bool woken = near;
+          for (std::uint32_t k = 0; k < K && !woken; ++k) {
+            const std::uint32_t e = pairs_.slot[i * K + k], q = e >> 1;
+            if (q == pad) continue;
+            const std::uint32_t j = (e & 1u) ? pairs_.i[q] : pairs_.j[q];
+            woken = p.motion[j] == free && !p.asleep[j] && speed2(j) > wake2;
+          }
+          next[i] = woken ? 0 : 1;
+        } else {
+          const bool still = !near && speed2(i) < sleep2;
+          const std::uint16_t calm = still ? std::uint16_t(std::min<std::size_t>(p.calm[i] + 1u, 60000u)) : 0;
+          next[i] = calm >= so.calm_checks ? 1 : 0;
+          p.calm[i] = next[i] ? 0 : calm;
+          if (next[i]) stopped[blk] += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                                       0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+        }
+      }
+    });
+    for (double e : stopped) energy_.sleeping_kinetic += e;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (next[i] && !p.asleep[i]) p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+      if (!next[i]) p.calm[i] = p.asleep[i] ? 0 : p.calm[i];
+      p.asleep[i] = next[i];
+    }
+  }
+  // Chunks at rest: every sphere asleep, fixed or removed (and for pairs, both spheres).
+  auto at_rest = [&](std::uint32_t i) {
+    return p.motion[i] == free ? p.asleep[i] != 0 : p.motion[i] != std::uint8_t(Motion::Prescribed);
+  };
+  dormant_particle_chunk_.assign((n + kSleepChunk - 1) / kSleepChunk, 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!at_rest(std::uint32_t(i))) dormant_particle_chunk_[i / kSleepChunk] = 0;
+  const std::size_t np = pairs_.size();
+  dormant_pair_chunk_.assign((np + kSleepChunk - 1) / kSleepChunk, 1);
+  for (std::size_t q = 0; q < np; ++q)
+    if (!at_rest(pairs_.i[q]) || !at_rest(pairs_.j[q])) dormant_pair_chunk_[q / kSleepChunk] = 0;
 }
 
 std::uint32_t Simulation::slot(std::size_t sphere) const {

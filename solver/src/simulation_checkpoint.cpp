@@ -307,6 +307,7 @@ struct SimulationCheckpoint {
     ar(e.friction_dissipated);
     ar(e.local_damping_dissipated);
     ar(e.bond_breakage);
+    ar(e.ejected_kinetic);
     ar(e.boundary_work);
     ar(e.prescribed_work);
 
@@ -314,6 +315,7 @@ struct SimulationCheckpoint {
     ar(s.bonds_.intact);
     ar(s.bonds_.broken_tension);
     ar(s.bonds_.broken_shear);
+    ar(s.bonds_.removed_with_spheres);
     std::size_t broken = s.broken_.size();
     ar.count(broken, kBrokenBondBytes);
     ar.resize(s.broken_, broken);
@@ -333,6 +335,7 @@ struct SimulationCheckpoint {
     ar(st.rebuilds);
     ar(st.boundary_rebuilds);
     ar(st.resorts);
+    ar(st.ejected);
     ar(st.interacting_pair_steps);
     ar(st.listed_pair_steps);
     ar(st.min_critical_time_step);

@@ -66,6 +66,10 @@ class Boundary {
   double moved_since_build() const { return (pivot_ - pivot_at_build_).norm(); }
   void mark_neighbour_build() { pivot_at_build_ = pivot_; }
 
+  /// Whether sleeping spheres near this boundary wake (SleepOptions::wake_distance).
+  bool wakes_sleepers() const { return wakes_sleepers_; }
+  void set_wakes_sleepers(bool w) { wakes_sleepers_ = w; }
+
   const BoundaryLoads& loads() const { return loads_; }
   BoundaryLoads& mutable_loads() { return loads_; }
   /// The evolving state, and putting it back bit for bit (checkpoints). A shape that
@@ -87,6 +91,7 @@ class Boundary {
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity_ = Eigen::Vector3d::Zero();
   BoundaryLoads loads_;
+  bool wakes_sleepers_ = true;
 };
 
 /// Infinite plane through `point` (the pivot); spheres live on the side `normal` points to.

@@ -26,7 +26,8 @@
 
 namespace tbmdem::dem {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+/// Version 2: the ejected-sphere fields (energy, bond count, statistic) of the domain limit.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 
 /// Writes `simulation`'s state to `path` atomically (a killed run leaves the previous
 /// checkpoint or the new one, never half of one). `scene_tag`: an opaque string of

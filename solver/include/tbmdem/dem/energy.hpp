@@ -17,13 +17,15 @@ struct EnergyBudget {
   double local_damping_dissipated = 0.0;  ///< Cundall local damping
   double bond_breakage = 0.0;             ///< elastic energy released when bonds broke
   double ejected_kinetic = 0.0;           ///< kinetic energy of spheres stopped when they left the domain
+  double sleeping_kinetic = 0.0;          ///< kinetic energy of spheres stopped when they fell asleep
   double boundary_work = 0.0;             ///< work done by boundaries on the spheres
   double prescribed_work = 0.0;           ///< work done by velocity-prescribed spheres on the rest
 
   /// Mechanical energy in the spheres and pairs.
   double mechanical() const { return kinetic + elastic + gravity_potential; }
   double dissipated() const {
-    return damping_dissipated + friction_dissipated + local_damping_dissipated + bond_breakage + ejected_kinetic;
+    return damping_dissipated + friction_dissipated + local_damping_dissipated + bond_breakage + ejected_kinetic +
+           sleeping_kinetic;
   }
   /// Conserved total: mechanical + dissipated − work put in. Constant up to the integrator's error.
   double total() const { return mechanical() + dissipated() - boundary_work - prescribed_work; }

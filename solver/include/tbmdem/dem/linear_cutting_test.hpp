@@ -106,7 +106,8 @@ struct LinearCuttingResult {
   double block_length = 0.0, block_width = 0.0, block_depth = 0.0;  ///< m
   double first_cut_y = 0.0, second_cut_y = 0.0;                        ///< m
   double time_step = 0.0, wall_seconds = 0.0, packing_seconds = 0.0;
-  double awake_fraction = 1.0;  ///< mean share of spheres integrated per step (sleeping)
+  double awake_fraction = 1.0;  ///< mean share of free spheres integrated per step (sleeping)
+  std::uint64_t ejected = 0;    ///< spheres flung out of the domain (chips), then removed
 };
 
 /// Runs both passes. `progress` (if set) is called every few hundred steps.

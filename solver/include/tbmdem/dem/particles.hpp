@@ -41,6 +41,8 @@ struct ParticleArrays {
   std::vector<double> x_ref, y_ref, z_ref;  ///< centre at the last neighbour rebuild, m
   std::vector<std::uint32_t> id;   ///< the user's index of this sphere
   std::vector<std::uint8_t> motion;  ///< Motion as a byte
+  std::vector<std::uint8_t> asleep;  ///< 1: a free sphere at rest, not integrated (SleepOptions)
+  std::vector<std::uint16_t> calm;   ///< sleep checks in a row it was found at rest
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);

@@ -31,6 +31,23 @@
 
 namespace tbmdem::dem {
 
+/// Sleeping (DESIGN.md "model only what a scene requires"): a free sphere found at
+/// rest at `calm_checks` checks in a row, and not near a waking boundary, stops
+/// being integrated; pairs whose spheres are both at rest are not recomputed (their
+/// forces cannot change). It wakes when a waking boundary comes within
+/// `wake_distance` or a neighbour moves faster than `wake_speed`. Decisions are
+/// taken every `check_every` steps, the same on any thread count. Off by default;
+/// its effect on a scene's results must be measured, not assumed.
+struct SleepOptions {
+  bool enabled = false;
+  std::size_t check_every = 50;   ///< steps between sleep/wake decisions
+  std::size_t calm_checks = 4;    ///< checks in a row at rest before a sphere sleeps
+  double sleep_speed = 1e-3;      ///< m/s: |v| and |ω|·r below this count as at rest
+  double wake_speed = 0.0;        ///< m/s: a neighbour faster than this wakes a sleeper (0: 10 × sleep_speed)
+  double wake_distance = 0.0;     ///< m: sleepers within this of a waking boundary's surface wake
+  void validate() const;
+};
+
 struct SimulationOptions {
   double time_step = 0.0;       ///< Δt, s; 0 picks safety_factor·Δt_crit. A Δt above Δt_crit is refused.
   double safety_factor = 0.5;   ///< Δt = safety·Δt_crit when time_step is 0; in (0, 1]
@@ -44,6 +61,7 @@ struct SimulationOptions {
   Eigen::Vector3d domain_lower = Eigen::Vector3d::Zero();
   Eigen::Vector3d domain_upper = Eigen::Vector3d::Zero();
   bool has_domain() const { return (domain_lower.array() < domain_upper.array()).all(); }
+  SleepOptions sleep{};
 
   void validate() const;  ///< throws InputError
 };
@@ -65,6 +83,8 @@ struct RunStatistics {
   std::uint64_t boundary_rebuilds = 0;  ///< sphere–boundary list rebuilds alone
   std::uint64_t resorts = 0;
   std::uint64_t ejected = 0;            ///< free spheres that left the domain and were stopped
+  double awake_sphere_steps = 0.0;      ///< Σ over steps of free spheres integrated (sleeping)
+  double free_sphere_steps = 0.0;       ///< Σ over steps of free spheres
   double interacting_pair_steps = 0.0;  ///< Σ over steps of pairs bonded or touching
   double listed_pair_steps = 0.0;       ///< Σ over steps of pairs in the list
   double min_critical_time_step = 0.0;  ///< smallest Δt_crit estimated at any rebuild, s
@@ -171,6 +191,7 @@ class Simulation {
   void step_once(bool measure_energy);
   void rebuild_lists(bool allow_resort);
   void update_pair_constants();
+  void update_sleep(bool decide);
   std::uint32_t slot(std::size_t sphere) const;
   std::size_t bond_pairs_filtered(double range_factor, const std::function<bool(std::uint32_t, std::uint32_t)>& accept);
 
@@ -190,6 +211,9 @@ class Simulation {
   NeighbourSearch search_;
   std::vector<std::uint32_t> slot_of_sphere_;
   std::vector<PassSums> block_sums_;
+  std::vector<std::uint8_t> dormant_pair_chunk_;      ///< per kSleepChunk pairs: all spheres at rest
+  std::vector<std::uint8_t> dormant_particle_chunk_;  ///< per kSleepChunk spheres: all asleep, fixed or removed
+  std::size_t free_spheres_ = 0;
 
   double skin_ = 0.0;
   double dt_ = 0.0;

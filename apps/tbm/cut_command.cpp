@@ -1,0 +1,231 @@
+// tbm cut: the linear cutting test in DEM (issue 5) — a disc cutter rolls twice over
+// a bonded rock block, beside its own first groove; forces, specific energy, damage,
+// with the CSM model's numbers for the same case beside them.
+
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "command.hpp"
+#include "command_line.hpp"
+#include "model_inputs.hpp"
+#include "tbmdem/dem/cutting_presets.hpp"
+#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/dem/material.hpp"
+#include "tbmdem/models/atomic_write.hpp"
+#include "tbmdem/models/csm_model.hpp"
+#include "tbmdem/models/data_files.hpp"
+#include "tbmdem/models/preset_files.hpp"
+#include "tbmdem/models/specific_energy.hpp"
+#include "tbmdem/models/units.hpp"
+
+namespace tbmdem::app {
+
+namespace po = boost::program_options;
+using namespace tbmdem::dem;
+
+namespace {
+
+constexpr double kJoulesPerKwh = 3.6e6;
+
+nlohmann::ordered_json pass_json(const PassResult& r) {
+  nlohmann::ordered_json j;
+  j["normal_kN"] = r.normal.mean / 1e3;
+  j["rolling_kN"] = r.rolling.mean / 1e3;
+  j["side_kN"] = r.side.mean / 1e3;
+  j["normal_sd_kN"] = r.normal.standard_deviation / 1e3;
+  j["rolling_sd_kN"] = r.rolling.standard_deviation / 1e3;
+  j["side_sd_kN"] = r.side.standard_deviation / 1e3;
+  j["normal_peak_kN"] = r.normal.maximum / 1e3;
+  j["rolling_peak_kN"] = r.rolling.maximum / 1e3;
+  j["normal_p95_kN"] = r.normal.percentile95 / 1e3;
+  j["rolling_p95_kN"] = r.rolling.percentile95 / 1e3;
+  j["specific_energy_kWh_m3"] = r.specific_energy / kJoulesPerKwh;
+  j["specific_energy_by_volume_kWh_m3"] = r.specific_energy_by_volume / kJoulesPerKwh;
+  j["excavated_volume_cm3"] = r.excavated_volume * 1e6;
+  j["detached_particles"] = r.detached_particles;
+  j["broken_bonds_tension"] = r.broken_bonds_tension;
+  j["broken_bonds_shear"] = r.broken_bonds_shear;
+  j["steady_from_mm"] = r.steady_from * 1e3;
+  j["steady_to_mm"] = r.steady_to * 1e3;
+  j["steady_samples"] = r.steady_samples;
+  j["cutter_work_J"] = r.cutter_work;
+  j["steps"] = r.steps;
+  j["wall_seconds"] = r.wall_seconds;
+  return j;
+}
+
+std::string history_csv(const std::vector<ForceSample>& history) {
+  std::ostringstream out;
+  out << std::setprecision(8) << "pass,time_s,cutter_x_mm,normal_kN,rolling_kN,side_kN,broken_bonds,contacts\n";
+  for (const auto& s : history)
+    out << s.pass << ',' << s.time << ',' << s.cutter_x * 1e3 << ',' << s.normal / 1e3 << ',' << s.rolling / 1e3
+        << ',' << s.side / 1e3 << ',' << s.broken_bonds << ',' << s.contacts << '\n';
+  return out.str();
+}
+
+int run_cut(const std::vector<std::string>& args) {
+  std::string material_file = "granite-initial", preset_name = "paper", block = "auto", out_dir;
+  RockFlags rock_flags;
+  CutterFlags cutter_flags;
+  double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
+  std::uint64_t seed = 1;
+  int threads = tbb::info::default_concurrency();
+  bool json = false, no_sleep = false, progress_flag = false;
+
+  po::options_description options(
+      "tbm cut: the linear cutting test in DEM — a disc cutter rolls over a bonded rock block at penetration p\n"
+      "(pass 1, unrelieved), then beside that groove at spacing S (pass 2, relieved: the force at spacing S).\n"
+      "Forces are the reactions on the cutter: F_N up, F_R against the cut, F_S along the axle; means, spread\n"
+      "and peaks over each pass's steady part, SE = F_R/(p S) (eq. 1), and the CSM model's forces beside them.\n\n"
+      "options");
+  add_cutter_options(options, cutter_flags);
+  add_rock_options(options, rock_flags);
+  // clang-format off
+  options.add_options()
+      ("material", po::value(&material_file)->default_value(material_file), "DEM material file or preset name (data/materials)")
+      ("spacing-mm", po::value(&spacing_mm)->required(), "spacing S between the two grooves, mm (required)")
+      ("penetration-mm", po::value(&penetration_mm)->required(), "penetration p, mm (required)")
+      ("preset", po::value(&preset_name)->default_value(preset_name), "fidelity: coarse, paper or fine")
+      ("speed-m-s", po::value(&speed), "cutter speed, m/s (default: the preset's)")
+      ("block", po::value(&block)->default_value(block), "auto (sized from the scene) or paper (0.4 x 0.2 x 0.05 m)")
+      ("steady-mm", po::value(&steady_mm), "steady length of each pass, mm (auto block; default: the preset's)")
+      ("side-margin-mm", po::value(&side_mm), "rock beyond each outer groove edge, mm (default max(S, 40))")
+      ("depth-margin-mm", po::value(&below_mm), "rock below the cut, mm (default max(5p, 25))")
+      ("no-sleep", po::bool_switch(&no_sleep), "integrate every sphere every step (sleeping off)")
+      ("seed", po::value(&seed)->default_value(seed), "packing seed")
+      ("threads", po::value(&threads)->default_value(threads), "TBB threads")
+      ("out", po::value(&out_dir), "write summary.json and forces.csv into DIR")
+      ("progress", po::bool_switch(&progress_flag), "progress on stderr even when it is not a terminal")
+      ("json", po::bool_switch(&json), "print one JSON object on stdout")
+      ("help,h", "show this help");
+  // clang-format on
+  po::variables_map vm;
+  if (!parse_flags(args, options, vm)) return kExitOk;
+  require_in_range("--threads", threads, 1, 256);
+  if (block != "auto" && block != "paper")
+    throw InputError("--block = " + block + " is not allowed: it must be auto or paper.");
+
+  const CuttingPreset& preset = cutting_preset(preset_name);
+  const auto cutter = load_cutter_input(vm, cutter_flags);
+  const auto rock = load_rock_input(vm, rock_flags);
+  const auto material_path = models::resolve_preset_file(material_file, models::PresetKind::Material);
+  models::DemMaterial dem = models::load_dem_material(material_path);
+  if (preset.radius > 0.0) dem.radius_mean = preset.radius;
+  const LabMaterial material = make_lab_material(dem);
+
+  LinearCuttingOptions o;
+  o.spacing = models::units::from_mm(spacing_mm);
+  o.penetration = models::units::from_mm(penetration_mm);
+  o.speed = vm.count("speed-m-s") ? speed : preset.speed;
+  o.paper_block = block == "paper";
+  o.margins.steady_length = vm.count("steady-mm") ? models::units::from_mm(steady_mm) : preset.steady_length;
+  if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(side_mm);
+  if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
+  o.sleeping = !no_sleep;
+  o.seed = seed;
+  o.validate(cutter.value);
+
+  // The CSM model for the same case (the zero-cost cross-check).
+  models::CuttingGeometry geometry;
+  geometry.spacing = o.spacing;
+  geometry.penetration = o.penetration;
+  geometry.validate(cutter.value, "--spacing-mm", "--penetration-mm");
+  const models::CsmOptions csm;
+  const models::CsmForces cfm = models::csm_forces(rock.value, cutter.value, geometry, csm);
+
+  const bool show_progress = progress_flag || ::isatty(2);
+  auto progress = [&](const LinearCuttingProgress& p) {
+    if (!show_progress) return;
+    std::fprintf(stderr, "\rtbm cut: pass %d, cutter at %6.1f of %6.1f mm, simulated %.4f s, wall %.0f s, ETA %.0f s   ",
+                 p.pass, p.cutter_x * 1e3, p.pass_end_x * 1e3, p.simulated_time, p.wall_seconds, p.eta_seconds);
+    std::fflush(stderr);
+  };
+  tbb::task_arena arena(threads);
+  const LinearCuttingResult r = run_linear_cutting_test(material, cutter.value, o, &arena, progress);
+  if (show_progress) std::fprintf(stderr, "\n");
+
+  nlohmann::ordered_json j = pass_json(r.pass2);
+  j["pass1"] = pass_json(r.pass1);
+  j["spacing_mm"] = spacing_mm;
+  j["penetration_mm"] = penetration_mm;
+  j["spacing_to_penetration"] = spacing_mm / penetration_mm;
+  j["preset"] = preset.name;
+  j["speed_m_s"] = o.speed;
+  j["sleeping"] = o.sleeping;
+  j["awake_fraction"] = r.awake_fraction;
+  j["broken_bonds"] = r.broken_bonds.size();
+  j["bonds"] = r.bonds;
+  j["particles"] = r.particles;
+  j["ejected_particles"] = r.ejected;
+  j["sphere_radius_mm"] = dem.radius_mean * 1e3;
+  j["block_mm"] = {r.block_length * 1e3, r.block_width * 1e3, r.block_depth * 1e3};
+  j["cuts_y_mm"] = {r.first_cut_y * 1e3, r.second_cut_y * 1e3};
+  j["steps"] = r.steps;
+  j["time_step_s"] = r.time_step;
+  j["threads"] = threads;
+  j["seed"] = seed;
+  j["packing_seconds"] = r.packing_seconds;
+  j["wall_seconds"] = r.wall_seconds;
+  j["material"] = dem.name;
+  j["material_file"] = material_path.string();
+  j["cutter"] = cutter_json(cutter);
+  nlohmann::ordered_json c = csm_json(cfm, csm, cutter.value, geometry);
+  c["rock"] = rock.value.name;
+  c["specific_energy_kWh_m3"] = models::specific_energy(cfm.rolling, geometry) / kJoulesPerKwh;
+  j["cfm"] = c;
+
+  if (!out_dir.empty()) {
+    const std::filesystem::path dir(out_dir);
+    write_file_atomically(dir / "forces.csv", history_csv(r.history));
+    j["forces_file"] = (dir / "forces.csv").string();
+    write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
+  }
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  auto& out = std::cout;
+  out << "tbm cut: linear cutting test, " << material.law->name() << " material " << dem.name << " ("
+      << table_number(dem.radius_mean * 1e3, 3) << " mm spheres, preset " << preset.name << "), S "
+      << table_number(spacing_mm) << " mm, p " << table_number(penetration_mm) << " mm, v " << table_number(o.speed)
+      << " m/s\n  block " << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
+      << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, "
+      << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n\n";
+  out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";
+  auto line = [&](const std::string& name, double a, double b, double c_value, const std::string& unit) {
+    out << "  " << pad(name, 28) << pad(table_number(a), 12, true) << pad(table_number(b), 12, true)
+        << pad(std::isnan(c_value) ? "" : table_number(c_value), 12, true) << "  " << unit << "\n";
+  };
+  const double none = std::nan("");
+  line("normal force F_N (mean)", r.pass1.normal.mean / 1e3, r.pass2.normal.mean / 1e3, cfm.normal / 1e3, "kN");
+  line("rolling force F_R (mean)", r.pass1.rolling.mean / 1e3, r.pass2.rolling.mean / 1e3, cfm.rolling / 1e3, "kN");
+  line("side force F_S (mean)", r.pass1.side.mean / 1e3, r.pass2.side.mean / 1e3, none, "kN");
+  line("F_N peak (max / 95 %)", r.pass1.normal.maximum / 1e3, r.pass2.normal.maximum / 1e3, none, "kN");
+  line("F_N 95th percentile", r.pass1.normal.percentile95 / 1e3, r.pass2.normal.percentile95 / 1e3, none, "kN");
+  line("specific energy (eq. 1)", r.pass1.specific_energy / kJoulesPerKwh, r.pass2.specific_energy / kJoulesPerKwh,
+       c["specific_energy_kWh_m3"].get<double>(), "kWh/m³");
+  line("work / excavated volume", r.pass1.specific_energy_by_volume / kJoulesPerKwh,
+       r.pass2.specific_energy_by_volume / kJoulesPerKwh, none, "kWh/m³");
+  line("broken bonds", double(r.pass1.broken_bonds_tension + r.pass1.broken_bonds_shear),
+       double(r.pass2.broken_bonds_tension + r.pass2.broken_bonds_shear), none, "");
+  line("detached spheres", double(r.pass1.detached_particles), double(r.pass2.detached_particles), none, "");
+  line("steady part from", r.pass1.steady_from * 1e3, r.pass2.steady_from * 1e3, none, "mm");
+  line("steady part to", r.pass1.steady_to * 1e3, r.pass2.steady_to * 1e3, none, "mm");
+  return kExitOk;
+}
+
+}  // namespace
+
+const CommandRegistration kCutCommand("cut", "linear cutting test in DEM: forces of a disc cutter on bonded rock",
+                                      run_cut, 200);
+
+}  // namespace tbmdem::app
