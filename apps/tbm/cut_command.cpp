@@ -20,6 +20,8 @@
 #include "tbmdem/dem/cutting_presets.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
 #include "tbmdem/dem/material.hpp"
+#include "tbmdem/dem/disc_cutter_tool.hpp"
+#include "tbmdem/dem/vtk_output.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/data_files.hpp"
@@ -65,10 +67,12 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
 
 std::string history_csv(const std::vector<ForceSample>& history) {
   std::ostringstream out;
-  out << std::setprecision(8) << "pass,time_s,cutter_x_mm,normal_kN,rolling_kN,side_kN,broken_bonds,contacts\n";
+  out << std::setprecision(8)
+      << "pass,time_s,cutter_x_mm,normal_kN,rolling_kN,side_kN,broken_bonds,contacts,contact_dx_mm,contact_z_mm\n";
   for (const auto& s : history)
     out << s.pass << ',' << s.time << ',' << s.cutter_x * 1e3 << ',' << s.normal / 1e3 << ',' << s.rolling / 1e3
-        << ',' << s.side / 1e3 << ',' << s.broken_bonds << ',' << s.contacts << '\n';
+        << ',' << s.side / 1e3 << ',' << s.broken_bonds << ',' << s.contacts << ',' << s.contact_dx * 1e3 << ','
+        << s.contact_z * 1e3 << '\n';
   return out.str();
 }
 
@@ -77,6 +81,7 @@ int run_cut(const std::vector<std::string>& args) {
   RockFlags rock_flags;
   CutterFlags cutter_flags;
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
+  double vtk_every_mm = -1.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
   bool json = false, no_sleep = false, progress_flag = false;
@@ -104,6 +109,9 @@ int run_cut(const std::vector<std::string>& args) {
       ("seed", po::value(&seed)->default_value(seed), "packing seed")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir), "write summary.json and forces.csv into DIR")
+      ("vtk-every-mm", po::value(&vtk_every_mm),
+       "with --out: ParaView frames (DIR/vtk/*.pvd: spheres with damage and displacement, cracks, the cutter) every\n"
+       "X mm of cutter travel (0: the start and the end of each pass only)")
       ("progress", po::bool_switch(&progress_flag), "progress on stderr even when it is not a terminal")
       ("json", po::bool_switch(&json), "print one JSON object on stdout")
       ("help,h", "show this help");
@@ -132,6 +140,18 @@ int run_cut(const std::vector<std::string>& args) {
   if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
   o.sleeping = !no_sleep;
   o.seed = seed;
+  std::unique_ptr<VtkFrameSeries> frames;
+  if (vm.count("vtk-every-mm")) {
+    require_non_negative("--vtk-every-mm", vtk_every_mm);
+    if (out_dir.empty()) throw InputError("--vtk-every-mm was given without --out: the frames need a folder.");
+    o.frame_every = models::units::from_mm(vtk_every_mm);
+    const std::filesystem::path vtk_dir = std::filesystem::path(out_dir) / "vtk";
+    o.frame = [&frames, vtk_dir](const Simulation& sim, const DiscCutterTool& tool, int pass) {
+      if (pass == 0) frames = std::make_unique<VtkFrameSeries>(vtk_dir, capture_particle_reference(sim));
+      // The cutter's turn: the distance rolled from x = 0 over R (rolling without slip).
+      frames->write(sim, &tool, tool.pivot().x() / tool.radius());
+    };
+  }
   o.validate(cutter.value);
 
   // The CSM model for the same case (the zero-cost cross-check).
@@ -187,6 +207,7 @@ int run_cut(const std::vector<std::string>& args) {
     const std::filesystem::path dir(out_dir);
     write_file_atomically(dir / "forces.csv", history_csv(r.history));
     j["forces_file"] = (dir / "forces.csv").string();
+    if (frames) j["vtk_frames"] = frames->frames(), j["vtk_folder"] = frames->directory().string();
     write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
   }
   if (json) {

@@ -6,6 +6,8 @@
 namespace tbmdem::dem {
 
 namespace {
+constexpr double kPackedPartners = 6.0;  // contacts of a sphere in a dense random packing
+
 double pair_eigenvalue(const PairStiffness& k, double inv_mi, double inv_mj, double ai2_inv_Ii, double aj2_inv_Ij) {
   return std::max(k.normal * (inv_mi + inv_mj), k.tangential * (inv_mi + inv_mj + ai2_inv_Ii + aj2_inv_Ij));
 }
@@ -43,9 +45,11 @@ double estimate_critical_time_step(const ParticleArrays& p, const PairList& pair
   double w2_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = p.radius[i], inv_m = 1.0 / p.mass[i], a2I = r * r * p.inv_inertia[i];
-    double floor = pair_eigenvalue(law.stiffness(r, 2.0 * r, false), inv_m, inv_m, a2I, a2I);
+    // A loose sphere will touch others: at least kPackedPartners of its own size
+    // (a dense packing's coordination), plus a boundary.
+    double floor = kPackedPartners * pair_eigenvalue(law.stiffness(r, 2.0 * r, false), inv_m, inv_m, a2I, a2I);
     for (const auto& b : boundaries)
-      floor = std::max(floor, pair_eigenvalue(b->law().stiffness(r, r, false), inv_m, 0.0, a2I, 0.0));
+      floor += pair_eigenvalue(b->law().stiffness(r, r, false), inv_m, 0.0, a2I, 0.0) / double(boundaries.size());
     w2_max = std::max(w2_max, std::max(omega2[i], floor));
   }
   if (!(w2_max > 0.0)) return INFINITY;

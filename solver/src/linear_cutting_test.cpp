@@ -45,6 +45,7 @@ void LinearCuttingOptions::validate(const models::DiscCutter& cutter) const {
   require_in_range("cutter friction", cutter_friction, 0.0, 10.0);
   require_in_range("sample every (steps)", double(sample_every), 1.0, 1e6);
   require_in_range("safety factor", safety_factor, 0.0, 1.0, false, true);
+  require_non_negative("frame every (m)", frame_every);
   if (local_damping >= 0.0) require_in_range("local damping", local_damping, 0.0, 1.0, true, false);
   margins.validate();
   if (paper_block) {
@@ -177,7 +178,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     so.sleep.sleep_speed = kSleepSpeedFraction * o.speed;
     so.sleep.wake_distance = kWakeChords * chord;
     Simulation sim(spheres, material.law, so);
-    result.bonds = sim.bond_pairs_within(material.assembly.bond_range);
+    result.bonds = material.law->can_bond() ? sim.bond_pairs_within(material.assembly.bond_range) : 0;  // sand: none
     result.particles = sim.size();
 
     // Bonds per sphere at the start, for detachment (a sphere that lost its last bond).
@@ -213,8 +214,10 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(std::make_unique<DiscCutterTool>(
         "cutter", cutter_law, Eigen::Vector3d(x_start, y1, R - p), profile)));
     tool.set_rolling(Eigen::Vector3d(o.speed, 0, 0));
+    if (o.frame) o.frame(sim, tool, 0);
 
-    for (int pass = 1; pass <= 2; ++pass) {
+    const std::size_t cutter_index = sim.boundary_count() - 1;
+    for (int pass = 1; pass <= (o.second_pass ? 2 : 1); ++pass) {
       const auto pass_clock = Clock::now();
       const std::uint64_t step0 = sim.step();
       if (pass == 2) tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
@@ -224,19 +227,36 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       const std::size_t detached0 = detached(volume0);
       const std::size_t first_sample = result.history.size();
       std::size_t since_progress = 0;
+      double next_frame = x_start + o.frame_every;
       while (tool.lowest_point().x() < x_end) {
-        Eigen::Vector3d force = Eigen::Vector3d::Zero();
+        Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+        double weight = 0.0;
         std::size_t contacts = 0;
-        sim.run(o.sample_every, [&](const Simulation&) {
+        sim.run(o.sample_every, [&](const Simulation& s) {
           force += tool.loads().force;
           contacts = tool.loads().contacts;
+          // Where the cutter touches: contact points weighted by their force.
+          const auto& bp = s.boundary_pairs();
+          const Eigen::Vector3d low = tool.lowest_point();
+          for (std::size_t q = 0; q < bp.size(); ++q) {
+            if (bp.boundary[q] != cutter_index) continue;
+            const double f = std::sqrt(bp.fx[q] * bp.fx[q] + bp.fy[q] * bp.fy[q] + bp.fz[q] * bp.fz[q]);
+            moment += f * (Eigen::Vector3d(bp.cx[q], bp.cy[q], bp.cz[q]) - Eigen::Vector3d(low.x(), 0, 0));
+            weight += f;
+          }
         });
         force /= double(o.sample_every);
+        const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
         const BondCounts b = sim.bond_counts();
         result.history.push_back({pass, sim.time(), tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() *
                                                                               double(o.sample_every),
-                                  force.z(), -force.x(), force.y(), b.broken(), contacts});
+                                  force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(),
+                                  centroid.z()});
         since_progress += o.sample_every;
+        if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= next_frame) {
+          o.frame(sim, tool, pass);
+          next_frame += o.frame_every;
+        }
         if (progress && since_progress >= kProgressSteps) {
           since_progress = 0;
           const double done = (tool.lowest_point().x() - x_start) / (x_end - x_start);
@@ -246,6 +266,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
           progress({pass, tool.lowest_point().x(), x_end, sim.time(), wall, eta, std::size_t(sim.step())});
         }
       }
+      if (o.frame) o.frame(sim, tool, pass);
       // The pass's results.
       PassResult& r = pass == 1 ? result.pass1 : result.pass2;
       const std::vector<ForceSample> samples(result.history.begin() + std::ptrdiff_t(first_sample),

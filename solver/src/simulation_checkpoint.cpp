@@ -84,6 +84,12 @@ class Writer {
   void count(const std::size_t& n, std::size_t /*min_bytes*/) { (*this)(std::uint64_t(n)); }
   template <class V>
   void resize(const V&, std::size_t) {}
+  /// A variable-length array: its length, then its elements.
+  template <Raw T>
+  void list(const std::vector<T>& v) {
+    count(v.size(), sizeof(T));
+    array(v, v.size());
+  }
   /// Only restoring runs `apply` (to put back state that lives behind setters).
   template <class F>
   void restored(F&&) {}
@@ -124,6 +130,13 @@ class Reader {
   template <class V>
   void resize(V& v, std::size_t n) {
     v.resize(n);
+  }
+  template <Raw T>
+  void list(std::vector<T>& v) {
+    std::size_t n = 0;
+    count(n, sizeof(T));
+    v.resize(n);
+    array(v, n);
   }
   template <class F>
   void restored(F&& apply) {
@@ -242,8 +255,11 @@ struct SimulationCheckpoint {
     ar.array(p.z_ref, n);
     ar.array(p.id, n);
     ar.array(p.motion, n);
+    ar.array(p.asleep, n);
+    ar.array(p.calm, n);
 
-    // Sphere pairs: the state that survives rebuilds, then the last step's results.
+    // Sphere pairs: the state that survives rebuilds, then the last step's forces
+    // (pairs of a sleeping chunk keep theirs, and gather reads them again).
     auto& pr = s.pairs_;
     std::size_t pairs = pr.size();
     ar.count(pairs, kPairBytes);
@@ -295,8 +311,15 @@ struct SimulationCheckpoint {
       ar(b.loads.torque);
       ar(b.loads.contacts);
       ar(b.loads.work);
+      ar(b.wakes_sleepers);
       ar.restored([&] { boundary->set_state(b); });
     }
+
+    // Sleeping: which chunks of spheres and pairs are at rest, as the last update_sleep
+    // left them (stored, not derived: a set_motion since then is not in them yet).
+    ar.list(s.dormant_pair_chunk_);
+    ar.list(s.dormant_particle_chunk_);
+    ar(s.free_spheres_);
 
     // Energy budget.
     auto& e = s.energy_;
@@ -308,6 +331,7 @@ struct SimulationCheckpoint {
     ar(e.local_damping_dissipated);
     ar(e.bond_breakage);
     ar(e.ejected_kinetic);
+    ar(e.sleeping_kinetic);
     ar(e.boundary_work);
     ar(e.prescribed_work);
 
@@ -339,6 +363,8 @@ struct SimulationCheckpoint {
     ar(st.interacting_pair_steps);
     ar(st.listed_pair_steps);
     ar(st.min_critical_time_step);
+    ar(st.awake_sphere_steps);
+    ar(st.free_sphere_steps);
     ar(st.seconds.neighbour);
     ar(st.seconds.pair_forces);
     ar(st.seconds.boundary_forces);
@@ -417,6 +443,21 @@ struct SimulationCheckpoint {
       if (b.sphere_a >= n || b.sphere_b >= n || (b.mode != BreakMode::Tension && b.mode != BreakMode::Shear))
         refuse_malformed("records broken bond " + std::to_string(k) + " with spheres or a mode out of range");
     }
+  }
+
+  /// The sleeping chunk flags are indexed by sphere and pair: they must have the
+  /// lengths update_sleep gives them (it recomputes them here; the stored values are
+  /// then put back).
+  static void check_sleep_chunks(Simulation& s) {
+    std::vector<std::uint8_t> pairs = s.dormant_pair_chunk_, particles = s.dormant_particle_chunk_;
+    s.update_sleep(false);
+    if (s.dormant_pair_chunk_.size() != pairs.size() || s.dormant_particle_chunk_.size() != particles.size())
+      refuse_malformed("holds sleeping flags for " + std::to_string(particles.size()) + " sphere and " +
+                       std::to_string(pairs.size()) + " pair chunks where the engine has " +
+                       std::to_string(s.dormant_particle_chunk_.size()) + " and " +
+                       std::to_string(s.dormant_pair_chunk_.size()));
+    s.dormant_pair_chunk_.swap(pairs);
+    s.dormant_particle_chunk_.swap(particles);
   }
 
   /// Radius and mass by the user's sphere index: what makes two scenes of the same
@@ -512,6 +553,7 @@ struct SimulationCheckpoint {
       visit_state(r, s);
       r.finish();
       check_structure(s, pairs);
+      check_sleep_chunks(s);
       check_identity(s, before);
       derive(s);
     } catch (...) {

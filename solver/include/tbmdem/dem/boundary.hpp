@@ -32,6 +32,7 @@ struct BoundaryLoads {
 struct BoundaryState {
   Eigen::Vector3d pivot, pivot_at_build, velocity, angular_velocity;
   BoundaryLoads loads;
+  bool wakes_sleepers = true;
 };
 
 class Boundary {
@@ -74,13 +75,16 @@ class Boundary {
   BoundaryLoads& mutable_loads() { return loads_; }
   /// The evolving state, and putting it back bit for bit (checkpoints). A shape that
   /// adds evolving state of its own must add it to BoundaryState.
-  BoundaryState state() const { return {pivot_, pivot_at_build_, velocity_, angular_velocity_, loads_}; }
+  BoundaryState state() const {
+    return {pivot_, pivot_at_build_, velocity_, angular_velocity_, loads_, wakes_sleepers_};
+  }
   void set_state(const BoundaryState& s) {
     pivot_ = s.pivot;
     pivot_at_build_ = s.pivot_at_build;
     velocity_ = s.velocity;
     angular_velocity_ = s.angular_velocity;
     loads_ = s.loads;
+    wakes_sleepers_ = s.wakes_sleepers;
   }
 
  private:

@@ -26,8 +26,8 @@
 
 namespace tbmdem::dem {
 
-/// Version 2: the ejected-sphere fields (energy, bond count, statistic) of the domain limit.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+/// Version 2: the ejected-sphere fields of the domain limit; 3: sleeping.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 /// Writes `simulation`'s state to `path` atomically (a killed run leaves the previous
 /// checkpoint or the new one, never half of one). `scene_tag`: an opaque string of

@@ -40,6 +40,12 @@ struct FixedBlock {
   double length = 0.4, width = 0.2, depth = 0.05;  ///< m
 };
 
+class DiscCutterTool;
+
+/// Called once when the block is bonded (pass 0, before any cut), then every
+/// `frame_every` of cutter travel and at the end of each pass: output frames (VTK).
+using CuttingFrameCallback = std::function<void(const Simulation&, const DiscCutterTool&, int pass)>;
+
 struct LinearCuttingOptions {
   double spacing = 0.08;        ///< S, m
   double penetration = 0.006;   ///< p, m
@@ -55,6 +61,9 @@ struct LinearCuttingOptions {
   /// throws single spheres out at 10–20 m/s and shatters the block far from the cutter.
   double local_damping = -1.0;
   bool sleeping = true;                ///< particles far from the cutter and at rest are not integrated
+  bool second_pass = true;             ///< false: the unrelieved pass only (quick checks)
+  double frame_every = 0.0;            ///< m of cutter travel between frames (0: start and pass ends only)
+  CuttingFrameCallback frame;          ///< output frames, if set
   std::size_t sample_every = 20;       ///< steps per force sample (forces are averaged over them)
   std::uint64_t seed = 1;              ///< packing seed
   double safety_factor = 0.5;          ///< Δt / Δt_crit
@@ -75,6 +84,8 @@ struct ForceSample {
   double side;          ///< F_S, N
   std::size_t broken_bonds;
   std::size_t contacts; ///< spheres touching the cutter
+  double contact_dx;    ///< force-weighted mean contact point, x relative to the lowest point, m
+  double contact_z;     ///< its height, m (the rock's top is z = 0)
 };
 
 struct PassResult {
