@@ -6,7 +6,7 @@
 namespace tbmdem::dem {
 
 namespace {
-constexpr double kPackedPartners = 6.0;  // contacts of a sphere in a dense random packing
+constexpr double kNearGap = 0.05;  // gap, as a fraction of r_i + r_j, of a neighbour that counts as nearly touching
 
 double pair_eigenvalue(const PairStiffness& k, double inv_mi, double inv_mj, double ai2_inv_Ii, double aj2_inv_Ij) {
   return std::max(k.normal * (inv_mi + inv_mj), k.tangential * (inv_mi + inv_mj + ai2_inv_Ii + aj2_inv_Ij));
@@ -18,12 +18,14 @@ double estimate_critical_time_step(const ParticleArrays& p, const PairList& pair
                                    const std::vector<std::unique_ptr<Boundary>>& boundaries) {
   const std::size_t n = p.size();
   std::vector<double> omega2(n, 0.0);
+  std::vector<std::uint32_t> near(n, 0);  // listed neighbours closer than (1 + kNearGap)(r_i + r_j)
   for (std::size_t q = 0; q < pairs.size(); ++q) {
     const std::uint32_t i = pairs.i[q], j = pairs.j[q];
     const double ri = p.radius[i], rj = p.radius[j];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
     const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
     const bool bonded = pairs.bonded[q] != 0;
+    if (d < (1.0 + kNearGap) * (ri + rj)) ++near[i], ++near[j];
     // Pairs merely listed (within the skin, not touching) do not count: the
     // estimate must not depend on the skin. Every sphere still gets the floor below.
     if (!bonded && d >= ri + rj) continue;
@@ -45,9 +47,10 @@ double estimate_critical_time_step(const ParticleArrays& p, const PairList& pair
   double w2_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = p.radius[i], inv_m = 1.0 / p.mass[i], a2I = r * r * p.inv_inertia[i];
-    // A loose sphere will touch others: at least kPackedPartners of its own size
-    // (a dense packing's coordination), plus a boundary.
-    double floor = kPackedPartners * pair_eigenvalue(law.stiffness(r, 2.0 * r, false), inv_m, inv_m, a2I, a2I);
+    // A loose sphere will touch the neighbours that are nearly touching it now (an
+    // unbonded bed packs tighter under load), at least one of its own size, plus a boundary.
+    const double partners = std::max<double>(1.0, near[i]);
+    double floor = partners * pair_eigenvalue(law.stiffness(r, 2.0 * r, false), inv_m, inv_m, a2I, a2I);
     for (const auto& b : boundaries)
       floor += pair_eigenvalue(b->law().stiffness(r, r, false), inv_m, 0.0, a2I, 0.0) / double(boundaries.size());
     w2_max = std::max(w2_max, std::max(omega2[i], floor));

@@ -6,9 +6,9 @@
 // (normal mode; tangential mode with both spins). By Cauchy–Schwarz,
 // ω_max² ≤ max_i Σ_{p∋i} λ_p, which for equal spheres and normal springs is the
 // Σ 2k/m rule. Then Δt_crit = 2/ω_max·(√(1+ζ²) − ζ) for damping ratio ζ.
-// Every sphere is also assumed to meet at least six partners of its own size (a
-// dense packing's coordination) and a boundary, so that an unbonded bed that packs
-// tighter, or a free-flying sphere, still has a safe limit.
+// Every sphere is also assumed to touch as many partners of its own size as it has
+// neighbours within 5 % of contact (at least one), and a boundary: an unbonded bed
+// that packs tighter under load, or a free-flying sphere, still has a safe limit.
 
 #include <memory>
 #include <vector>
