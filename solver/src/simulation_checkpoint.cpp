@@ -200,10 +200,10 @@ struct SimulationCheckpoint {
   // ---------------------------------------------------------------------------
   // THE FIELD LIST: every field of a Simulation that evolves in a run, in file
   // order. save_state and restore_state both run this one function (Writer or
-  // Reader; Sim is const Simulation or Simulation), so a new evolving field — e.g.
-  // the per-particle awake flags of sleeping — is one line here (and a bump of
-  // kCheckpointFormatVersion). Not stored, because restore derives them exactly
-  // (derive() below) or the next step recomputes them before reading them:
+  // Reader; Sim is const Simulation or Simulation), so a new evolving field — a
+  // per-particle array, a counter, a member of Simulation — is one line here (and a
+  // bump of kCheckpointFormatVersion). Not stored, because restore derives them
+  // exactly (derive() below) or the next step recomputes them before reading them:
   //   slot_of_sphere_              from particles_.id, as rebuild_lists does
   //   pairs_.stiffness, .damping   ContactLaw::update_constants, a pure function of
   //                                radii, masses, bonded and L0 (as at every rebuild)

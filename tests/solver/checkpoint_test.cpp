@@ -33,6 +33,10 @@ using ::testing::HasSubstr;
 namespace {
 
 using SceneFactory = std::function<std::unique_ptr<Simulation>()>;
+/// How a scene advances a Simulation by some steps (a scene may change boundaries
+/// between run() calls). The default: one run() call.
+using Driver = std::function<void(Simulation&, std::size_t)>;
+void run_plain(Simulation& sim, std::size_t steps) { sim.run(steps); }
 
 std::filesystem::path temp_file(const std::string& name) {
   return std::filesystem::path(::testing::TempDir()) /
@@ -206,7 +210,10 @@ constexpr char kBreakingTag[] = "benchmark 1500 spheres, platen 1 m/s";
 /// so boundary-only list rebuilds, wall friction and cutter loads all carry across
 /// a checkpoint; and a domain that ends 0.02 mm above the highest centre, so spheres
 /// the cutter throws up are removed from the scene.
-std::unique_ptr<Simulation> boundary_scene(const SleepOptions& sleep = {}) {
+/// `cutter_gap`: the cutter's lowest point above the cube's top face (side) if > 0,
+/// else at the highest sphere's centre plus the mean radius.
+std::unique_ptr<Simulation> boundary_scene_with(const SleepOptions& sleep, double press_speed,
+                                                const Eigen::Vector3d& cutter_velocity, double cutter_gap) {
   static const Packing packing = cube_packing(700, 0.5e-3, 5);
   double side = 0.0, top = 0.0;  // the cube's edge; the highest centre
   for (std::size_t k = 0; k < packing.size(); ++k) {
@@ -223,61 +230,103 @@ std::unique_ptr<Simulation> boundary_scene(const SleepOptions& sleep = {}) {
   auto sim = std::make_unique<Simulation>(make_spheres(packing, kRockDensity), benchmark_granite_law(), o);
   EXPECT_GT(sim->bond_pairs_within(kDefaultBondRange), packing.size());
   const auto wall_law = make_frictional_contact_law({60e9, 0.3, 0.5}, {0.05});
-  sim->add_boundary(std::make_unique<PlanarWall>("floor", wall_law, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
+  sim->add_boundary(std::make_unique<PlanarWall>("floor", wall_law, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()))
+      .set_wakes_sleepers(!sleep.enabled);
   Boundary& press = sim->add_boundary(std::make_unique<PlanarWall>(
       "press", wall_law, Eigen::Vector3d(side + 0.02e-3, 0, 0), -Eigen::Vector3d::UnitX()));
-  press.set_velocity(Eigen::Vector3d(-5.0, 0, 0));
+  press.set_velocity(Eigen::Vector3d(-press_speed, 0, 0));
   const DiscCutterProfile profile(0.02, 0.003, 0.0008, 0.2, 0.008);
   auto cutter = std::make_unique<DiscCutterTool>(
-      "cutter", wall_law, Eigen::Vector3d(0.25 * side, 0.5 * side, side + 0.02 + 0.02e-3), profile);
-  cutter->set_rolling(Eigen::Vector3d(10.0, 0, -10.0));
+      "cutter", wall_law,
+      Eigen::Vector3d(0.25 * side, 0.5 * side, 0.02 + (cutter_gap > 0.0 ? side + cutter_gap : top + 0.5e-3)), profile);
+  cutter->set_rolling(cutter_velocity);
   sim->add_boundary(std::move(cutter));
   return sim;
 }
 
+std::unique_ptr<Simulation> boundary_scene() {
+  return boundary_scene_with(SleepOptions{}, 5.0, Eigen::Vector3d(10.0, 0, -10.0), 0.02e-3);
+}
+
 constexpr char kBoundaryTag[] = "cube 700 spheres, floor, press, cutter";
 
-/// The same with sleeping: decisions every 20 steps, asleep after 2 calm checks, so
-/// most of the cube sleeps at once and the cutter's and the press's waves wake it.
+/// The same, gentler (the press still, the cutter slower), with sleeping: decisions
+/// every 20 steps, asleep after 3 calm checks, so most of the cube sleeps at once and
+/// the cutter's waves wake part of it. The floor does not wake sleepers; the press
+/// does until drive_sleeping switches that off.
 std::unique_ptr<Simulation> sleeping_scene() {
   SleepOptions sleep;
   sleep.enabled = true;
   sleep.check_every = 20;
-  sleep.calm_checks = 2;
-  sleep.sleep_speed = 0.02;
+  sleep.calm_checks = 3;
+  sleep.sleep_speed = 0.2;
+  sleep.wake_speed = 3.0;
   sleep.wake_distance = 0.5e-3;
-  return boundary_scene(sleep);
+  return boundary_scene_with(sleep, 0.0, Eigen::Vector3d(3.0, 0, -3.0), 0.02e-3);
 }
 
 constexpr char kSleepingTag[] = "cube 700 spheres, floor, press, cutter, sleeping";
+
+/// The sleeping scene's driver: at step 680 the press stops waking sleepers (a boundary
+/// setting changed mid-run, which a checkpoint must carry), so the resting spheres
+/// beside it start counting calm checks at the decision of step 700.
+void drive_sleeping(Simulation& sim, std::size_t steps) {
+  constexpr std::uint64_t kToggle = 680;
+  const std::uint64_t from = sim.step();
+  if (from < kToggle && from + steps >= kToggle) {
+    sim.run(kToggle - from);
+    sim.boundary(1).set_wakes_sleepers(false);
+    if (from + steps > kToggle) sim.run(from + steps - kToggle);
+  } else {
+    sim.run(steps);
+  }
+}
 
 struct ResumeResult {
   std::unique_ptr<Simulation> straight, resumed;
   BondCounts bonds_at_checkpoint;
   RunStatistics statistics_at_checkpoint;
+  std::size_t asleep_at_checkpoint = 0, calming_at_checkpoint = 0;  // awake, calm counter > 0
 };
 
-/// Runs `total` steps straight in one call, and the same scene to `at`, checkpointed
+struct ResumeOptions {
+  bool run_straight = true;    ///< also run the straight reference
+  bool split_straight = false; ///< ... as two drives, to `at` and on (see the sleeping test)
+  tbb::task_arena* save_arena = nullptr;
+  tbb::task_arena* resume_arena = nullptr;
+  Driver drive = run_plain;
+};
+
+/// Runs `total` steps straight (one drive), and the same scene to `at`, checkpointed
 /// to a file, restored into a fresh build and run to `total`; checks on the way that
 /// the restored Simulation holds exactly the checkpointed state.
 ResumeResult straight_and_resumed(const SceneFactory& make, const char* tag, std::size_t at, std::size_t total,
-                                  bool run_straight = true, tbb::task_arena* save_arena = nullptr,
-                                  tbb::task_arena* resume_arena = nullptr) {
+                                  const ResumeOptions& o = {}) {
   ResumeResult r;
-  if (run_straight) {
+  if (o.run_straight) {
     r.straight = make();
-    r.straight->run(total);
+    if (o.split_straight) {
+      o.drive(*r.straight, at);
+      o.drive(*r.straight, total - at);
+    } else {
+      o.drive(*r.straight, total);
+    }
   }
   const auto path = temp_file("resume_" + std::to_string(at));
   std::unique_ptr<Simulation> first;
   auto build_and_run = [&] {
     first = make();
-    first->run(at);
+    o.drive(*first, at);
     write_checkpoint(*first, path, tag);
     r.bonds_at_checkpoint = first->bond_counts();
     r.statistics_at_checkpoint = first->statistics();
+    const ParticleArrays& p = first->particles();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      r.asleep_at_checkpoint += p.asleep[k];
+      r.calming_at_checkpoint += !p.asleep[k] && p.calm[k] > 0;
+    }
   };
-  save_arena ? save_arena->execute(build_and_run) : build_and_run();
+  o.save_arena ? o.save_arena->execute(build_and_run) : build_and_run();
   auto resume = [&] {
     r.resumed = make();
     read_checkpoint(*r.resumed, path, tag);
@@ -287,9 +336,9 @@ ResumeResult straight_and_resumed(const SceneFactory& make, const char* tag, std
     EXPECT_EQ(bytes_of(*r.resumed, tag), read_bytes(path));
     expect_identical(*first, *r.resumed, "restored at step " + std::to_string(at));
     first.reset();  // nothing of the run that saved is used from here on
-    r.resumed->run(total - at);
+    o.drive(*r.resumed, total - at);
   };
-  resume_arena ? resume_arena->execute(resume) : resume();
+  o.resume_arena ? o.resume_arena->execute(resume) : resume();
   std::filesystem::remove(path);
   return r;
 }
@@ -377,12 +426,13 @@ std::size_t first_before(const std::vector<std::uint64_t>& counter, std::size_t 
 /// A chain of runs of `every` steps, each in a new Simulation restored from the
 /// previous one's checkpoint (in memory), alternating between two objects so that
 /// restores go into fresh and into already-run Simulations alike.
-std::unique_ptr<Simulation> chained(const SceneFactory& make, const char* tag, std::size_t every, std::size_t total) {
+std::unique_ptr<Simulation> chained(const SceneFactory& make, const char* tag, std::size_t every, std::size_t total,
+                                    const Driver& drive = run_plain) {
   std::unique_ptr<Simulation> sims[2] = {make(), make()};
   std::size_t done = 0, k = 0;
   while (done < total) {
     const std::size_t steps = std::min(every, total - done);
-    sims[k]->run(steps);
+    drive(*sims[k], steps);
     done += steps;
     if (done == total) break;
     const std::string bytes = bytes_of(*sims[k], tag);
@@ -413,7 +463,7 @@ TEST(Checkpoint, CheckpointsEvery137StepsAndAroundRebuildsEqualTheStraightRun) {
   for (const auto& [at, label] : {std::pair{before_rebuild, "right before a rebuild"},
                                   std::pair{before_rebuild + 1, "right after a rebuild"},
                                   std::pair{before_resort, "right before a re-sort"}}) {
-    const ResumeResult r = straight_and_resumed(breaking_scene, kBreakingTag, at, kProbe, false);
+    const ResumeResult r = straight_and_resumed(breaking_scene, kBreakingTag, at, kProbe, {.run_straight = false});
     expect_identical(*t.end, *r.resumed, std::string(label) + " (step " + std::to_string(at) + ")");
   }
 
@@ -421,7 +471,8 @@ TEST(Checkpoint, CheckpointsEvery137StepsAndAroundRebuildsEqualTheStraightRun) {
   // (boundary_rebuilds counts the boundary-only rebuilds: steps without a full one)
   const std::size_t before_boundary = first_before(b.boundary_rebuilds, 1);
   ASSERT_EQ(b.rebuilds[before_boundary + 1], b.rebuilds[before_boundary]);
-  const ResumeResult r = straight_and_resumed(boundary_scene, kBoundaryTag, before_boundary, kProbe, false);
+  const ResumeResult r = straight_and_resumed(boundary_scene, kBoundaryTag, before_boundary, kProbe,
+                                                {.run_straight = false});
   expect_identical(*b.end, *r.resumed, "right before a boundary-only rebuild (step " +
                                            std::to_string(before_boundary) + ")");
   expect_identical(*b.end, *chained(boundary_scene, kBoundaryTag, 137, kProbe), "boundary scene, 137-step chain");
@@ -430,16 +481,25 @@ TEST(Checkpoint, CheckpointsEvery137StepsAndAroundRebuildsEqualTheStraightRun) {
               before_rebuild, before_rebuild + 1, before_resort, before_boundary);
 }
 
-// (6) Sleeping: the same scene with sleeping on, checkpointed between two sleep
+// (3b) Sleeping: the boundary scene with sleeping on, checkpointed between two sleep
 // decisions (step 710; decisions every 20 steps) and every 137 steps, resumes to the
-// straight run's bits — asleep flags, calm counters, the chunks skipped at rest and
-// the forces their pairs keep. Spheres must be asleep at the checkpoint and wake or
-// fall asleep after it.
+// uninterrupted run's bits — asleep flags, calm counters, the chunks skipped at rest
+// and the forces their pairs keep, and a boundary's wakes_sleepers set mid-run (the
+// fresh build has the old setting). Spheres must be asleep and others counting calm
+// checks at the checkpoint, and spheres must wake and sleep after it.
+// With sleeping on, the step that ends a run() call (it measures the energy) also
+// computes the pairs at rest, so the pair statistics (interacting pair-steps) depend
+// on where run() calls end: the uninterrupted runs here end their run() calls at the
+// same steps as the checkpointed ones (as a scene that checkpoints between its
+// sampling runs does).
 TEST(Checkpoint, SleepingSceneResumedBetweenDecisionsEqualsTheStraightRun) {
-  ResumeResult r = straight_and_resumed(sleeping_scene, kSleepingTag, 710, 1400);
+  ResumeResult r = straight_and_resumed(sleeping_scene, kSleepingTag, 710, 1400,
+                                        {.split_straight = true, .drive = drive_sleeping});
   const RunStatistics& half = r.statistics_at_checkpoint;
   const RunStatistics& end = r.straight->statistics();
   ASSERT_LT(half.awake_sphere_steps, 0.9 * half.free_sphere_steps) << "spheres sleep before the checkpoint";
+  EXPECT_GT(r.asleep_at_checkpoint, 0u);
+  EXPECT_GT(r.calming_at_checkpoint, 0u) << "awake spheres count calm checks across the checkpoint";
   const double awake_after = end.awake_sphere_steps - half.awake_sphere_steps;
   const double free_after = end.free_sphere_steps - half.free_sphere_steps;
   EXPECT_LT(awake_after, free_after) << "spheres sleep after the checkpoint";
@@ -447,11 +507,19 @@ TEST(Checkpoint, SleepingSceneResumedBetweenDecisionsEqualsTheStraightRun) {
   std::size_t asleep = 0;
   for (auto a : r.straight->particles().asleep) asleep += a;
   EXPECT_GT(asleep, 0u);
+  EXPECT_FALSE(r.resumed->boundary(1).wakes_sleepers()) << "the press's mid-run setting came with the checkpoint";
   expect_identical(*r.straight, *r.resumed, "sleeping, resumed at 710");
-  expect_identical(*r.straight, *chained(sleeping_scene, kSleepingTag, 137, 1400), "sleeping, 137-step chain");
+
+  auto split = sleeping_scene();
+  for (std::size_t done = 0; done < 1400; done += 137) drive_sleeping(*split, std::min<std::size_t>(137, 1400 - done));
+  expect_identical(*split, *chained(sleeping_scene, kSleepingTag, 137, 1400, drive_sleeping),
+                   "sleeping, 137-step chain");
   std::printf("sleeping scene: %.0f %% of free sphere-steps integrated before the checkpoint, %.0f %% after; "
-              "%zu spheres asleep at the end\n",
-              100.0 * half.awake_sphere_steps / half.free_sphere_steps, 100.0 * awake_after / free_after, asleep);
+              "%zu spheres asleep and %zu counting calm checks at the checkpoint, %zu asleep at the end; the "
+              "137-step split %s the trajectory\n",
+              100.0 * half.awake_sphere_steps / half.free_sphere_steps, 100.0 * awake_after / free_after,
+              r.asleep_at_checkpoint, r.calming_at_checkpoint, asleep,
+              split->state_hash() == r.straight->state_hash() ? "does not change" : "changes");
 }
 
 // (4) Saved on one thread, resumed on two (and the other way round): the same bits
@@ -463,9 +531,11 @@ TEST(Checkpoint, ResumeOnAnotherThreadCountGivesTheSameBits) {
     straight = breaking_scene();
     straight->run(1200);
   });
-  const ResumeResult a = straight_and_resumed(breaking_scene, kBreakingTag, 600, 1200, false, &one, &two);
+  const ResumeResult a = straight_and_resumed(breaking_scene, kBreakingTag, 600, 1200,
+                                                {.run_straight = false, .save_arena = &one, .resume_arena = &two});
   expect_identical(*straight, *a.resumed, "saved on 1 thread, resumed on 2");
-  const ResumeResult b = straight_and_resumed(breaking_scene, kBreakingTag, 600, 1200, false, &two, &one);
+  const ResumeResult b = straight_and_resumed(breaking_scene, kBreakingTag, 600, 1200,
+                                                {.run_straight = false, .save_arena = &two, .resume_arena = &one});
   expect_identical(*straight, *b.resumed, "saved on 2 threads, resumed on 1");
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // Checkpoints of a Simulation (issue 5: "--resume continues a killed run to bitwise
 // the same result"). A checkpoint holds every field of the engine that evolves in a
-// run — particle arrays, the pair lists' persistent state and last results, each
-// boundary's motion and loads, the energy budget, bond counts, broken bonds, run
-// statistics, step, time and Δt — but no shapes and no laws: it is restored into a
-// Simulation the caller builds from the same spheres, law, options and boundaries
-// (the same count and order), typically before its first run. That Simulation then
-// continues bitwise as the saved one would have, on any thread count.
+// run — particle arrays (sleeping flags included), the pair lists' persistent state
+// and last forces, each boundary's motion, loads and wake setting, the sleeping
+// chunks, the energy budget, bond counts, broken bonds, run statistics, step, time
+// and Δt — but no shapes and no laws: it is restored into a Simulation the caller
+// builds from the same spheres, law, options and boundaries (the same count and
+// order), typically before its first run. That Simulation then continues bitwise as
+// the saved one would have, on any thread count. (With sleeping on, the statistic
+// of interacting pair-steps also depends on where run() calls end: checkpoint
+// between run() calls the uninterrupted run would also make.)
 //
 // Format (version kCheckpointFormatVersion), little-endian as in memory:
 //   "TBMDEMCK"  u32 version  u32 byte-order mark 0x01020304  u64 payload bytes
