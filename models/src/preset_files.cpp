@@ -121,6 +121,10 @@ T parse_preset(std::string_view text, std::string_view source, std::string_view 
   }
   for (const auto& f : fields) {
     const toml::node* node = table.get(f.key);
+    if (!node && f.optional) {
+      f.assign(object, f.default_value, f.key);
+      continue;
+    }
     if (!node)
       throw InputError(where + ": the " + std::string(kind) + " file lacks the required key '" + std::string(f.key) +
                        "' (" + std::string(f.meaning) + ").");

@@ -1,11 +1,16 @@
 #include "tbmdem/dem/material.hpp"
 
 #include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
 
 ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   m.validate(m.name.empty() ? "material" : m.name);
+  if (m.law != "mohr-coulomb" && m.bond_friction_coefficient != 0.0)
+    throw InputError((m.name.empty() ? std::string("material") : m.name) + ": bond_friction_coefficient = " +
+                     format_number(m.bond_friction_coefficient) + " is not allowed with law " + m.law +
+                     ": it must be 0 unless the law is mohr-coulomb.");
   LawParameters parameters{{"youngs_modulus_Pa", m.bond_youngs_modulus},
                            {"stiffness_ratio", m.stiffness_ratio},
                            {"friction", m.friction},
@@ -14,6 +19,7 @@ ContactLawPtr make_contact_law(const models::DemMaterial& m) {
     parameters["tensile_strength_Pa"] = m.bond_tensile_strength;
     parameters["shear_strength_Pa"] = m.bond_shear_strength;
   }
+  if (m.law == "mohr-coulomb") parameters["bond_friction_coefficient"] = m.bond_friction_coefficient;
   return tbmdem::dem::make_contact_law(m.law, parameters);
 }
 

@@ -21,6 +21,7 @@ struct DemMaterial {
   double stiffness_ratio = 0.0;      ///< k_t/k_n
   double bond_tensile_strength = 0.0;  ///< σ_b, Pa: R_n = σ_b·A (eq. 14)
   double bond_shear_strength = 0.0;    ///< τ_b, Pa: R_t = τ_b·A (eq. 15)
+  double bond_friction_coefficient = 0.0;  ///< tan φ_b of a mohr-coulomb bond (optional key, 0 otherwise)
   double friction = 0.0;             ///< μ of unbonded contacts (eq. 17)
   double density = 0.0;              ///< sphere density, kg/m³
   double damping_ratio = 0.0;        ///< contact damping, fraction of critical

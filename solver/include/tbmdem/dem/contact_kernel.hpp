@@ -12,6 +12,7 @@
 
 #include "tbmdem/dem/coulomb_contact.hpp"
 #include "tbmdem/dem/elastic_brittle_bond.hpp"
+#include "tbmdem/dem/mohr_coulomb_bond.hpp"
 #include "tbmdem/dem/pair_kinematics.hpp"
 #include "tbmdem/dem/viscous_damping.hpp"
 
@@ -133,6 +134,8 @@ struct ContactKernel {
 
 /// The paper's law: elastic-brittle bonds, then Coulomb contacts.
 using ElasticBrittleKernel = ContactKernel<ElasticBrittleBond>;
+/// Bonds with Mohr–Coulomb shear strength, then Coulomb contacts.
+using MohrCoulombKernel = ContactKernel<MohrCoulombBond>;
 /// Unbonded frictional contact only (boundaries, granular beds).
 using FrictionalContactKernel = ContactKernel<NoBond>;
 
