@@ -22,6 +22,7 @@ add_library(tbmdem_solver
   src/brazilian_test.cpp
   src/diametral_compression.cpp
   src/material.cpp
+  src/lab_properties.cpp
   src/linear_cutting_test.cpp
   src/cutting_presets.cpp
 )
