@@ -184,14 +184,22 @@ void expect_identical(const Simulation& a, const Simulation& b, const std::strin
 /// per process and read back from a file (the same packing for every build). Re-sorts
 /// every 3 rebuilds, so checkpoints also fall just before and after re-sorts.
 const std::string& benchmark_packing_file() {
-  static const std::string path = [] {
+  struct File {  // removed when the test program ends
+    std::string path;
+    ~File() {
+      std::error_code ec;
+      std::filesystem::remove(path, ec);
+    }
+  };
+  static const File file{temp_file("benchmark_packing").string() + ".txt"};
+  static const bool written = [] {
     BenchmarkSceneOptions o;
     o.particles = 1500;
-    const std::string p = temp_file("benchmark_packing").string() + ".txt";
-    write_packing(build_benchmark_scene(o).packing, p);
-    return p;
+    write_packing(build_benchmark_scene(o).packing, file.path);
+    return true;
   }();
-  return path;
+  (void)written;
+  return file.path;
 }
 
 std::unique_ptr<Simulation> breaking_scene() {
