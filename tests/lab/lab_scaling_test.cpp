@@ -111,18 +111,32 @@ TEST(LabScaling, TooSmallSpecimensAreRefused) {
 }
 
 // Quasi-static: halving the strain rate moves the UCS peak by less than 2 %.
+// One specimen's peak is a chaotic quantity (which bond chain fails first): at 8
+// spheres across, one packing's peak moves by up to ±3 % between any two rates
+// (1, 0.5, 0.25, 0.125 /s give 65.2, 65.9, 63.7, 64.9 MPa), with no trend, while
+// packings differ by 20 %. The rate effect is therefore measured on the mean of
+// three packings, the way the lab properties are reported, for the shipped granite
+// (data/materials/granite-initial.toml: 60.35 against 60.02 MPa, -0.55 %).
 TEST(LabScaling, HalvingTheStrainRateMovesTheUcsPeakLessThanTwoPercent) {
-  const LabMaterial m = material(kEc, 0.3, kSigma, kTau);
-  UniaxialTestOptions o;
-  o.shape.particles_across = 8;
-  o.loading.strain_rate = 0.5;
+  LabMaterial m = material(76.5e9, 0.19, 33e6, 66e6);
+  m.law = make_elastic_brittle_law({76.5e9, 0.19, 33e6, 66e6}, {76.5e9, 0.19, 0.879}, {kDamping});
   tbb::task_arena arena(2);
-  const auto fast = run_uniaxial_compression_test(m, o, &arena);
-  o.loading.strain_rate = 0.25;
-  const auto slow = run_uniaxial_compression_test(m, o, &arena);
-  std::printf("UCS at 0.5/s %.3f MPa, at 0.25/s %.3f MPa (%.2f %%)\n", fast.ucs / 1e6, slow.ucs / 1e6,
-              100 * (slow.ucs / fast.ucs - 1));
-  EXPECT_NEAR(slow.ucs / fast.ucs, 1.0, 0.02);
+  auto mean_ucs = [&](double strain_rate) {
+    double sum = 0;
+    for (std::uint64_t seed : {1, 2, 3}) {
+      UniaxialTestOptions o;
+      o.shape.particles_across = 8;
+      o.seed = seed;
+      o.loading.strain_rate = strain_rate;
+      sum += run_uniaxial_compression_test(m, o, &arena).ucs;
+    }
+    return sum / 3;
+  };
+  const double fast = mean_ucs(0.5);
+  const double slow = mean_ucs(0.25);
+  std::printf("mean UCS of 3 packings at 0.5/s %.3f MPa, at 0.25/s %.3f MPa (%.2f %%)\n", fast / 1e6, slow / 1e6,
+              100 * (slow / fast - 1));
+  EXPECT_NEAR(slow / fast, 1.0, 0.02);
 }
 
 // A valid Brazilian test splits the disc from its centre: the first central break
