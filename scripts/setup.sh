@@ -14,6 +14,8 @@ TBMDEM_PACKAGES=(
   nlohmann-json3-dev              # JSON output
   libtomlplusplus-dev             # TOML input files
   libgtest-dev                    # GoogleTest (tests)
+  libnlopt-cxx-dev                # NLopt: the design search over spacing and penetration (optimizer/)
+  gnuplot-nox                     # SVG plots of the design report (tbm report, tbm design)
 )
 
 missing=()

@@ -36,7 +36,7 @@ const std::array<QuantityField<DemMaterial>, 13> kFields{{
      0.0, 0.9, true, true},
     {"porosity", "packing porosity", &DemMaterial::porosity, units::identity, units::identity, 0.3, 0.9, true, true},
     {"bond_range", "bond range (multiple of r_i + r_j)", &DemMaterial::bond_range, units::identity, units::identity,
-     1.0, 1.5, true, true},
+     1.0, 2.0, true, true},
 }};
 
 const std::array<TextField<DemMaterial>, 3> kTextFields{{

@@ -3,9 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <numeric>
+#include <sstream>
+#include <type_traits>
 
 #include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/dem/disc_cutter_tool.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -27,6 +33,125 @@ constexpr double kWakeChords = 1.0;           // spheres within one contact chor
 constexpr double kEjectionMargin = 0.25;      // spheres beyond R/4 of the block (54 mm for a 17-inch disc) are ejected
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Where a cut stands between samples: what a checkpoint adds to the engine's state.
+struct CuttingState {
+  int pass = 1;
+  bool pass_started = false;
+  std::uint64_t step0 = 0;
+  double work0 = 0.0;
+  std::size_t bonds0_tension = 0, bonds0_shear = 0, detached0 = 0;
+  double volume0 = 0.0;
+  std::size_t first_sample = 0;
+  double next_frame = 0.0;
+  double pass_wall = 0.0, wall = 0.0;  // wall time spent in the pass and in the run before the checkpoint
+  PassResult pass1{};
+  std::vector<ForceSample> history;
+};
+
+constexpr char kCutCheckpointMagic[8] = {'T', 'B', 'M', 'C', 'U', 'T', 'C', 'K'};
+constexpr std::uint32_t kCutCheckpointVersion = 1;
+
+template <class T>
+void put(std::string& out, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+void get(const std::string& in, std::size_t& at, T& v, const std::string& file) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (at + sizeof v > in.size()) throw InputError("cut checkpoint " + file + " is truncated: it cannot be resumed.");
+  std::memcpy(&v, in.data() + at, sizeof v);
+  at += sizeof v;
+}
+
+/// The cut's identity: every input that changes its result.
+std::string scene_tag(const LabMaterial& m, const models::DiscCutter& c, const LinearCuttingOptions& o) {
+  std::ostringstream t;
+  t.precision(17);
+  const PairStiffness k = m.law->stiffness(1.0, 1.0, true);
+  t << m.law->name() << ' ' << k.normal << ' ' << k.tangential << ' ' << m.law->damping_ratio() << ' '
+    << m.assembly.radii.mean << ' ' << m.assembly.radii.relative_spread << ' ' << m.assembly.porosity << ' '
+    << m.assembly.bond_range << ' ' << m.assembly.density << ' ' << m.local_damping << " | " << c.diameter << ' '
+    << c.tip_width << ' ' << c.tip_fillet_radius << ' ' << c.flank_half_angle << " | " << o.spacing << ' '
+    << o.penetration << ' ' << o.speed << ' ' << o.paper_block << ' ' << o.margins.steady_length << ' '
+    << o.margins.exit << ' ' << o.margins.side << ' ' << o.margins.below << ' ' << o.cutter_youngs_modulus << ' '
+    << o.cutter_friction << ' ' << o.gravity << ' ' << o.local_damping << ' ' << o.sleeping << ' ' << o.second_pass
+    << ' ' << o.sample_every << ' ' << o.seed << ' ' << o.safety_factor;
+  return t.str();
+}
+
+void write_cutting_checkpoint(const std::filesystem::path& file, const std::string& tag, const Simulation& sim,
+                              const CuttingState& st) {
+  std::ostringstream engine(std::ios::binary);
+  sim.save_state(engine, tag);
+  const std::string e = engine.str();
+  std::string out(kCutCheckpointMagic, sizeof kCutCheckpointMagic);
+  put(out, kCutCheckpointVersion);
+  put(out, std::uint64_t(e.size()));
+  out += e;
+  put(out, st.pass);
+  put(out, st.pass_started);
+  put(out, st.step0);
+  put(out, st.work0);
+  put(out, st.bonds0_tension);
+  put(out, st.bonds0_shear);
+  put(out, st.detached0);
+  put(out, st.volume0);
+  put(out, st.first_sample);
+  put(out, st.next_frame);
+  put(out, st.pass_wall);
+  put(out, st.wall);
+  put(out, st.pass1);
+  put(out, std::uint64_t(st.history.size()));
+  for (const auto& h : st.history) put(out, h);
+  write_file_atomically(file, out);
+}
+
+void read_cutting_checkpoint(const std::filesystem::path& file, const std::string& tag, Simulation& sim,
+                             CuttingState& st) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cut checkpoint " + file.string() + " cannot be read.");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string name = file.string();
+  if (bytes.size() < sizeof kCutCheckpointMagic || bytes.compare(0, 8, kCutCheckpointMagic, 8) != 0)
+    throw InputError("the file " + name + " is not a cut checkpoint: it cannot be resumed.");
+  std::size_t at = 8;
+  std::uint32_t version = 0;
+  get(bytes, at, version, name);
+  if (version != kCutCheckpointVersion)
+    throw InputError("cut checkpoint " + name + " has format version " + std::to_string(version) +
+                     ": this program reads version " + std::to_string(kCutCheckpointVersion) + ".");
+  std::uint64_t engine_size = 0;
+  get(bytes, at, engine_size, name);
+  if (at + engine_size > bytes.size()) throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
+  std::istringstream engine(bytes.substr(at, engine_size), std::ios::binary);
+  at += engine_size;
+  CuttingState s;
+  get(bytes, at, s.pass, name);
+  get(bytes, at, s.pass_started, name);
+  get(bytes, at, s.step0, name);
+  get(bytes, at, s.work0, name);
+  get(bytes, at, s.bonds0_tension, name);
+  get(bytes, at, s.bonds0_shear, name);
+  get(bytes, at, s.detached0, name);
+  get(bytes, at, s.volume0, name);
+  get(bytes, at, s.first_sample, name);
+  get(bytes, at, s.next_frame, name);
+  get(bytes, at, s.pass_wall, name);
+  get(bytes, at, s.wall, name);
+  get(bytes, at, s.pass1, name);
+  std::uint64_t samples = 0;
+  get(bytes, at, samples, name);
+  if (samples > (bytes.size() - at) / sizeof(ForceSample))
+    throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
+  s.history.resize(samples);
+  for (auto& h : s.history) get(bytes, at, h, name);
+  if (s.pass < 1 || s.pass > 2 || s.first_sample > s.history.size())
+    throw InputError("cut checkpoint " + name + " is damaged: it cannot be resumed.");
+  sim.restore_state(engine, tag);  // refuses another scene (tag, spheres) with a sentence
+  st = std::move(s);
+}
 }  // namespace
 
 void BlockMargins::validate() const {
@@ -115,6 +240,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
   o.validate(cutter);
   const auto t0 = Clock::now();
   LinearCuttingResult result;
+  double resumed_wall = 0.0;  // wall time spent before the checkpoint a run resumed from
   auto body = [&] {
     const DiscCutterProfile profile = DiscCutterTool::profile_from(cutter);
     const double R = profile.max_radius(), p = o.penetration, S = o.spacing;
@@ -217,17 +343,35 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     if (o.frame) o.frame(sim, tool, 0);
 
     const std::size_t cutter_index = sim.boundary_count() - 1;
-    for (int pass = 1; pass <= (o.second_pass ? 2 : 1); ++pass) {
+    const int passes = o.second_pass ? 2 : 1;
+
+    // Where the run stands: restored from a checkpoint, or fresh.
+    CuttingState state;
+    const std::string tag = scene_tag(material, cutter, o);
+    const bool checkpointing = !o.checkpoint.file.empty();
+    if (checkpointing && o.checkpoint.resume && std::filesystem::exists(o.checkpoint.file)) {
+      read_cutting_checkpoint(o.checkpoint.file, tag, sim, state);
+      result.resumed = true;
+      resumed_wall = state.wall;
+    }
+    auto last_checkpoint = Clock::now();
+
+    for (int pass = state.pass; pass <= passes; ++pass) {
       const auto pass_clock = Clock::now();
-      const std::uint64_t step0 = sim.step();
-      if (pass == 2) tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
-      const double work0 = tool.loads().work;
-      const BondCounts bonds0 = sim.bond_counts();
-      double volume0 = 0.0;
-      const std::size_t detached0 = detached(volume0);
-      const std::size_t first_sample = result.history.size();
+      if (!state.pass_started) {  // set the pass up once, also across a resume
+        if (pass == 2) tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
+        state.pass = pass;
+        state.pass_started = true;
+        state.step0 = sim.step();
+        state.work0 = tool.loads().work;
+        state.bonds0_tension = sim.bond_counts().broken_tension;
+        state.bonds0_shear = sim.bond_counts().broken_shear;
+        state.detached0 = detached(state.volume0);
+        state.first_sample = state.history.size();
+        state.next_frame = x_start + o.frame_every;
+        state.pass_wall = 0.0;
+      }
       std::size_t since_progress = 0;
-      double next_frame = x_start + o.frame_every;
       while (tool.lowest_point().x() < x_end) {
         Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
         double weight = 0.0;
@@ -248,29 +392,44 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         force /= double(o.sample_every);
         const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
         const BondCounts b = sim.bond_counts();
-        result.history.push_back({pass, sim.time(), tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() *
-                                                                              double(o.sample_every),
-                                  force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(),
-                                  centroid.z()});
+        state.history.push_back({pass, sim.time(),
+                                 tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() * double(o.sample_every),
+                                 force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z()});
         since_progress += o.sample_every;
-        if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= next_frame) {
+        if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= state.next_frame) {
           o.frame(sim, tool, pass);
-          next_frame += o.frame_every;
+          state.next_frame += o.frame_every;
         }
         if (progress && since_progress >= kProgressSteps) {
           since_progress = 0;
           const double done = (tool.lowest_point().x() - x_start) / (x_end - x_start);
-          const double wall = seconds_since(t0);
-          const double pass_wall = seconds_since(pass_clock);
-          const double eta = done > 0.0 ? pass_wall * (1.0 - done) / done + (pass == 1 ? pass_wall / done : 0.0) : 0.0;
-          progress({pass, tool.lowest_point().x(), x_end, sim.time(), wall, eta, std::size_t(sim.step())});
+          const double pass_wall = state.pass_wall + seconds_since(pass_clock);
+          const double eta = done > 0.0 ? pass_wall * (1.0 - done) / done + (pass < passes ? pass_wall / done : 0.0) : 0.0;
+          progress({pass, tool.lowest_point().x(), x_end, sim.time(), state.wall + seconds_since(t0), eta,
+                    std::size_t(sim.step())});
+        }
+        // Checkpoints between samples (where an uninterrupted run also ends a run() call).
+        const bool stop_here = o.checkpoint.stop_after_step > 0 && sim.step() >= o.checkpoint.stop_after_step &&
+                               tool.lowest_point().x() < x_end;
+        if (checkpointing && (stop_here || seconds_since(last_checkpoint) >= o.checkpoint.every_seconds)) {
+          CuttingState saved = state;
+          saved.pass_wall += seconds_since(pass_clock);
+          saved.wall += seconds_since(t0);
+          write_cutting_checkpoint(o.checkpoint.file, tag, sim, saved);
+          last_checkpoint = Clock::now();
+          ++result.checkpoints_written;
+        }
+        if (stop_here) {
+          result.interrupted = true;
+          result.history = state.history;
+          return;
         }
       }
       if (o.frame) o.frame(sim, tool, pass);
       // The pass's results.
-      PassResult& r = pass == 1 ? result.pass1 : result.pass2;
-      const std::vector<ForceSample> samples(result.history.begin() + std::ptrdiff_t(first_sample),
-                                             result.history.end());
+      PassResult& r = pass == 1 ? state.pass1 : result.pass2;
+      const std::vector<ForceSample> samples(state.history.begin() + std::ptrdiff_t(state.first_sample),
+                                             state.history.end());
       const auto [a, b] = find_steady_part(samples, chord, L);
       std::vector<double> fn, fr, fs;
       for (std::size_t k = a; k < b; ++k) {
@@ -287,17 +446,22 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         r.steady_to = samples[b - 1].cutter_x;
       }
       r.specific_energy = r.rolling.mean / (p * S);
-      r.cutter_work = tool.loads().work - work0;
+      r.cutter_work = tool.loads().work - state.work0;
       double volume1 = 0.0;
-      r.detached_particles = detached(volume1) - detached0;
-      r.excavated_volume = volume1 - volume0;
+      r.detached_particles = detached(volume1) - state.detached0;
+      r.excavated_volume = volume1 - state.volume0;
       r.specific_energy_by_volume = r.excavated_volume > 0.0 ? r.cutter_work / r.excavated_volume : 0.0;
       const BondCounts bonds1 = sim.bond_counts();
-      r.broken_bonds_tension = bonds1.broken_tension - bonds0.broken_tension;
-      r.broken_bonds_shear = bonds1.broken_shear - bonds0.broken_shear;
-      r.steps = std::size_t(sim.step() - step0);
-      r.wall_seconds = seconds_since(pass_clock);
+      r.broken_bonds_tension = bonds1.broken_tension - state.bonds0_tension;
+      r.broken_bonds_shear = bonds1.broken_shear - state.bonds0_shear;
+      r.steps = std::size_t(sim.step() - state.step0);
+      r.wall_seconds = state.pass_wall + seconds_since(pass_clock);
+      state.pass_started = false;
+      state.pass = pass + 1;
     }
+    result.pass1 = state.pass1;
+    result.history = state.history;
+    result.state_hash = sim.state_hash();
     result.broken_bonds = sim.broken_bonds();
     result.steps = std::size_t(sim.step());
     const auto& st = sim.statistics();

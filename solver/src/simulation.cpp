@@ -278,20 +278,41 @@ void Simulation::step_once(bool measure_energy) {
   sec.integrate += seconds_since(clock);
 }
 
+double Simulation::dormant_energy(std::size_t begin, std::size_t end, const StepContext& context) {
+  auto& pr = pairs_;
+  double saved[9 * kSleepChunk];
+  std::uint8_t saved_fresh[kSleepChunk];
+  const std::size_t n = end - begin;
+  std::vector<double>* arrays[9] = {&pr.utx, &pr.uty, &pr.utz, &pr.fx, &pr.fy, &pr.fz, &pr.sx, &pr.sy, &pr.sz};
+  for (std::size_t a = 0; a < 9; ++a) std::copy_n(arrays[a]->begin() + std::ptrdiff_t(begin), n, saved + a * kSleepChunk);
+  std::copy_n(pr.fresh.begin() + std::ptrdiff_t(begin), n, saved_fresh);
+  const double energy = law_->particle_pairs(particles_, pr, begin, end, context).elastic_energy;
+  for (std::size_t a = 0; a < 9; ++a) std::copy_n(saved + a * kSleepChunk, n, arrays[a]->begin() + std::ptrdiff_t(begin));
+  std::copy_n(saved_fresh, n, pr.fresh.begin() + std::ptrdiff_t(begin));
+  std::fill_n(pr.broke.begin() + std::ptrdiff_t(begin), n, std::uint8_t(0));
+  return energy;
+}
+
 PassSums Simulation::pair_forces(const StepContext& context) {
   const std::size_t np = pairs_.size();
   block_sums_.assign(pairs_.blocks(), PassSums{});
-  const bool skip = options_.sleep.enabled && !context.measure_energy && !dormant_pair_chunk_.empty();
+  const bool skip = options_.sleep.enabled && !dormant_pair_chunk_.empty();
   for_blocks(np, kPairBlock, [&](std::size_t b, std::size_t begin, std::size_t end) {
     if (!skip) {
       block_sums_[b] = law_->particle_pairs(particles_, pairs_, begin, end, context);
       return;
     }
     // Pairs whose spheres are all at rest keep last step's forces: nothing moved.
+    // When the energy is measured their stored energy counts too: evaluate them and
+    // put their state back, so where run() calls end never changes a trajectory.
     PassSums sums;
     for (std::size_t c = begin; c < end; c += kSleepChunk) {
-      if (dormant_pair_chunk_[c / kSleepChunk]) continue;
-      sums += law_->particle_pairs(particles_, pairs_, c, std::min(end, c + kSleepChunk), context);
+      const std::size_t c_end = std::min(end, c + kSleepChunk);
+      if (!dormant_pair_chunk_[c / kSleepChunk]) {
+        sums += law_->particle_pairs(particles_, pairs_, c, c_end, context);
+      } else if (context.measure_energy) {
+        sums.elastic_energy += dormant_energy(c, c_end, context);
+      }
     }
     block_sums_[b] = sums;
   });

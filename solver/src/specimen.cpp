@@ -14,7 +14,7 @@ constexpr double kCoringMargin = 3.0;  // mean radii of slab beyond the core on 
 void SphereAssembly::validate() const {
   radii.validate();
   require_in_range("porosity", porosity, 0.3, 0.9);
-  require_in_range("bond range (multiple of r_i + r_j)", bond_range, 1.0, 1.5);
+  require_in_range("bond range (multiple of r_i + r_j)", bond_range, 1.0, 2.0);
   require_positive("density (kg/m3)", density);
 }
 

@@ -16,6 +16,7 @@
 #include <tbb/task_arena.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -46,6 +47,14 @@ class DiscCutterTool;
 /// `frame_every` of cutter travel and at the end of each pass: output frames (VTK).
 using CuttingFrameCallback = std::function<void(const Simulation&, const DiscCutterTool&, int pass)>;
 
+/// Checkpoints of a cut (a killed run resumes to bitwise the same result).
+struct CuttingCheckpointing {
+  std::filesystem::path file;        ///< empty: no checkpoints
+  double every_seconds = 300.0;      ///< wall time between checkpoints, s
+  bool resume = false;               ///< continue from `file` when it exists
+  std::uint64_t stop_after_step = 0; ///< tests: checkpoint and stop at the first sample past this step (0: never)
+};
+
 struct LinearCuttingOptions {
   double spacing = 0.08;        ///< S, m
   double penetration = 0.006;   ///< p, m
@@ -64,6 +73,7 @@ struct LinearCuttingOptions {
   bool second_pass = true;             ///< false: the unrelieved pass only (quick checks)
   double frame_every = 0.0;            ///< m of cutter travel between frames (0: start and pass ends only)
   CuttingFrameCallback frame;          ///< output frames, if set
+  CuttingCheckpointing checkpoint{};
   std::size_t sample_every = 20;       ///< steps per force sample (forces are averaged over them)
   std::uint64_t seed = 1;              ///< packing seed
   double safety_factor = 0.5;          ///< Δt / Δt_crit
@@ -119,6 +129,10 @@ struct LinearCuttingResult {
   double time_step = 0.0, wall_seconds = 0.0, packing_seconds = 0.0;
   double awake_fraction = 1.0;  ///< mean share of free spheres integrated per step (sleeping)
   std::uint64_t ejected = 0;    ///< spheres flung out of the domain (chips), then removed
+  std::uint64_t state_hash = 0; ///< the engine's state hash at the end
+  bool resumed = false;         ///< continued from a checkpoint
+  bool interrupted = false;     ///< stopped by CuttingCheckpointing::stop_after_step (results incomplete)
+  std::size_t checkpoints_written = 0;
 };
 
 /// Runs both passes. `progress` (if set) is called every few hundred steps.
