@@ -45,6 +45,7 @@ endif()
 
 add_subdirectory(models)
 add_subdirectory(solver)
+add_subdirectory(optimizer)
 add_subdirectory(apps)
 
 if(TBMDEM_BUILD_TESTS)

@@ -14,8 +14,10 @@ TBMDEM_PACKAGES=(
   nlohmann-json3-dev              # JSON output
   libtomlplusplus-dev             # TOML input files
   libgtest-dev                    # GoogleTest (tests)
+  libceres-dev                    # Ceres: calibration of the micro-parameters (optimizer/calibration)
   libnlopt-cxx-dev                # NLopt: the design search over spacing and penetration (optimizer/)
   gnuplot-nox                     # SVG plots of the design report (tbm report, tbm design)
+  libopenmpi-dev openmpi-bin      # MPI: sweeps, calibrations and studies spread over ranks (mpirun -np K tbm ...)
 )
 
 missing=()
