@@ -81,10 +81,10 @@ int run_cut(const std::vector<std::string>& args) {
   RockFlags rock_flags;
   CutterFlags cutter_flags;
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
-  double vtk_every_mm = -1.0;
+  double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
-  bool json = false, no_sleep = false, progress_flag = false;
+  bool json = false, no_sleep = false, progress_flag = false, resume = false;
 
   po::options_description options(
       "tbm cut: the linear cutting test in DEM — a disc cutter rolls over a bonded rock block at penetration p\n"
@@ -112,6 +112,9 @@ int run_cut(const std::vector<std::string>& args) {
       ("vtk-every-mm", po::value(&vtk_every_mm),
        "with --out: ParaView frames (DIR/vtk/*.pvd: spheres with damage and displacement, cracks, the cutter) every\n"
        "X mm of cutter travel (0: the start and the end of each pass only)")
+      ("checkpoint-minutes", po::value(&checkpoint_minutes)->default_value(checkpoint_minutes),
+       "with --out: write DIR/cut.checkpoint every M minutes of wall time (0: never); removed when the cut ends")
+      ("resume", po::bool_switch(&resume), "with --out: continue from DIR/cut.checkpoint (bitwise the same result)")
       ("progress", po::bool_switch(&progress_flag), "progress on stderr even when it is not a terminal")
       ("json", po::bool_switch(&json), "print one JSON object on stdout")
       ("help,h", "show this help");
@@ -152,6 +155,19 @@ int run_cut(const std::vector<std::string>& args) {
       frames->write(sim, &tool, tool.pivot().x() / tool.radius());
     };
   }
+  require_in_range("--checkpoint-minutes", checkpoint_minutes, 0.0, 1e4);
+  if (resume && out_dir.empty()) throw InputError("--resume was given without --out: the checkpoint is DIR/cut.checkpoint.");
+  const std::filesystem::path checkpoint_file =
+      out_dir.empty() || (checkpoint_minutes == 0.0 && !resume) ? std::filesystem::path()
+                                                                 : std::filesystem::path(out_dir) / "cut.checkpoint";
+  if (!checkpoint_file.empty()) {
+    std::filesystem::create_directories(out_dir);
+    o.checkpoint.file = checkpoint_file;
+    o.checkpoint.every_seconds = checkpoint_minutes > 0.0 ? 60.0 * checkpoint_minutes : 1e30;
+    o.checkpoint.resume = resume;
+    if (resume && !std::filesystem::exists(checkpoint_file))
+      std::fprintf(stderr, "tbm cut: no checkpoint %s yet: starting from the beginning\n", checkpoint_file.c_str());
+  }
   o.validate(cutter.value);
 
   // The CSM model for the same case (the zero-cost cross-check).
@@ -172,6 +188,7 @@ int run_cut(const std::vector<std::string>& args) {
   tbb::task_arena arena(threads);
   const LinearCuttingResult r = run_linear_cutting_test(material, cutter.value, o, &arena, progress);
   if (show_progress) std::fprintf(stderr, "\n");
+  if (!checkpoint_file.empty()) std::filesystem::remove(checkpoint_file);  // the cut is complete
 
   nlohmann::ordered_json j = pass_json(r.pass2);
   j["pass1"] = pass_json(r.pass1);
@@ -195,6 +212,13 @@ int run_cut(const std::vector<std::string>& args) {
   j["seed"] = seed;
   j["packing_seconds"] = r.packing_seconds;
   j["wall_seconds"] = r.wall_seconds;
+  j["resumed"] = r.resumed;
+  j["checkpoints_written"] = r.checkpoints_written;
+  {
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
+    j["state_hash"] = hash;  // the engine's final state: equal hashes, equal runs
+  }
   j["material"] = dem.name;
   j["material_file"] = material_path.string();
   j["cutter"] = cutter_json(cutter);

@@ -149,7 +149,11 @@ void read_cutting_checkpoint(const std::filesystem::path& file, const std::strin
   for (auto& h : s.history) get(bytes, at, h, name);
   if (s.pass < 1 || s.pass > 2 || s.first_sample > s.history.size())
     throw InputError("cut checkpoint " + name + " is damaged: it cannot be resumed.");
-  sim.restore_state(engine, tag);  // refuses another scene (tag, spheres) with a sentence
+  try {
+    sim.restore_state(engine, tag);  // refuses another scene (tag, spheres) with a sentence
+  } catch (const InputError& e) {
+    throw InputError("cut checkpoint " + name + " cannot be resumed: " + e.what());
+  }
   st = std::move(s);
 }
 }  // namespace
@@ -473,7 +477,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     arena->execute(body);
   else
     body();
-  result.wall_seconds = seconds_since(t0);
+  result.wall_seconds = resumed_wall + seconds_since(t0);  // a resumed run counts the time before the kill too
   return result;
 }
 

@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <utility>
 
 #include "tbmdem/dem/contact_laws.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
@@ -112,4 +117,92 @@ TEST(LinearCutting, UnbondedBedNeedsMuchLessForceThanBondedRock) {
   EXPECT_EQ(loose.bonds, 0u);
   EXPECT_LT(loose.pass1.normal.mean, 0.3 * bonded.pass1.normal.mean);
   EXPECT_LT(loose.pass1.rolling.mean, 0.3 * bonded.pass1.rolling.mean);
+}
+
+// A killed run resumes to bitwise the same result (issue 5): the cut is stopped
+// once in each pass (CuttingCheckpointing::stop_after_step writes the checkpoint
+// and returns, as a kill after a checkpoint would leave it), resumed each time from
+// the file, and ends with the same engine state, history and statistics as the
+// run that was never stopped. Sleeping is on, so resting spheres and pairs resume too.
+TEST(LinearCutting, ResumedRunEqualsUninterruptedBitwise) {
+  const LinearCuttingOptions o = scene(0.004);
+  const auto whole = cut(rock(true), o);
+  ASSERT_FALSE(whole.interrupted);
+  ASSERT_EQ(whole.checkpoints_written, 0u);
+
+  const auto file = std::filesystem::temp_directory_path() / ("tbmdem_cut_resume_" + std::to_string(::getpid()) + ".chk");
+  std::filesystem::remove(file);
+  LinearCuttingOptions k = o;
+  k.checkpoint.file = file;
+  k.checkpoint.every_seconds = 1e9;  // only the forced stops write
+  k.checkpoint.resume = true;        // no file yet: starts fresh
+  k.checkpoint.stop_after_step = whole.pass1.steps / 2;
+  const auto first = cut(rock(true), k);
+  EXPECT_TRUE(first.interrupted);
+  EXPECT_FALSE(first.resumed);
+  EXPECT_EQ(first.checkpoints_written, 1u);
+  ASSERT_TRUE(std::filesystem::exists(file));
+
+  k.checkpoint.stop_after_step = whole.pass1.steps + whole.pass2.steps / 2;
+  const auto second = cut(rock(true), k);
+  EXPECT_TRUE(second.resumed);
+  EXPECT_TRUE(second.interrupted);
+  EXPECT_GT(second.history.size(), first.history.size());
+
+  k.checkpoint.stop_after_step = 0;
+  const auto last = cut(rock(true), k);
+  std::filesystem::remove(file);
+  EXPECT_TRUE(last.resumed);
+  EXPECT_FALSE(last.interrupted);
+  std::printf("stops at steps %zu and %zu of %zu; state hash %016llx / %016llx\n", whole.pass1.steps / 2,
+              whole.pass1.steps + whole.pass2.steps / 2, whole.steps, (unsigned long long)whole.state_hash,
+              (unsigned long long)last.state_hash);
+  EXPECT_EQ(last.state_hash, whole.state_hash);
+  EXPECT_EQ(last.steps, whole.steps);
+  ASSERT_EQ(last.broken_bonds.size(), whole.broken_bonds.size());
+  for (std::size_t i = 0; i < whole.broken_bonds.size(); ++i) {
+    EXPECT_EQ(last.broken_bonds[i].step, whole.broken_bonds[i].step) << "broken bond " << i;
+    EXPECT_EQ(last.broken_bonds[i].sphere_a, whole.broken_bonds[i].sphere_a) << "broken bond " << i;
+    EXPECT_EQ(last.broken_bonds[i].position, whole.broken_bonds[i].position) << "broken bond " << i;
+  }
+  ASSERT_EQ(last.history.size(), whole.history.size());
+  for (std::size_t i = 0; i < whole.history.size(); ++i) {
+    EXPECT_EQ(last.history[i].normal, whole.history[i].normal) << "sample " << i;
+    EXPECT_EQ(last.history[i].rolling, whole.history[i].rolling) << "sample " << i;
+    EXPECT_EQ(last.history[i].side, whole.history[i].side) << "sample " << i;
+  }
+  for (auto [a, b] : {std::pair{&last.pass1, &whole.pass1}, std::pair{&last.pass2, &whole.pass2}}) {
+    EXPECT_EQ(a->normal.mean, b->normal.mean);
+    EXPECT_EQ(a->rolling.mean, b->rolling.mean);
+    EXPECT_EQ(a->side.mean, b->side.mean);
+    EXPECT_EQ(a->normal.maximum, b->normal.maximum);
+    EXPECT_EQ(a->steps, b->steps);
+    EXPECT_EQ(a->broken_bonds_tension, b->broken_bonds_tension);
+    EXPECT_EQ(a->broken_bonds_shear, b->broken_bonds_shear);
+    EXPECT_EQ(a->detached_particles, b->detached_particles);
+    EXPECT_EQ(a->excavated_volume, b->excavated_volume);
+    EXPECT_EQ(a->cutter_work, b->cutter_work);
+  }
+}
+
+// A checkpoint of another scene is refused with a sentence, not silently resumed.
+TEST(LinearCutting, CheckpointOfAnotherSceneIsRefused) {
+  LinearCuttingOptions k = scene(0.004);
+  k.second_pass = false;
+  const auto file = std::filesystem::temp_directory_path() / ("tbmdem_cut_other_" + std::to_string(::getpid()) + ".chk");
+  std::filesystem::remove(file);
+  k.checkpoint.file = file;
+  k.checkpoint.resume = true;
+  k.checkpoint.stop_after_step = 200;
+  ASSERT_TRUE(cut(rock(true), k).interrupted);
+  k.penetration = 0.003;
+  try {
+    cut(rock(true), k);
+    std::filesystem::remove(file);
+    FAIL() << "a checkpoint of a 4 mm cut was resumed for a 3 mm cut";
+  } catch (const tbmdem::InputError& e) {
+    std::filesystem::remove(file);
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+  }
 }

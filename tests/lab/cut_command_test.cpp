@@ -1,0 +1,75 @@
+// End to end: `tbm cut` as a user runs it, on a small disc (a cutter file of the
+// test's own) and the coarse preset, so that a whole two-pass cut takes seconds.
+#include <gtest/gtest.h>
+
+#include "common/tbm_program.hpp"
+
+using namespace tbmdem::test;
+
+namespace {
+
+/// A folder with a 100 mm disc cutter file; removed by the destructor.
+struct SmallCutScene {
+  fs::path dir = fs::temp_directory_path() / ("tbmdem_cut_cmd_" + std::to_string(::getpid()));
+  SmallCutScene() {
+    fs::create_directories(dir);
+    std::ofstream(dir / "small-disc.toml") << "name = \"100 mm test disc\"\nsource = \"test\"\n"
+                                              "diameter_mm = 100\ntip_width_mm = 10\ntip_fillet_radius_mm = 2\n"
+                                              "flank_half_angle_deg = 20\nrated_load_kN = 100\n"
+                                              "max_rim_speed_m_min = 165\n";
+  }
+  ~SmallCutScene() { fs::remove_all(dir); }
+  std::string args(const std::string& out) const {
+    return "cut --cutter " + (dir / "small-disc.toml").string() +
+           " --preset coarse --spacing-mm 30 --penetration-mm 4 --speed-m-s 10 --steady-mm 30"
+           " --side-margin-mm 20 --depth-margin-mm 30 --threads 2 --json --out " + (dir / out).string();
+  }
+};
+
+}  // namespace
+
+// The JSON keys of the issue, both passes, the CSM forces beside them, the files.
+TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
+  const SmallCutScene scene;
+  const nlohmann::json j = parse_json(tbm(scene.args("run")));
+  expect_finite_numbers(j);
+  for (const char* key : {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "rolling_peak_kN",
+                          "specific_energy_kWh_m3", "pass1", "broken_bonds", "particles", "steps", "wall_seconds",
+                          "cfm", "state_hash", "resumed"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "specific_energy_kWh_m3"})
+    EXPECT_TRUE(j["pass1"].contains(key)) << key;
+  EXPECT_GT(j["normal_kN"].get<double>(), j["rolling_kN"].get<double>());
+  EXPECT_GT(j["rolling_kN"].get<double>(), 0.0);
+  EXPECT_GT(j["cfm"]["normal_kN"].get<double>(), 0.0);
+  EXPECT_FALSE(j["resumed"].get<bool>());
+  const nlohmann::json summary = nlohmann::json::parse(slurp(scene.dir / "run" / "summary.json"));
+  EXPECT_EQ(summary["state_hash"], j["state_hash"]);
+  const std::string forces = slurp(scene.dir / "run" / "forces.csv");
+  EXPECT_GT(std::count(forces.begin(), forces.end(), '\n'), 100);
+  EXPECT_FALSE(fs::exists(scene.dir / "run" / "cut.checkpoint")) << "a finished cut leaves no checkpoint";
+}
+
+// --resume with no checkpoint yet starts from the beginning (and says so), with
+// checkpoints written as it goes, to the same bits as a plain run.
+TEST(CutCommand, ResumeWithoutCheckpointStartsFreshAndCheckpointsChangeNothing) {
+  const SmallCutScene scene;
+  const nlohmann::json plain = parse_json(tbm(scene.args("plain") + " --checkpoint-minutes 0"));
+  const ProgramRun r = tbm(scene.args("resumed") + " --resume --checkpoint-minutes 0.002");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("no checkpoint"), std::string::npos) << r.err;
+  const nlohmann::json resumed = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(resumed["resumed"].get<bool>());
+  EXPECT_GT(resumed["checkpoints_written"].get<int>(), 0);
+  EXPECT_EQ(resumed["state_hash"], plain["state_hash"]);
+  EXPECT_EQ(resumed["normal_kN"], plain["normal_kN"]);
+  EXPECT_EQ(resumed["pass1"]["rolling_kN"], plain["pass1"]["rolling_kN"]);
+}
+
+TEST(CutCommand, BadInputIsRefusedWithOneSentence) {
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --resume"), "tbm cut: --resume was given without --out");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --checkpoint-minutes -1"),
+                 "tbm cut: --checkpoint-minutes = -1 is not allowed");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --preset huge"), "tbm cut:");
+  expect_refused(tbm("cut --spacing-mm 80"), "tbm cut:");
+}
