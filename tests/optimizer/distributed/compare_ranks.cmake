@@ -1,0 +1,17 @@
+# The probe alone and under `mpirun -np 2`: the same results, in the same order.
+execute_process(COMMAND ${PROBE} OUTPUT_VARIABLE serial RESULT_VARIABLE serial_rc)
+separate_arguments(flags UNIX_COMMAND "${MPIRUN_FLAGS}")
+execute_process(COMMAND ${MPIRUN} ${flags} -np 2 ${PROBE} OUTPUT_VARIABLE parallel RESULT_VARIABLE parallel_rc
+                ERROR_VARIABLE parallel_err)
+if(NOT serial_rc EQUAL 0 OR NOT parallel_rc EQUAL 0)
+  message(FATAL_ERROR "probe failed: serial ${serial_rc}, mpirun ${parallel_rc}: ${parallel_err}")
+endif()
+string(REPLACE "ranks 1\n" "" serial_cases "${serial}")
+string(REPLACE "ranks 2\n" "" parallel_cases "${parallel}")
+if(NOT serial MATCHES "ranks 1\n" OR NOT parallel MATCHES "ranks 2\n")
+  message(FATAL_ERROR "expected 1 and 2 ranks, got:\n${serial}\n---\n${parallel}")
+endif()
+if(NOT serial_cases STREQUAL parallel_cases)
+  message(FATAL_ERROR "2 ranks differ from 1:\n${serial}\n---\n${parallel}")
+endif()
+message(STATUS "11 cases on 2 ranks equal 1 process; ${parallel_err}")
