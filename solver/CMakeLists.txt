@@ -25,6 +25,9 @@ add_library(tbmdem_solver
   src/lab_properties.cpp
   src/linear_cutting_test.cpp
   src/cutting_presets.cpp
+  src/fidelity_table.cpp
+  src/cutting_fidelity_study.cpp
+  src/lab_fidelity_study.cpp
 )
 add_library(tbmdem::solver ALIAS tbmdem_solver)
 set_target_properties(tbmdem_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tbmdem_solver)

@@ -16,7 +16,7 @@ function(tbmdem_add_test_executable name)
 endfunction()
 
 add_subdirectory(solver)
-foreach(folder models lab optimizer apps)
+foreach(folder models lab stability optimizer apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -22,6 +22,7 @@ LabProperties measure_lab_properties(const LabMaterial& material, const LabPrope
   p.wall_seconds = ucs.wall_seconds + bts.wall_seconds;
   p.ucs_particles = ucs.particles;
   p.brazilian_particles = bts.particles;
+  p.steps = ucs.steps + bts.steps;
   return p;
 }
 

@@ -183,6 +183,16 @@ void LinearCuttingOptions::validate(const models::DiscCutter& cutter) const {
   }
 }
 
+BlockMargins effective_margins(const LinearCuttingOptions& o, const models::DiscCutter& cutter) {
+  const double R = DiscCutterTool::profile_from(cutter).max_radius(), p = o.penetration;
+  const double chord = std::sqrt(2.0 * R * p - p * p);  // contact length at depth p
+  BlockMargins m = o.margins;
+  if (!(m.side > 0.0)) m.side = std::max(o.spacing, kDefaultSideMargin);
+  if (!(m.exit > 0.0)) m.exit = 0.5 * chord;
+  if (!(m.below > 0.0)) m.below = std::max(kDefaultDepthFactor * p, kDefaultDepthMargin);
+  return m;
+}
+
 ForceStatistics force_statistics(std::vector<double> v) {
   ForceStatistics s;
   if (v.empty()) return s;
@@ -257,14 +267,11 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       y1 = 0.5 * (W - S);
       y2 = y1 + S;
     } else {
-      const double side = o.margins.side > 0.0 ? o.margins.side : std::max(S, kDefaultSideMargin);
-      const double exit = o.margins.exit > 0.0 ? o.margins.exit : 0.5 * chord;
-      const double below =
-          o.margins.below > 0.0 ? o.margins.below : std::max(kDefaultDepthFactor * p, kDefaultDepthMargin);
-      L = chord + o.margins.steady_length + exit;
-      W = 2.0 * (side + groove) + S;
-      H = p + below;
-      y1 = side + groove;
+      const BlockMargins m = effective_margins(o, cutter);
+      L = chord + m.steady_length + m.exit;
+      W = 2.0 * (m.side + groove) + S;
+      H = p + m.below;
+      y1 = m.side + groove;
       y2 = y1 + S;
     }
     result.block_length = L;

@@ -55,7 +55,12 @@ void SleepOptions::validate() const {
 void SimulationOptions::validate() const {
   sleep.validate();
   require_non_negative("time_step (s)", time_step);
-  require_in_range("safety_factor", safety_factor, 0.0, 1.0, false, true);
+  if (!allow_unstable_time_step && std::isfinite(safety_factor) && safety_factor > 1.0)
+    throw InputError("safety_factor = " + format_number(safety_factor) +
+                     " is not allowed: it must be in (0, 1], since a time step above the critical step diverges "
+                     "(allow_unstable_time_step forces it, for stability tests).");
+  require_in_range("safety_factor", safety_factor, 0.0, allow_unstable_time_step ? kMaxForcedSafetyFactor : 1.0,
+                   false, true);
   for (int k = 0; k < 3; ++k) require_finite("gravity[" + std::to_string(k) + "] (m/s2)", gravity[k]);
   require_in_range("local_damping", local_damping, 0.0, 1.0, true, false);
   require_non_negative("skin (m)", skin);
@@ -189,7 +194,7 @@ void Simulation::rebuild_lists(bool allow_resort) {
 void Simulation::initialize() {
   rebuild_lists(true);
   if (options_.time_step > 0.0) {
-    if (options_.time_step > dt_critical_)
+    if (options_.time_step > dt_critical_ && !options_.allow_unstable_time_step)
       throw InputError("time_step = " + format_number(options_.time_step) +
                        " s is above the critical time step " + format_number(dt_critical_) +
                        " s estimated from the stiffest sphere: it must be at most " + format_number(dt_critical_) +
@@ -497,6 +502,7 @@ void Simulation::integrate(bool measure_energy) {
   const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
   struct Sums {
     double kinetic = 0, potential = 0, prescribed_power = 0, local_damping = 0, max_disp2 = 0;
+    double runaway = -INFINITY;  // max over free spheres of Δt²(|v|² + r²|ω|²) − r²; NaN sticks
     std::uint64_t ejected = 0, awake = 0;
     double ejected_kinetic = 0;
   };
@@ -532,6 +538,13 @@ void Simulation::integrate(bool measure_energy) {
           kin += m * (*v[k]) * v_new + (*w[k]) * w_new / inv_I;
           *v[k] = v_new;
           *w[k] = w_new;
+        }
+        {  // divergence: moved or turned more than its radius in one step, or non-finite
+          const double r = p.radius[i];
+          const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+          const double w2 = p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i];
+          const double excess = dt * dt * (v2 + r * r * w2) - r * r;
+          s.runaway = (excess > s.runaway || excess != excess) ? excess : s.runaway;
         }
         if (measure_energy) {
           s.kinetic += 0.5 * kin;
@@ -578,7 +591,9 @@ void Simulation::integrate(bool measure_energy) {
     total.ejected += s.ejected;
     total.ejected_kinetic += s.ejected_kinetic;
     total.awake += s.awake;
+    total.runaway = (s.runaway > total.runaway || s.runaway != s.runaway) ? s.runaway : total.runaway;
   }
+  if (!(total.runaway <= 0.0)) report_divergence();
   stats_.awake_sphere_steps += double(total.awake);
   stats_.free_sphere_steps += double(free_spheres_);
   energy_.ejected_kinetic += total.ejected_kinetic;
@@ -593,6 +608,42 @@ void Simulation::integrate(bool measure_energy) {
     throw SimulationError("a sphere position became non-finite at step " + std::to_string(step_) +
                           ": the time step is too large for the stiffness or a force diverged.");
   needs_rebuild_ = total.max_disp2 > 0.25 * skin_ * skin_ || total.ejected > 0;
+}
+
+void Simulation::report_divergence() const {
+  // The first sphere (by the user's index) that diverged in this step.
+  const auto& p = particles_;
+  std::string what;
+  std::size_t sphere = p.size();
+  for (std::size_t s = 0; s < p.size() && what.empty(); ++s) {
+    const std::uint32_t i = slot_of_sphere_[s];
+    if (p.motion[i] != std::uint8_t(Motion::Free) || p.asleep[i]) continue;
+    const double v[6] = {p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]};
+    const double r = p.radius[i];
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double turn = r * std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
+    sphere = s;
+    if (!std::isfinite(speed) || !std::isfinite(p.x[i] + p.y[i] + p.z[i]))
+      what = "has a non-finite velocity or position";
+    else if (!std::isfinite(turn))
+      what = "has a non-finite spin";
+    else if (dt_ * dt_ * (speed * speed + turn * turn) > r * r)
+      what = "moved " + format_number(dt_ * speed) + " m and its surface turned " + format_number(dt_ * turn) +
+             " m in one step, more than its radius " + format_number(r) + " m";
+  }
+  std::string cause;
+  const double critical = stats_.min_critical_time_step > 0.0 ? stats_.min_critical_time_step : dt_critical_;
+  if (dt_ > critical)
+    cause = "the time step " + format_number(dt_) + " s is above the critical step " + format_number(critical) +
+            " s (safety factor " + format_number(dt_ / critical) + "): lower it to at most 1";
+  else
+    cause = "a force diverged although the time step " + format_number(dt_) + " s is below the critical step " +
+            format_number(critical) +
+            " s: look for a stiffness far above the rest (a boundary or a contact law), large initial overlaps, "
+            "or a boundary driven into the spheres";
+  throw SimulationError("the simulation diverged at step " + std::to_string(step_ + 1) + " (t = " +
+                        format_number(time_ + dt_) + " s): sphere " + std::to_string(sphere) + " " +
+                        (what.empty() ? std::string("diverged") : what) + ". Likely cause: " + cause + ".");
 }
 
 void Simulation::update_sleep(bool decide) {

@@ -96,7 +96,9 @@ struct ContactKernel {
     const double limit = contact.friction * -f_elastic;  // ≥ 0 while touching
     const bool slipping = !bonded && ft2 > limit * limit;
     const double scale = slipping ? limit / std::max(std::sqrt(ft2), kTinyForce) : 1.0;
-    // Energy the slip takes from the spring: ½k_t(|u_trial|² − |u_slipped|²).
+    // Energy the slip dissipates: the Coulomb force μN = k_t|u_slipped| times the slip
+    // |u_trial| − |u_slipped|. (Not ½k_t(|u_trial|² − |u_slipped|²): that books the
+    // ½k_t·slip² of a spring never stretched as lost, all of the trial at μ = 0.)
     const double u2_trial = px * px + py * py + pz * pz;
     px *= scale;
     py *= scale;
@@ -104,7 +106,7 @@ struct ContactKernel {
     ftx *= scale;
     fty *= scale;
     ftz *= scale;
-    out.slip_energy = slipping ? 0.5 * kt * u2_trial * (1.0 - scale * scale) : 0.0;
+    out.slip_energy = slipping ? kt * u2_trial * scale * (1.0 - scale) : 0.0;
 
     // Bond failure (eqs. 14–15) on this step's forces; applied by the breakage stage.
     out.broke = bonded ? bond.failure(f_elastic, ft2, area) : std::uint8_t(0);

@@ -19,6 +19,7 @@ struct LabProperties {
   double poisson_ratio = 0.0;
   double wall_seconds = 0.0;
   std::size_t ucs_particles = 0, brazilian_particles = 0;
+  std::size_t steps = 0;  ///< both tests
 };
 
 struct LabPropertiesOptions {

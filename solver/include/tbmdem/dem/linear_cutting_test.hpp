@@ -140,6 +140,9 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
                                             const LinearCuttingOptions& options, tbb::task_arena* arena = nullptr,
                                             const std::function<void(const LinearCuttingProgress&)>& progress = {});
 
+/// The scene-sized block's margins with every default (0) filled in, m.
+BlockMargins effective_margins(const LinearCuttingOptions& options, const models::DiscCutter& cutter);
+
 /// The steady part of one pass, found from its force history: the moving average of
 /// F_N (over one contact chord) first and last reaching 80 % of its median while the
 /// cutter is fully inside the block. Returns the sample index range [first, last).

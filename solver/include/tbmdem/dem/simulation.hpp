@@ -8,7 +8,11 @@
 //   4. gather               — per sphere, its pairs in a fixed slot order; then boundaries
 //   5. bond breakage        — bonds that reached their strength in stage 2 break now,
 //                             so results never depend on the order pairs are visited
-//   6. integrate            — central differences (paper eqs. 9–10)
+//   6. integrate            — central differences (paper eqs. 9–10); a sphere whose
+//                             velocity or spin is non-finite, or that moved or turned
+//                             more than its radius in the step (a diverging run: Δt too
+//                             large for the stiffness), stops the run with a
+//                             SimulationError naming the step, the sphere and the cause
 // The engine owns no threads: it runs in the caller's tbb::task_arena. Results are
 // bitwise identical for any thread count.
 
@@ -48,9 +52,16 @@ struct SleepOptions {
   void validate() const;
 };
 
+/// The largest safety factor allow_unstable_time_step accepts.
+inline constexpr double kMaxForcedSafetyFactor = 100.0;
+
 struct SimulationOptions {
   double time_step = 0.0;       ///< Δt, s; 0 picks safety_factor·Δt_crit. A Δt above Δt_crit is refused.
   double safety_factor = 0.5;   ///< Δt = safety·Δt_crit when time_step is 0; in (0, 1]
+  /// Experts and stability tests only: accept a Δt above the critical estimate
+  /// (time_step > Δt_crit, safety_factor up to kMaxForcedSafetyFactor). Such a run
+  /// diverges; the engine stops it (SimulationError) at the first runaway sphere.
+  bool allow_unstable_time_step = false;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s² (e.g. (0, 0, −9.81))
   double local_damping = 0.0;   ///< Cundall's non-viscous local damping α in [0, 1): F −= α|F|·sign(v)
   double skin = 0.0;            ///< Verlet skin, m; 0 = 0.1·mean radius
@@ -202,6 +213,7 @@ class Simulation {
   void gather();
   void breakage(const StepContext& c);
   void integrate(bool measure_energy);
+  [[noreturn]] void report_divergence() const;
 
   ParticleArrays particles_;
   PairList pairs_;

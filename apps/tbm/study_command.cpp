@@ -1,0 +1,327 @@
+// tbm study: speed against accuracy, measured (issue 8). `tbm study fidelity` repeats
+// one linear cut while one knob at a time moves from a reference preset; `tbm study
+// lab` does the same for the virtual laboratory (resolution, strain rate). Each writes
+// a table (CSV, JSON, markdown) and a plot of wall time against error with its Pareto
+// front.
+
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "command.hpp"
+#include "command_line.hpp"
+#include "model_inputs.hpp"
+#include "tbmdem/dem/cutting_fidelity_study.hpp"
+#include "tbmdem/dem/cutting_presets.hpp"
+#include "tbmdem/dem/lab_fidelity_study.hpp"
+#include "tbmdem/dem/material.hpp"
+#include "tbmdem/models/atomic_write.hpp"
+#include "tbmdem/models/data_files.hpp"
+#include "tbmdem/models/preset_files.hpp"
+#include "tbmdem/models/units.hpp"
+
+namespace tbmdem::app {
+
+namespace po = boost::program_options;
+using namespace tbmdem::dem;
+
+namespace {
+
+constexpr const char* kDefaultMaterial = "granite-initial";
+constexpr double kSameRadius = 0.02;  // a calibrated material serves a resolution within 2 % of its radius
+
+/// "a,b,c" → numbers; "" → none. `flag` names the flag in the refusal.
+std::vector<double> number_list(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size())
+      throw InputError(flag + " = " + text + " is not allowed: it must be numbers separated by commas.");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::string> word_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+nlohmann::ordered_json table_json(const FidelityTable& t) {
+  nlohmann::ordered_json j;
+  j["metrics"] = t.metrics();
+  j["units"] = t.units();
+  j["seeds"] = t.seeds();
+  j["seed_mean"] = t.seed_mean();
+  j["seed_scatter"] = t.seed_scatter();
+  j["scatter_multiple"] = FidelityTable::kScatterMultiple;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < t.runs().size(); ++i) {
+    const auto& r = t.runs()[i];
+    nlohmann::ordered_json row;
+    row["knob"] = r.knob;
+    row["setting"] = r.setting;
+    row["seed"] = r.seed;
+    row["particles"] = r.particles;
+    row["steps"] = r.steps;
+    row["wall_seconds"] = r.wall_seconds;
+    row["values"] = r.values;
+    row["errors"] = r.errors;
+    row["within_scatter"] = r.within_scatter;
+    row["max_error"] = r.max_error;
+    row["pareto"] = std::find(t.pareto_front().begin(), t.pareto_front().end(), i) != t.pareto_front().end();
+    if (!r.note.empty()) row["note"] = r.note;
+    rows.push_back(row);
+  }
+  j["runs"] = rows;
+  return j;
+}
+
+/// Writes name.csv/.json/.md/.dat/.gp and, when gnuplot runs, name.svg into `dir`.
+void write_study(const std::filesystem::path& dir, const std::string& name, const FidelityTable& t,
+                 const nlohmann::ordered_json& j, const std::string& title) {
+  write_file_atomically(dir / (name + ".csv"), t.csv());
+  write_file_atomically(dir / (name + ".json"), j.dump(2) + "\n");
+  write_file_atomically(dir / (name + ".md"), t.markdown(title));
+  const auto data = dir / (name + ".dat"), script = dir / (name + ".gp"), svg = dir / (name + ".svg");
+  write_file_atomically(data, t.gnuplot_data());
+  write_file_atomically(script, t.gnuplot_script(data.string(), svg.string(), title));
+  const std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
+  if (std::system(command.c_str()) != 0)
+    std::fprintf(stderr, "tbm study: gnuplot did not draw %s (is gnuplot installed?); the script is %s\n",
+                 svg.string().c_str(), script.string().c_str());
+}
+
+void report_run(const FidelityRun& r, std::size_t k, std::size_t n) {
+  std::fprintf(stderr, "tbm study: run %zu of %zu: %s %s (seed %llu): %zu spheres, %zu steps, %.1f s;", k + 1, n,
+               r.knob.c_str(), r.setting.c_str(), (unsigned long long)r.seed, r.particles, r.steps, r.wall_seconds);
+  for (double v : r.values) std::fprintf(stderr, " %.4g", v);
+  std::fprintf(stderr, "\n");
+}
+
+int run_fidelity(const std::vector<std::string>& args) {
+  std::string material_file = kDefaultMaterial, preset_name = "coarse", case_text = "80,6", out_dir;
+  std::string calibrated = "granite-coarse,granite-paper,granite-fine", knobs_text = "all";
+  std::string radii_text, safety_text = "0.25,0.8", speeds_text, dampings_text = "0.5,0.85",
+              margins_text = "0.5,1.5", steady_text;
+  std::size_t seeds = 3;
+  int threads = tbb::info::default_concurrency();
+  bool json = false, single_pass = false;
+  CutterFlags cutter_flags;
+  po::options_description options(
+      "tbm study fidelity: one linear cut repeated while one knob at a time moves from the reference (a preset):\n"
+      "sphere radius (each with its calibrated material when there is one), Δt safety factor, cutter speed, local\n"
+      "damping, block margins, sleeping, steady length; plus packing seeds at the reference for the scatter. For each\n"
+      "run: spheres, steps, wall time, mean F_N, F_R and SE of the relieved pass, their errors against the\n"
+      "reference, marked when within the seed scatter; the Pareto front of wall time against error.\n\noptions");
+  add_cutter_options(options, cutter_flags);
+  // clang-format off
+  options.add_options()
+      ("case", po::value(&case_text)->default_value(case_text), "S,p: spacing and penetration, mm")
+      ("preset", po::value(&preset_name)->default_value(preset_name), "the reference: coarse, paper or fine")
+      ("material", po::value(&material_file)->default_value(material_file),
+       "material for resolutions without a calibrated one (file or name in data/materials)")
+      ("calibrated", po::value(&calibrated)->default_value(calibrated),
+       "materials calibrated at their own radius, comma-separated: a resolution uses the one at its radius")
+      ("knobs", po::value(&knobs_text)->default_value(knobs_text),
+       "all, or some of radius,safety,speed,damping,margins,sleeping,steady")
+      ("radii-mm", po::value(&radii_text), "other sphere radii, mm (default: the reference's x 1.25, 0.8, 0.675)")
+      ("safety-factors", po::value(&safety_text)->default_value(safety_text), "other Δt/Δt_crit")
+      ("speeds-m-s", po::value(&speeds_text), "other cutter speeds, m/s (default: the reference's x 0.5, 2)")
+      ("dampings", po::value(&dampings_text)->default_value(dampings_text), "other local damping α")
+      ("margin-factors", po::value(&margins_text)->default_value(margins_text), "side and below margins x these")
+      ("steady-mm", po::value(&steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
+      ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
+      ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
+      ("threads", po::value(&threads)->default_value(threads), "TBB threads")
+      ("out", po::value(&out_dir), "write fidelity.csv/.json/.md and the plot fidelity.svg into DIR")
+      ("json", po::bool_switch(&json), "print one JSON object on stdout")
+      ("help,h", "show this help");
+  // clang-format on
+  po::variables_map vm;
+  if (!parse_flags(args, options, vm)) return kExitOk;
+  require_in_range("--threads", threads, 1, 256);
+  const std::vector<double> sp = number_list(case_text, "--case");
+  if (sp.size() != 2) throw InputError("--case = " + case_text + " is not allowed: it must be S,p in mm (e.g. 80,6).");
+  const CuttingPreset& preset = cutting_preset(preset_name);
+  const auto cutter = load_cutter_input(vm, cutter_flags);
+  const auto base_path = models::resolve_preset_file(material_file, models::PresetKind::Material);
+  const models::DemMaterial base = models::load_dem_material(base_path);
+  std::vector<models::DemMaterial> calibrated_materials;
+  std::vector<std::string> missing;  // warned about once the inputs are accepted
+  for (const auto& name : word_list(calibrated)) {
+    try {
+      calibrated_materials.push_back(
+          models::load_dem_material(models::resolve_preset_file(name, models::PresetKind::Material)));
+    } catch (const InputError&) {
+      missing.push_back(name);
+    }
+  }
+  const MaterialForRadius material_for = [&](double r) {
+    for (const auto& m : calibrated_materials)
+      if (std::abs(m.radius_mean - r) <= kSameRadius * r) return ResolutionMaterial{make_lab_material(m), m.name, ""};
+    models::DemMaterial m = base;
+    m.radius_mean = r;
+    std::ostringstream note;
+    note << "no calibrated material at " << r * 1e3 << " mm: " << base.name << " (calibrated at "
+         << base.radius_mean * 1e3 << " mm) re-sized";
+    return ResolutionMaterial{make_lab_material(m), base.name, note.str()};
+  };
+
+  CuttingFidelityOptions o;
+  LinearCuttingOptions& ref = o.reference;
+  ref.spacing = models::units::from_mm(sp[0]);
+  ref.penetration = models::units::from_mm(sp[1]);
+  ref.speed = preset.speed;
+  ref.margins.steady_length = preset.steady_length;
+  ref.second_pass = !single_pass;
+  o.reference_radius = preset.radius > 0.0 ? preset.radius : base.radius_mean;
+  o.seeds = seeds;
+  std::vector<std::string> knobs = word_list(knobs_text);
+  const std::vector<std::string> all = {"radius", "safety", "speed", "damping", "margins", "sleeping", "steady"};
+  if (knobs == std::vector<std::string>{"all"}) knobs = all;
+  for (const auto& k : knobs)
+    if (std::find(all.begin(), all.end(), k) == all.end())
+      throw InputError("--knobs = " + knobs_text + " is not allowed: it must be all or some of radius, safety, speed, "
+                       "damping, margins, sleeping, steady.");
+  auto wants = [&](const char* k) { return std::find(knobs.begin(), knobs.end(), k) != knobs.end(); };
+  auto scaled = [](double v, std::initializer_list<double> factors) {
+    std::vector<double> out;
+    for (double f : factors) out.push_back(v * f);
+    return out;
+  };
+  if (wants("radius")) {
+    o.radii = radii_text.empty() ? scaled(o.reference_radius, {1.25, 0.8, 0.675}) : number_list(radii_text, "--radii-mm");
+    if (!radii_text.empty())
+      for (double& r : o.radii) r = models::units::from_mm(r);
+  }
+  if (wants("safety")) o.safety_factors = number_list(safety_text, "--safety-factors");
+  if (wants("speed")) o.speeds = speeds_text.empty() ? scaled(ref.speed, {0.5, 2.0}) : number_list(speeds_text, "--speeds-m-s");
+  if (wants("damping")) o.dampings = number_list(dampings_text, "--dampings");
+  if (wants("margins")) o.margin_factors = number_list(margins_text, "--margin-factors");
+  o.vary_sleeping = wants("sleeping");
+  if (wants("steady")) {
+    o.steady_lengths = steady_text.empty() ? scaled(ref.margins.steady_length, {0.5, 2.0}) : number_list(steady_text, "--steady-mm");
+    if (!steady_text.empty())
+      for (double& l : o.steady_lengths) l = models::units::from_mm(l);
+  }
+  o.validate(cutter.value);
+  for (const auto& name : missing)
+    std::fprintf(stderr, "tbm study: warning: calibrated material '%s' was not found; not used.\n", name.c_str());
+  const ResolutionMaterial reference_material = material_for(o.reference_radius);
+  if (!reference_material.note.empty()) std::fprintf(stderr, "tbm study: warning: %s\n", reference_material.note.c_str());
+
+  tbb::task_arena arena(threads);
+  const FidelityTable table = run_cutting_fidelity_study(material_for, cutter.value, o, &arena, report_run);
+
+  std::ostringstream title;
+  title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
+        << preset.name << " (" << o.reference_radius * 1e3 << " mm spheres, " << ref.speed << " m/s, steady "
+        << ref.margins.steady_length * 1e3 << " mm), " << (single_pass ? "unrelieved pass" : "relieved pass") << ", "
+        << threads << " thread(s)";
+  nlohmann::ordered_json j = table_json(table);
+  j["study"] = "fidelity";
+  j["spacing_mm"] = sp[0];
+  j["penetration_mm"] = sp[1];
+  j["preset"] = preset.name;
+  j["reference_radius_mm"] = o.reference_radius * 1e3;
+  j["reference_speed_m_s"] = ref.speed;
+  j["reference_steady_mm"] = ref.margins.steady_length * 1e3;
+  j["pass"] = single_pass ? 1 : 2;
+  j["threads"] = threads;
+  j["cutter"] = cutter_json(cutter);
+  if (!out_dir.empty()) write_study(out_dir, "fidelity", table, j, title.str());
+  if (json)
+    std::cout << j.dump(2) << "\n";
+  else
+    std::cout << table.markdown(title.str());
+  return kExitOk;
+}
+
+int run_lab_study(const std::vector<std::string>& args) {
+  std::string material_file = kDefaultMaterial, out_dir, resolutions_text = "6,8,14", rates_text = "0.25,1,2";
+  LabFidelityOptions o;
+  int threads = tbb::info::default_concurrency();
+  bool json = false;
+  po::options_description options(
+      "tbm study lab: UCS, BTS, E and ν of a material against the specimens' resolution (particles across) and\n"
+      "the strain rate, one at a time from a reference, with packing seeds at the reference for the scatter.\n\n"
+      "options");
+  // clang-format off
+  options.add_options()
+      ("material", po::value(&material_file)->default_value(material_file), "DEM material file or name")
+      ("particles-across", po::value(&o.particles_across)->default_value(o.particles_across), "reference resolution")
+      ("strain-rate", po::value(&o.strain_rate)->default_value(o.strain_rate), "reference strain rate, 1/s")
+      ("resolutions", po::value(&resolutions_text)->default_value(resolutions_text), "other particles-across values")
+      ("strain-rates", po::value(&rates_text)->default_value(rates_text), "other strain rates, 1/s")
+      ("seeds", po::value(&o.seeds)->default_value(o.seeds), "packings at the reference (>= 3 for a scatter)")
+      ("threads", po::value(&threads)->default_value(threads), "TBB threads")
+      ("out", po::value(&out_dir), "write lab.csv/.json/.md and the plot lab.svg into DIR")
+      ("json", po::bool_switch(&json), "print one JSON object on stdout")
+      ("help,h", "show this help");
+  // clang-format on
+  po::variables_map vm;
+  if (!parse_flags(args, options, vm)) return kExitOk;
+  require_in_range("--threads", threads, 1, 256);
+  o.resolutions = number_list(resolutions_text, "--resolutions");
+  o.strain_rates = number_list(rates_text, "--strain-rates");
+  o.validate();
+  const auto path = models::resolve_preset_file(material_file, models::PresetKind::Material);
+  const models::DemMaterial dem = models::load_dem_material(path);
+  tbb::task_arena arena(threads);
+  const FidelityTable table = run_lab_fidelity_study(make_lab_material(dem), o, &arena, report_run);
+  std::ostringstream title;
+  title << "Fidelity of the virtual laboratory: " << dem.name << ", reference " << o.particles_across
+        << " particles across at " << o.strain_rate << " 1/s, " << threads << " thread(s)";
+  nlohmann::ordered_json j = table_json(table);
+  j["study"] = "lab";
+  j["material"] = dem.name;
+  j["material_file"] = path.string();
+  j["threads"] = threads;
+  if (!out_dir.empty()) write_study(out_dir, "lab", table, j, title.str());
+  if (json)
+    std::cout << j.dump(2) << "\n";
+  else
+    std::cout << table.markdown(title.str());
+  return kExitOk;
+}
+
+int run_study(const std::vector<std::string>& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << "usage: tbm study fidelity|lab [options]   (tbm study fidelity --help for the options)\n";
+    return kExitOk;
+  }
+  if (args.empty() || (args[0] != "fidelity" && args[0] != "lab"))
+    throw InputError("tbm study needs the study as its first word, '" + (args.empty() ? std::string() : args[0]) +
+                     "' was given: it must be fidelity or lab.");
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  return args[0] == "fidelity" ? run_fidelity(rest) : run_lab_study(rest);
+}
+
+}  // namespace
+
+const CommandRegistration kStudyCommand("study", "speed against accuracy: fidelity tables of the cut and the lab",
+                                        run_study, 210);
+
+}  // namespace tbmdem::app

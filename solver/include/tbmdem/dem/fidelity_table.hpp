@@ -1,0 +1,68 @@
+#pragma once
+// The table of a fidelity study (issue 8): runs that vary one knob at a time from a
+// reference, each with its cost (spheres, steps, wall time) and its results; their
+// errors against the reference run; the packing-seed scatter measured at the
+// reference, so that an error smaller than the scatter is called what it is; and the
+// Pareto front of wall time against error.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tbmdem::dem {
+
+struct FidelityRun {
+  std::string knob;        ///< "reference", "seed", "radius", "safety factor", ...
+  std::string setting;     ///< the knob's value as text, with its unit
+  std::uint64_t seed = 1;  ///< packing seed
+  std::size_t particles = 0, steps = 0;
+  double wall_seconds = 0.0;
+  std::vector<double> values;  ///< one per metric
+  std::string note;            ///< e.g. which material a resolution used
+  // Filled by FidelityTable::finish():
+  std::vector<double> errors;          ///< (value − reference)/reference, per metric
+  std::vector<bool> within_scatter;    ///< |error| ≤ kScatterMultiple × the seed scatter
+  double max_error = 0.0;              ///< largest |error| over the metrics
+};
+
+class FidelityTable {
+ public:
+  /// An error within this multiple of the seeds' relative standard deviation is
+  /// indistinguishable from a change of packing (the difference of two runs has √2
+  /// times their scatter; two of it cover most of its range).
+  static constexpr double kScatterMultiple = 2.0;
+
+  FidelityTable(std::vector<std::string> metrics, std::vector<std::string> units);
+  const std::vector<std::string>& metrics() const { return metrics_; }
+  const std::vector<std::string>& units() const { return units_; }
+
+  /// The first run added with knob "reference" is the reference; it and the runs
+  /// with knob "seed" give the scatter.
+  void add(FidelityRun run);
+  /// Errors, scatter and the front; throws InputError without a reference run.
+  void finish();
+
+  const std::vector<FidelityRun>& runs() const { return runs_; }
+  const FidelityRun& reference() const;
+  std::size_t seeds() const;                                  ///< runs in the scatter (reference + seeds)
+  const std::vector<double>& seed_mean() const { return mean_; }
+  const std::vector<double>& seed_scatter() const { return scatter_; }  ///< relative sample SD per metric
+  /// Indices of the runs no other run beats on both wall time and max error.
+  const std::vector<std::size_t>& pareto_front() const { return front_; }
+
+  std::string csv() const;
+  std::string markdown(const std::string& title) const;
+  /// A gnuplot script drawing max |error| (%) against wall time (s) into `svg_file`,
+  /// with the Pareto front and the seed scatter; `data_file` is written by data().
+  std::string gnuplot_script(const std::string& data_file, const std::string& svg_file, const std::string& title) const;
+  std::string gnuplot_data() const;
+
+ private:
+  std::vector<std::string> metrics_, units_;
+  std::vector<FidelityRun> runs_;
+  std::vector<double> mean_, scatter_;
+  std::vector<std::size_t> front_;
+  bool finished_ = false;
+};
+
+}  // namespace tbmdem::dem

@@ -1,0 +1,217 @@
+// The linear cutting test at the ends of its inputs (issue 8), on small coarse
+// scenes (seconds each, Release only): the deepest penetration allowed, a spacing
+// equal to the tip width, a spacing wider than the default block, a bed without
+// bonds, spheres ten times smaller (the lab's similarity), and the bitwise
+// determinism of a cut on 1 and 2 threads and resumed from a checkpoint.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/dem/uniaxial_compression_test.hpp"
+#include "tbmdem/models/validation.hpp"
+
+using namespace tbmdem::dem;
+
+namespace {
+
+/// The small disc of tests/lab/linear_cutting_test.cpp (100 mm, 10 mm tip).
+tbmdem::models::DiscCutter small_cutter() {
+  tbmdem::models::DiscCutter c;
+  c.name = "test disc";
+  c.diameter = 0.100;
+  c.tip_width = 0.010;
+  c.tip_fillet_radius = 0.002;
+  c.flank_half_angle = 20.0 * kPi / 180.0;
+  c.rated_load = 100e3;
+  c.max_rim_speed = 165.0 / 60.0;
+  return c;
+}
+
+/// granite-initial's micro-parameters on 3 mm spheres.
+LabMaterial rock(bool bonded = true) {
+  LabMaterial m;
+  if (bonded)
+    m.law = make_elastic_brittle_law({76.5e9, 0.19, 33e6, 66e6}, {76.5e9, 0.19, 0.879}, {0.05});
+  else
+    m.law = make_frictional_contact_law({76.5e9, 0.19, 0.879}, {0.05});
+  m.assembly.radii = {3e-3, 0.1};
+  m.local_damping = 0.7;
+  return m;
+}
+
+LinearCuttingOptions scene(double spacing, double penetration) {
+  LinearCuttingOptions o;
+  o.spacing = spacing;
+  o.penetration = penetration;
+  o.speed = 10.0;
+  o.margins.steady_length = 0.03;
+  o.margins.side = 0.02;
+  o.margins.below = 0.03;
+  return o;
+}
+
+LinearCuttingResult cut(const LabMaterial& m, const LinearCuttingOptions& o, int threads = 2) {
+  tbb::task_arena arena(threads);
+  return run_linear_cutting_test(m, small_cutter(), o, &arena);
+}
+
+bool finite_and_positive(const PassResult& p) {
+  return std::isfinite(p.normal.mean) && std::isfinite(p.rolling.mean) && std::isfinite(p.side.mean) &&
+         std::isfinite(p.specific_energy) && p.normal.mean > 0.0 && p.rolling.mean > 0.0 && p.steady_samples > 10;
+}
+
+std::string refusal(const LinearCuttingOptions& o) {
+  try {
+    o.validate(small_cutter());
+  } catch (const tbmdem::InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+void print(const char* what, const LinearCuttingResult& r) {
+  std::printf("%s: %zu spheres, block %.0f x %.0f x %.0f mm; pass 1 F_N %.3f F_R %.3f kN; pass 2 F_N %.3f F_R %.3f kN\n",
+              what, r.particles, r.block_length * 1e3, r.block_width * 1e3, r.block_depth * 1e3,
+              r.pass1.normal.mean / 1e3, r.pass1.rolling.mean / 1e3, r.pass2.normal.mean / 1e3,
+              r.pass2.rolling.mean / 1e3);
+}
+
+}  // namespace
+
+// p = R/10 (the deepest allowed): forces finite and positive, F_R < F_N, and more
+// force than at a third of that depth; a hair deeper is refused with a sentence.
+TEST(CuttingExtremes, PenetrationOfATenthOfTheCutterRadius) {
+  const double R = 0.5 * small_cutter().diameter;
+  LinearCuttingOptions deep = scene(0.03, 0.1 * R), shallow = scene(0.03, 0.1 * R / 3.0);
+  deep.second_pass = shallow.second_pass = false;
+  const auto d = cut(rock(), deep), s = cut(rock(), shallow);
+  print("p = R/10", d);
+  print("p = R/30", s);
+  EXPECT_TRUE(finite_and_positive(d.pass1));
+  EXPECT_LT(d.pass1.rolling.mean, d.pass1.normal.mean);
+  EXPECT_GT(d.pass1.normal.mean, 1.5 * s.pass1.normal.mean);
+  deep.penetration = 0.1 * R * 1.01;
+  const std::string m = refusal(deep);
+  EXPECT_NE(m.find("penetration (m) = "), std::string::npos) << m;
+  EXPECT_NE(m.find("it must be in"), std::string::npos) << m;
+}
+
+// S = T: the second groove overlaps the first's crushed zone. Both passes give finite,
+// positive forces, and the relieved pass needs no more normal force than the
+// unrelieved one (paper Fig. 17: F_N at small S/p lies below the unrelieved value).
+// Narrower than the tip is refused.
+TEST(CuttingExtremes, SpacingEqualToTheTipWidth) {
+  const double T = small_cutter().tip_width;
+  const auto r = cut(rock(), scene(T, 0.004));
+  print("S = T", r);
+  EXPECT_TRUE(finite_and_positive(r.pass1));
+  EXPECT_TRUE(finite_and_positive(r.pass2));
+  EXPECT_LT(r.pass2.normal.mean, r.pass1.normal.mean);
+  const std::string m = refusal(scene(0.99 * T, 0.004));
+  EXPECT_NE(m.find("spacing (m) = "), std::string::npos) << m;
+}
+
+// A spacing wider than the default block: the scene-sized block grows to hold both
+// grooves with their side margins (the second pass is then unrelieved: its force
+// matches the first's within 30 %); the paper's fixed block refuses it with a
+// sentence, and a spacing above the cutter's diameter is refused.
+TEST(CuttingExtremes, SpacingWiderThanTheBlockGrowsTheBlockOrIsRefused) {
+  const double S = 0.09;  // wider than the 70 mm a 30 mm spacing gets
+  LinearCuttingOptions o = scene(S, 0.003);
+  o.margins.steady_length = 0.02;
+  const auto r = cut(rock(), o);
+  print("S = 90 mm", r);
+  EXPECT_GT(r.block_width, S + 2.0 * o.margins.side);
+  EXPECT_NEAR(r.second_cut_y - r.first_cut_y, S, 1e-12);
+  EXPECT_GE(r.block_width - r.second_cut_y, o.margins.side);
+  EXPECT_GE(r.first_cut_y, o.margins.side);
+  EXPECT_TRUE(finite_and_positive(r.pass1));
+  EXPECT_TRUE(finite_and_positive(r.pass2));
+  EXPECT_NEAR(r.pass2.normal.mean / r.pass1.normal.mean, 1.0, 0.3);
+  LinearCuttingOptions paper = o;
+  paper.paper_block = true;
+  paper.spacing = 0.195;
+  const std::string m = refusal(paper);
+  EXPECT_NE(m.find("does not fit the 0.2 m wide paper block"), std::string::npos) << m;
+  paper.paper_block = false;
+  paper.spacing = 0.11;  // above 2R = 0.1 m
+  EXPECT_NE(refusal(paper).find("spacing (m) = 0.11"), std::string::npos) << refusal(paper);
+}
+
+// Sand: the same spheres without bonds. No bond exists or breaks, the forces are
+// finite and positive and far below the bonded rock's.
+TEST(CuttingExtremes, MaterialWithoutBonds) {
+  LinearCuttingOptions o = scene(0.03, 0.004);
+  o.second_pass = false;
+  const auto sand = cut(rock(false), o);
+  print("sand", sand);
+  EXPECT_EQ(sand.bonds, 0u);
+  EXPECT_EQ(sand.pass1.broken_bonds_tension + sand.pass1.broken_bonds_shear, 0u);
+  EXPECT_TRUE(finite_and_positive(sand.pass1));
+  EXPECT_LT(sand.pass1.rolling.mean, sand.pass1.normal.mean);
+}
+
+// Spheres ten times smaller (0.3 mm in a specimen ten times smaller, loaded ten times
+// faster so that the steps per test are the same): the micro-parameters are
+// resolution-independent (k = E_c π r²/L ∝ r, strengths are stresses), so the scaled
+// scene is the same dynamical system: UCS and E agree with the full-size test within
+// 2 % (rounding differences grow through the fracture, nothing more), and Δt_crit
+// scales with r.
+TEST(CuttingExtremes, SpheresTenTimesSmallerGiveTheSameStrength) {
+  LabMaterial big = rock(), tiny = rock();
+  tiny.assembly.radii.mean = 0.1 * big.assembly.radii.mean;
+  UniaxialTestOptions u;
+  u.shape.particles_across = 6;
+  u.loading.strain_rate = 2.0;
+  const auto a = run_uniaxial_compression_test(big, u);
+  u.loading.strain_rate = 20.0;
+  const auto b = run_uniaxial_compression_test(tiny, u);
+  std::printf("3 mm: UCS %.2f MPa, E %.2f GPa, dt %.3g s, %zu steps; 0.3 mm: UCS %.2f MPa, E %.2f GPa, dt %.3g s, "
+              "%zu steps\n",
+              a.ucs / 1e6, a.youngs_modulus / 1e9, a.time_step, a.steps, b.ucs / 1e6, b.youngs_modulus / 1e9,
+              b.time_step, b.steps);
+  ASSERT_TRUE(std::isfinite(b.ucs) && b.ucs > 0.0);
+  EXPECT_NEAR(b.ucs / a.ucs, 1.0, 0.02);
+  EXPECT_NEAR(b.youngs_modulus / a.youngs_modulus, 1.0, 0.02);
+  EXPECT_NEAR(b.time_step / a.time_step, 0.1, 1e-3);
+}
+
+// A cut on 1 thread, on 2 threads, and on 2 threads killed at a checkpoint and
+// resumed, ends in the same bits (engine state hash, force means, history).
+TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
+  LinearCuttingOptions o = scene(0.03, 0.003);
+  o.margins.steady_length = 0.02;
+  const auto one = cut(rock(), o, 1);
+  const auto two = cut(rock(), o, 2);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("tbmdem_stability_" + std::to_string(::getpid()) + ".ckpt");
+  LinearCuttingOptions killed = o;
+  killed.checkpoint.file = file;
+  killed.checkpoint.every_seconds = 1e9;
+  killed.checkpoint.stop_after_step = one.steps / 2;
+  const auto first = cut(rock(), killed, 2);
+  ASSERT_TRUE(first.interrupted);
+  killed.checkpoint.stop_after_step = 0;
+  killed.checkpoint.resume = true;
+  const auto resumed = cut(rock(), killed, 2);
+  std::filesystem::remove(file);
+  ASSERT_TRUE(resumed.resumed);
+  std::printf("%zu steps; state hash %016llx (1 thread), %016llx (2), %016llx (resumed)\n", one.steps,
+              (unsigned long long)one.state_hash, (unsigned long long)two.state_hash,
+              (unsigned long long)resumed.state_hash);
+  for (const auto* r : {&two, &resumed}) {
+    EXPECT_EQ(r->state_hash, one.state_hash);
+    EXPECT_EQ(r->steps, one.steps);
+    EXPECT_EQ(r->pass1.normal.mean, one.pass1.normal.mean);
+    EXPECT_EQ(r->pass2.rolling.mean, one.pass2.rolling.mean);
+    ASSERT_EQ(r->history.size(), one.history.size());
+    for (std::size_t k = 0; k < one.history.size(); ++k) ASSERT_EQ(r->history[k].normal, one.history[k].normal) << k;
+  }
+}

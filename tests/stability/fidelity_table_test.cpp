@@ -1,0 +1,64 @@
+// The fidelity table's arithmetic against hand-computed values: errors against the
+// reference, the seeds' relative scatter, the "within scatter" label, the Pareto
+// front of wall time against error, and its refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tbmdem/dem/fidelity_table.hpp"
+#include "tbmdem/models/validation.hpp"
+
+using namespace tbmdem::dem;
+
+namespace {
+FidelityRun run(const std::string& knob, const std::string& setting, double wall, std::vector<double> values) {
+  FidelityRun r;
+  r.knob = knob;
+  r.setting = setting;
+  r.wall_seconds = wall;
+  r.values = std::move(values);
+  return r;
+}
+}  // namespace
+
+TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
+  FidelityTable t({"F", "G"}, {"kN", "kN"});
+  t.add(run("reference", "4 mm", 10.0, {10.0, 20.0}));
+  t.add(run("seed", "2", 10.0, {11.0, 20.0}));
+  t.add(run("seed", "3", 10.0, {9.0, 20.0}));
+  t.add(run("radius", "5 mm", 5.0, {10.5, 21.0}));   // +5 %, +5 %: cheaper, within F's scatter
+  t.add(run("radius", "3 mm", 40.0, {13.0, 20.0}));  // +30 %: dearer and worse → beaten by the reference
+  t.add(run("speed", "10 m/s", 2.0, {7.0, 14.0}));   // −30 %: the cheapest
+  t.finish();
+  EXPECT_EQ(t.seeds(), 3u);
+  // mean F = 10, sample SD = 1 → 10 %; G has no scatter.
+  EXPECT_NEAR(t.seed_mean()[0], 10.0, 1e-12);
+  EXPECT_NEAR(t.seed_scatter()[0], 0.1, 1e-12);
+  EXPECT_NEAR(t.seed_scatter()[1], 0.0, 1e-12);
+  const auto& r = t.runs();
+  EXPECT_NEAR(r[3].errors[0], 0.05, 1e-12);
+  EXPECT_NEAR(r[3].errors[1], 0.05, 1e-12);
+  EXPECT_TRUE(r[3].within_scatter[0]);   // 5 % ≤ 2 × 10 %
+  EXPECT_FALSE(r[3].within_scatter[1]);  // G's seeds did not move at all
+  EXPECT_NEAR(r[4].errors[0], 0.3, 1e-12);
+  EXPECT_FALSE(r[4].within_scatter[0]);  // 30 % > 20 %
+  EXPECT_NEAR(r[5].max_error, 0.3, 1e-12);
+  EXPECT_EQ(r[0].max_error, 0.0);
+  // Front by wall time: speed (2 s, 30 %), radius 5 mm (5 s, 5 %), reference (10 s, 0).
+  EXPECT_EQ(t.pareto_front(), (std::vector<std::size_t>{5, 3, 0}));
+  EXPECT_NE(t.csv().find("radius,5 mm,1,0,0,5,10.5,21,0.05,0.05,1,0,0.05,1,"), std::string::npos) << t.csv();
+  EXPECT_NE(t.markdown("t").find("+5.0 % (in scatter)"), std::string::npos) << t.markdown("t");
+  EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("Pareto front"), std::string::npos);
+}
+
+TEST(FidelityTable, RefusesRunsWithoutAReferenceOrWithTheWrongNumberOfValues) {
+  FidelityTable t({"F"}, {"kN"});
+  EXPECT_THROW(t.add(run("seed", "2", 1.0, {1.0, 2.0})), tbmdem::InputError);
+  t.add(run("seed", "2", 1.0, {1.0}));
+  try {
+    t.finish();
+    FAIL() << "a table without a reference was finished";
+  } catch (const tbmdem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no reference run"), std::string::npos) << e.what();
+  }
+}
