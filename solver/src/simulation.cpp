@@ -104,6 +104,7 @@ Simulation::Simulation(const std::vector<SphereSpec>& spheres, ContactLawPtr law
     radius_sum += s.radius;
   }
   skin_ = options_.skin > 0.0 ? options_.skin : 0.1 * radius_sum / double(n);
+  min_radius_ = *std::min_element(particles_.radius.begin(), particles_.radius.end());
   if (options_.has_domain()) search_.limit_grid_to(options_.domain_lower, options_.domain_upper);
   slot_of_sphere_.resize(n);
   for (std::size_t k = 0; k < n; ++k) slot_of_sphere_[k] = std::uint32_t(k);
@@ -502,7 +503,9 @@ void Simulation::integrate(bool measure_energy) {
   const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
   struct Sums {
     double kinetic = 0, potential = 0, prescribed_power = 0, local_damping = 0, max_disp2 = 0;
-    double runaway = -INFINITY;  // max over free spheres of Δt²(|v|² + r²|ω|²) − r²; NaN sticks
+    // Σ over free spheres of |v|²: above (r_min/Δt)² only if some sphere may have moved
+    // more than its radius in the step; NaN or ∞ if a value was.
+    double speed2 = 0;
     std::uint64_t ejected = 0, awake = 0;
     double ejected_kinetic = 0;
   };
@@ -538,13 +541,7 @@ void Simulation::integrate(bool measure_energy) {
           kin += m * (*v[k]) * v_new + (*w[k]) * w_new / inv_I;
           *v[k] = v_new;
           *w[k] = w_new;
-        }
-        {  // divergence: moved or turned more than its radius in one step, or non-finite
-          const double r = p.radius[i];
-          const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
-          const double w2 = p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i];
-          const double excess = dt * dt * (v2 + r * r * w2) - r * r;
-          s.runaway = (excess > s.runaway || excess != excess) ? excess : s.runaway;
+          s.speed2 += v_new * v_new;
         }
         if (measure_energy) {
           s.kinetic += 0.5 * kin;
@@ -591,9 +588,10 @@ void Simulation::integrate(bool measure_energy) {
     total.ejected += s.ejected;
     total.ejected_kinetic += s.ejected_kinetic;
     total.awake += s.awake;
-    total.runaway = (s.runaway > total.runaway || s.runaway != s.runaway) ? s.runaway : total.runaway;
+    total.speed2 += s.speed2;
   }
-  if (!(total.runaway <= 0.0)) report_divergence();
+  // Rare: the exact check, sphere by sphere (spins included).
+  if (!(total.speed2 * dt_ * dt_ <= min_radius_ * min_radius_)) check_divergence();
   stats_.awake_sphere_steps += double(total.awake);
   stats_.free_sphere_steps += double(free_spheres_);
   energy_.ejected_kinetic += total.ejected_kinetic;
@@ -610,8 +608,8 @@ void Simulation::integrate(bool measure_energy) {
   needs_rebuild_ = total.max_disp2 > 0.25 * skin_ * skin_ || total.ejected > 0;
 }
 
-void Simulation::report_divergence() const {
-  // The first sphere (by the user's index) that diverged in this step.
+void Simulation::check_divergence() const {
+  // The first sphere (by the user's index) that diverged in this step, if any.
   const auto& p = particles_;
   std::string what;
   std::size_t sphere = p.size();
@@ -631,6 +629,7 @@ void Simulation::report_divergence() const {
       what = "moved " + format_number(dt_ * speed) + " m and its surface turned " + format_number(dt_ * turn) +
              " m in one step, more than its radius " + format_number(r) + " m";
   }
+  if (what.empty()) return;  // many spheres moved fast, none by its radius
   std::string cause;
   const double critical = stats_.min_critical_time_step > 0.0 ? stats_.min_critical_time_step : dt_critical_;
   if (dt_ > critical)
@@ -643,7 +642,7 @@ void Simulation::report_divergence() const {
             "or a boundary driven into the spheres";
   throw SimulationError("the simulation diverged at step " + std::to_string(step_ + 1) + " (t = " +
                         format_number(time_ + dt_) + " s): sphere " + std::to_string(sphere) + " " +
-                        (what.empty() ? std::string("diverged") : what) + ". Likely cause: " + cause + ".");
+                        what + ". Likely cause: " + cause + ".");
 }
 
 void Simulation::update_sleep(bool decide) {

@@ -94,7 +94,7 @@ TEST(TimeStepLimit, AStepAboveTheCriticalOneIsRefusedWithASentence) {
 }
 
 // Forced through (allow_unstable_time_step) at twice the critical step, the block's
-// highest modes grow every step: the engine stops (measured: at step 11) when a
+// highest modes grow every step: the engine stops (measured: at step 12) when a
 // sphere moves or turns more than its radius in one step, naming the step, the
 // sphere and the cause, while every position is still finite (never a NaN in a
 // result).

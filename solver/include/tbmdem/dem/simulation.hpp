@@ -213,7 +213,7 @@ class Simulation {
   void gather();
   void breakage(const StepContext& c);
   void integrate(bool measure_energy);
-  [[noreturn]] void report_divergence() const;
+  void check_divergence() const;  ///< throws SimulationError naming the first diverged sphere
 
   ParticleArrays particles_;
   PairList pairs_;
@@ -229,6 +229,7 @@ class Simulation {
   std::size_t free_spheres_ = 0;
 
   double skin_ = 0.0;
+  double min_radius_ = 0.0;  ///< m, the divergence check's yardstick
   double dt_ = 0.0;
   double dt_critical_ = 0.0;
   double time_ = 0.0;
