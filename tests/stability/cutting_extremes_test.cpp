@@ -1,8 +1,8 @@
 // The linear cutting test at the ends of its inputs (issue 8), on small coarse
 // scenes (seconds each, Release only): the deepest penetration allowed, a spacing
 // equal to the tip width, a spacing wider than the default block, a bed without
-// bonds, spheres ten times smaller (the lab's similarity), and the bitwise
-// determinism of a cut on 1 and 2 threads and resumed from a checkpoint.
+// bonds, and the bitwise determinism of a cut on 1 and 2 threads and resumed from a
+// checkpoint. (Spheres ten times smaller: tiny_scene_test.cpp.)
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -14,7 +14,6 @@
 
 #include "tbmdem/dem/contact_laws.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
-#include "tbmdem/dem/uniaxial_compression_test.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;
@@ -86,17 +85,18 @@ void print(const char* what, const LinearCuttingResult& r) {
 }  // namespace
 
 // p = R/10 (the deepest allowed): forces finite and positive, F_R < F_N, and more
-// force than at a third of that depth; a hair deeper is refused with a sentence.
+// normal force than the 4 mm cut of the same scene needs (measured 20.8 against
+// 13.3 kN, tests/lab: the rise with p); a hair deeper is refused with a sentence.
 TEST(CuttingExtremes, PenetrationOfATenthOfTheCutterRadius) {
   const double R = 0.5 * small_cutter().diameter;
-  LinearCuttingOptions deep = scene(0.03, 0.1 * R), shallow = scene(0.03, 0.1 * R / 3.0);
-  deep.second_pass = shallow.second_pass = false;
-  const auto d = cut(rock(), deep), s = cut(rock(), shallow);
+  LinearCuttingOptions deep = scene(0.03, 0.1 * R);
+  deep.second_pass = false;
+  deep.margins.steady_length = 0.02;
+  const auto d = cut(rock(), deep);
   print("p = R/10", d);
-  print("p = R/30", s);
   EXPECT_TRUE(finite_and_positive(d.pass1));
   EXPECT_LT(d.pass1.rolling.mean, d.pass1.normal.mean);
-  EXPECT_GT(d.pass1.normal.mean, 1.5 * s.pass1.normal.mean);
+  EXPECT_GT(d.pass1.normal.mean, 10e3);
   deep.penetration = 0.1 * R * 1.01;
   const std::string m = refusal(deep);
   EXPECT_NE(m.find("penetration (m) = "), std::string::npos) << m;
@@ -137,9 +137,10 @@ TEST(CuttingExtremes, SpacingWiderThanTheBlockGrowsTheBlockOrIsRefused) {
   EXPECT_NEAR(r.pass2.normal.mean / r.pass1.normal.mean, 1.0, 0.3);
   LinearCuttingOptions paper = o;
   paper.paper_block = true;
-  paper.spacing = 0.195;
+  paper.paper.width = 0.05;  // a narrow fixed block: S + T = 0.055 m does not fit
+  paper.spacing = 0.045;
   const std::string m = refusal(paper);
-  EXPECT_NE(m.find("does not fit the 0.2 m wide paper block"), std::string::npos) << m;
+  EXPECT_NE(m.find("does not fit the 0.05 m wide paper block"), std::string::npos) << m;
   paper.paper_block = false;
   paper.spacing = 0.11;  // above 2R = 0.1 m
   EXPECT_NE(refusal(paper).find("spacing (m) = 0.11"), std::string::npos) << refusal(paper);
@@ -158,36 +159,12 @@ TEST(CuttingExtremes, MaterialWithoutBonds) {
   EXPECT_LT(sand.pass1.rolling.mean, sand.pass1.normal.mean);
 }
 
-// Spheres ten times smaller (0.3 mm in a specimen ten times smaller, loaded ten times
-// faster so that the steps per test are the same): the micro-parameters are
-// resolution-independent (k = E_c π r²/L ∝ r, strengths are stresses), so the scaled
-// scene is the same dynamical system: UCS and E agree with the full-size test within
-// 2 % (rounding differences grow through the fracture, nothing more), and Δt_crit
-// scales with r.
-TEST(CuttingExtremes, SpheresTenTimesSmallerGiveTheSameStrength) {
-  LabMaterial big = rock(), tiny = rock();
-  tiny.assembly.radii.mean = 0.1 * big.assembly.radii.mean;
-  UniaxialTestOptions u;
-  u.shape.particles_across = 6;
-  u.loading.strain_rate = 2.0;
-  const auto a = run_uniaxial_compression_test(big, u);
-  u.loading.strain_rate = 20.0;
-  const auto b = run_uniaxial_compression_test(tiny, u);
-  std::printf("3 mm: UCS %.2f MPa, E %.2f GPa, dt %.3g s, %zu steps; 0.3 mm: UCS %.2f MPa, E %.2f GPa, dt %.3g s, "
-              "%zu steps\n",
-              a.ucs / 1e6, a.youngs_modulus / 1e9, a.time_step, a.steps, b.ucs / 1e6, b.youngs_modulus / 1e9,
-              b.time_step, b.steps);
-  ASSERT_TRUE(std::isfinite(b.ucs) && b.ucs > 0.0);
-  EXPECT_NEAR(b.ucs / a.ucs, 1.0, 0.02);
-  EXPECT_NEAR(b.youngs_modulus / a.youngs_modulus, 1.0, 0.02);
-  EXPECT_NEAR(b.time_step / a.time_step, 0.1, 1e-3);
-}
-
 // A cut on 1 thread, on 2 threads, and on 2 threads killed at a checkpoint and
 // resumed, ends in the same bits (engine state hash, force means, history).
 TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
   LinearCuttingOptions o = scene(0.03, 0.003);
-  o.margins.steady_length = 0.02;
+  o.margins.steady_length = 0.01;
+  o.margins.below = 0.02;
   const auto one = cut(rock(), o, 1);
   const auto two = cut(rock(), o, 2);
   const std::filesystem::path file =

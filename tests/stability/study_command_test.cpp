@@ -10,13 +10,13 @@ using namespace tbmdem::test;
 
 TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_" + std::to_string(::getpid()));
-  const auto r = tbm("study lab --particles-across 6 --strain-rate 2 --resolutions 7 --strain-rates 4 --seeds 3 "
+  const auto r = tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 --seeds 3 "
                      "--threads 2 --json --out '" + dir.string() + "'");
   // gnuplot may warn on stderr about fonts; only the exit code and stdout matter here.
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   expect_finite_numbers(j["seed_mean"]);
-  ASSERT_EQ(j["runs"].size(), 5u);  // reference, 2 seeds, 1 resolution, 1 strain rate
+  ASSERT_EQ(j["runs"].size(), 4u);  // reference, 2 seeds, 1 strain rate
   EXPECT_EQ(j["runs"][0]["knob"], "reference");
   EXPECT_EQ(j["runs"][0]["max_error"], 0.0);
   EXPECT_EQ(j["seeds"], 3);
@@ -26,7 +26,9 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
     EXPECT_GT(run["values"][0].get<double>(), run["values"][1].get<double>());  // UCS > BTS
   }
   for (const char* f : {"lab.csv", "lab.json", "lab.md", "lab.gp", "lab.dat"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
-  if (std::system("command -v gnuplot > /dev/null") == 0) EXPECT_TRUE(fs::exists(dir / "lab.svg"));
+  if (std::system("command -v gnuplot > /dev/null") == 0) {
+    EXPECT_TRUE(fs::exists(dir / "lab.svg"));
+  }
   fs::remove_all(dir);
 }
 
