@@ -68,7 +68,7 @@ BenchmarkScene build_benchmark_scene(const BenchmarkSceneOptions& o) {
     }
   }
   for (int k = 0; k < 3; ++k) scene.block_size[k] = hi[k] - lo[k] + 2.0 * r_mean;
-  scene.simulation = std::make_unique<Simulation>(spheres, benchmark_granite_law(), o.simulation);
+  scene.simulation = std::make_unique<Simulation>(spheres, o.law ? o.law : benchmark_granite_law(), o.simulation);
   scene.bonds = scene.simulation->bond_pairs_within(o.bond_range);
   scene.coordination = 2.0 * double(scene.bonds) / double(pk.size());
   return scene;

@@ -7,10 +7,15 @@ namespace tbmdem::dem {
 
 ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   m.validate(m.name.empty() ? "material" : m.name);
-  if (m.law != "mohr-coulomb" && m.bond_friction_coefficient != 0.0)
-    throw InputError((m.name.empty() ? std::string("material") : m.name) + ": bond_friction_coefficient = " +
-                     format_number(m.bond_friction_coefficient) + " is not allowed with law " + m.law +
-                     ": it must be 0 unless the law is mohr-coulomb.");
+  const std::string name = m.name.empty() ? std::string("material") : m.name;
+  const bool parallel = m.law == "parallel-bond";
+  if (m.law != "mohr-coulomb" && !parallel && m.bond_friction_coefficient != 0.0)
+    throw InputError(name + ": bond_friction_coefficient = " + format_number(m.bond_friction_coefficient) +
+                     " is not allowed with law " + m.law +
+                     ": it must be 0 unless the law is mohr-coulomb or parallel-bond.");
+  if (!parallel && m.bond_radius_factor != 1.0)
+    throw InputError(name + ": bond_radius_factor = " + format_number(m.bond_radius_factor) +
+                     " is not allowed with law " + m.law + ": it must be 1 unless the law is parallel-bond.");
   LawParameters parameters{{"youngs_modulus_Pa", m.bond_youngs_modulus},
                            {"stiffness_ratio", m.stiffness_ratio},
                            {"friction", m.friction},
@@ -19,7 +24,8 @@ ContactLawPtr make_contact_law(const models::DemMaterial& m) {
     parameters["tensile_strength_Pa"] = m.bond_tensile_strength;
     parameters["shear_strength_Pa"] = m.bond_shear_strength;
   }
-  if (m.law == "mohr-coulomb") parameters["bond_friction_coefficient"] = m.bond_friction_coefficient;
+  if (m.law == "mohr-coulomb" || parallel) parameters["bond_friction_coefficient"] = m.bond_friction_coefficient;
+  if (parallel) parameters["bond_radius_factor"] = m.bond_radius_factor;
   return tbmdem::dem::make_contact_law(m.law, parameters);
 }
 

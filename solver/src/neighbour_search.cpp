@@ -184,6 +184,7 @@ std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pa
     throw SimulationError("the pair list would hold " + std::to_string(total) + " pairs, more than the engine's 2^31 limit.");
 
   PairList rebuilt;
+  rebuilt.rotational = pairs.rotational;
   rebuilt.resize_state(total);
   for_blocks(n, kParticleBlock, [&](std::size_t b, std::size_t e) {
     std::vector<std::uint32_t> cand;
@@ -193,19 +194,7 @@ std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pa
       merge(std::uint32_t(i), cand, [&](std::uint32_t j, std::int64_t old) {
         rebuilt.i[q] = std::uint32_t(i);
         rebuilt.j[q] = j;
-        if (old >= 0) {
-          rebuilt.bonded[q] = pairs.bonded[old];
-          rebuilt.fresh[q] = pairs.fresh[old];
-          rebuilt.rest_length[q] = pairs.rest_length[old];
-          rebuilt.utx[q] = pairs.utx[old];
-          rebuilt.uty[q] = pairs.uty[old];
-          rebuilt.utz[q] = pairs.utz[old];
-        } else {
-          rebuilt.bonded[q] = 0;
-          rebuilt.fresh[q] = 0;
-          rebuilt.rest_length[q] = 0.0;
-          rebuilt.utx[q] = rebuilt.uty[q] = rebuilt.utz[q] = 0.0;
-        }
+        rebuilt.copy_state(q, pairs, old);
         ++q;
       });
     }
@@ -264,6 +253,11 @@ void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairLis
       pairs.utx[q] = -pairs.utx[q];
       pairs.uty[q] = -pairs.uty[q];
       pairs.utz[q] = -pairs.utz[q];
+      if (pairs.rotational) {  // bending flips with the pair; twist about n does not (n flips too)
+        pairs.bendx[q] = -pairs.bendx[q];
+        pairs.bendy[q] = -pairs.bendy[q];
+        pairs.bendz[q] = -pairs.bendz[q];
+      }
     }
     pairs.i[q] = a;
     pairs.j[q] = b;
@@ -282,10 +276,7 @@ void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairLis
   reorder(pairs.j);
   reorder(pairs.bonded);
   reorder(pairs.fresh);
-  reorder(pairs.rest_length);
-  reorder(pairs.utx);
-  reorder(pairs.uty);
-  reorder(pairs.utz);
+  for (auto* v : pairs.state_arrays()) reorder(*v);
 
   // Boundary pairs: remap and keep them sorted by (particle, boundary).
   const std::size_t nb = bp.size();

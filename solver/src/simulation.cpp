@@ -66,6 +66,7 @@ Simulation::Simulation(const std::vector<SphereSpec>& spheres, ContactLawPtr law
   options_.validate();
   if (!law_) throw InputError("the particle contact law is missing: a Simulation needs one.");
   law_->validate(law_->name() + ".");
+  pairs_.rotational = law_->carries_moments();
   if (spheres.empty()) throw InputError("the sphere list is empty: a Simulation needs at least one sphere.");
   if (spheres.size() >= (std::size_t(1) << 31))
     throw InputError("the sphere count " + std::to_string(spheres.size()) + " is above the engine's limit of 2^31.");
@@ -144,6 +145,7 @@ std::size_t Simulation::bond_pairs_filtered(double range_factor,
       pairs_.fresh[q] = 1;
       pairs_.rest_length[q] = d;
       pairs_.utx[q] = pairs_.uty[q] = pairs_.utz[q] = 0.0;
+      if (pairs_.rotational) pairs_.twist[q] = pairs_.bendx[q] = pairs_.bendy[q] = pairs_.bendz[q] = 0.0;
       ++created;
     }
   }
@@ -280,14 +282,18 @@ void Simulation::step_once(bool measure_energy) {
 
 double Simulation::dormant_energy(std::size_t begin, std::size_t end, const StepContext& context) {
   auto& pr = pairs_;
-  double saved[9 * kSleepChunk];
+  constexpr std::size_t kMaxArrays = 16;
+  double saved[kMaxArrays * kSleepChunk];
   std::uint8_t saved_fresh[kSleepChunk];
   const std::size_t n = end - begin;
-  std::vector<double>* arrays[9] = {&pr.utx, &pr.uty, &pr.utz, &pr.fx, &pr.fy, &pr.fz, &pr.sx, &pr.sy, &pr.sz};
-  for (std::size_t a = 0; a < 9; ++a) std::copy_n(arrays[a]->begin() + std::ptrdiff_t(begin), n, saved + a * kSleepChunk);
+  // What the pass writes: u_t, forces, levers, and the rotation state and moments of a rotational list.
+  std::vector<double>* arrays[kMaxArrays] = {&pr.utx, &pr.uty, &pr.utz, &pr.fx, &pr.fy, &pr.fz, &pr.sx, &pr.sy, &pr.sz,
+                                             &pr.twist, &pr.bendx, &pr.bendy, &pr.bendz, &pr.mx, &pr.my, &pr.mz};
+  const std::size_t count = pr.rotational ? 16 : 9;
+  for (std::size_t a = 0; a < count; ++a) std::copy_n(arrays[a]->begin() + std::ptrdiff_t(begin), n, saved + a * kSleepChunk);
   std::copy_n(pr.fresh.begin() + std::ptrdiff_t(begin), n, saved_fresh);
   const double energy = law_->particle_pairs(particles_, pr, begin, end, context).elastic_energy;
-  for (std::size_t a = 0; a < 9; ++a) std::copy_n(saved + a * kSleepChunk, n, arrays[a]->begin() + std::ptrdiff_t(begin));
+  for (std::size_t a = 0; a < count; ++a) std::copy_n(saved + a * kSleepChunk, n, arrays[a]->begin() + std::ptrdiff_t(begin));
   std::copy_n(saved_fresh, n, pr.fresh.begin() + std::ptrdiff_t(begin));
   std::fill_n(pr.broke.begin() + std::ptrdiff_t(begin), n, std::uint8_t(0));
   return energy;
@@ -340,9 +346,10 @@ PassSums Simulation::boundary_forces(const StepContext& context, double& boundar
       const Eigen::Vector3d v_sphere = Eigen::Vector3d(p.vx[i], p.vy[i], p.vz[i]) + w.cross(d * n);
       const Eigen::Vector3d v_wall = boundary.surface_velocity(sp.point);
       const Eigen::Vector3d rv = v_wall - v_sphere;
-      PairInput in{n.x(), n.y(), n.z(), d, p.radius[i], p.radius[i], rv.x(), rv.y(), rv.z(), p.mass[i]};
+      PairInput in{n.x(), n.y(), n.z(), d, p.radius[i], p.radius[i], rv.x(), rv.y(), rv.z(), p.mass[i], 0.0, 0.0, 0.0};
       double ut[3] = {bp.utx[q], bp.uty[q], bp.utz[q]};
-      const PairResponse r = boundary.law().respond(in, false, 0.0, ut, context.dt);
+      double no_rotation[4] = {0.0, 0.0, 0.0, 0.0};  // boundary contacts never bond
+      const PairResponse r = boundary.law().respond(in, false, 0.0, ut, no_rotation, context.dt);
       bp.utx[q] = ut[0];
       bp.uty[q] = ut[1];
       bp.utz[q] = ut[2];
@@ -409,6 +416,10 @@ void Simulation::gather() {
   double* __restrict ptx = p.tx.data();
   double* __restrict pty = p.ty.data();
   double* __restrict ptz = p.tz.data();
+  const bool moments = pairs_.rotational;
+  const double* __restrict MX = pairs_.mx.data();
+  const double* __restrict MY = pairs_.my.data();
+  const double* __restrict MZ = pairs_.mz.data();
   const bool skip = options_.sleep.enabled && !dormant_particle_chunk_.empty();
   for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t block_begin, std::size_t block_end) {
    for (std::size_t begin = block_begin; begin < block_end; begin += kSleepChunk) {
@@ -442,6 +453,24 @@ void Simulation::gather() {
       pty[i] = r * sy;
       ptz[i] = r * sz;
     }
+    if (!moments) continue;
+    // Bond moments: +M on i, −M on j, summed in the same slot order.
+#pragma omp simd
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t* s = slot + i * K;
+      double mx = 0.0, my = 0.0, mz = 0.0;
+      for (std::uint32_t k = 0; k < K; ++k) {
+        const std::uint32_t e = s[k];
+        const std::uint32_t q = e >> 1;
+        const double sign = 1.0 - 2.0 * double(e & 1u);
+        mx += sign * MX[q];
+        my += sign * MY[q];
+        mz += sign * MZ[q];
+      }
+      ptx[i] += mx;
+      pty[i] += my;
+      ptz[i] += mz;
+    }
    }
   });
   // Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
@@ -471,12 +500,16 @@ void Simulation::breakage(const StepContext& context) {
       // Energy released: the bond's stored energy less what the new contact keeps.
       double ut_bond[3] = {pr.utx[q], pr.uty[q], pr.utz[q]};
       double ut_contact[3] = {pr.utx[q], pr.uty[q], pr.utz[q]};
-      const double e_bond = law_->respond(in, true, pr.rest_length[q], ut_bond, 0.0).elastic_energy;
-      const double e_contact = law_->respond(in, false, 0.0, ut_contact, 0.0).elastic_energy;
+      double rotation[4] = {0.0, 0.0, 0.0, 0.0};
+      if (pr.rotational) rotation[0] = pr.twist[q], rotation[1] = pr.bendx[q], rotation[2] = pr.bendy[q], rotation[3] = pr.bendz[q];
+      double no_rotation[4] = {0.0, 0.0, 0.0, 0.0};
+      const double e_bond = law_->respond(in, true, pr.rest_length[q], ut_bond, rotation, 0.0).elastic_energy;
+      const double e_contact = law_->respond(in, false, 0.0, ut_contact, no_rotation, 0.0).elastic_energy;
       energy_.bond_breakage += e_bond - e_contact;
       pr.utx[q] = ut_contact[0];
       pr.uty[q] = ut_contact[1];
       pr.utz[q] = ut_contact[2];
+      if (pr.rotational) pr.twist[q] = pr.bendx[q] = pr.bendy[q] = pr.bendz[q] = 0.0;  // a contact carries no moment
       pr.bonded[q] = 0;
       law_->update_constants(p, pr, q, q + 1);
       const double ai = in.distance * p.radius[i] / in.radius_sum;

@@ -278,6 +278,23 @@ struct SimulationCheckpoint {
     ar.array(pr.sx, pairs);
     ar.array(pr.sy, pairs);
     ar.array(pr.sz, pairs);
+    // Moment-carrying bonds (version 4): whether the pairs have a rotation state,
+    // then the state and the last step's moments.
+    bool rotational = pr.rotational;
+    ar(rotational);
+    if (rotational != pr.rotational)
+      throw InputError(std::string("the checkpoint's pairs ") + (rotational ? "carry" : "carry no") +
+                       " bond moments but the simulation's law " + s.law_->name() + (rotational ? " has none" : " has them") +
+                       ": it belongs to another scene.");
+    if (rotational) {
+      ar.array(pr.twist, pairs);
+      ar.array(pr.bendx, pairs);
+      ar.array(pr.bendy, pairs);
+      ar.array(pr.bendz, pairs);
+      ar.array(pr.mx, pairs);
+      ar.array(pr.my, pairs);
+      ar.array(pr.mz, pairs);
+    }
 
     // Sphere–boundary pairs: u_t, then the last step's results.
     auto& bp = s.boundary_pairs_;

@@ -121,6 +121,14 @@ void expect_identical(const Simulation& a, const Simulation& b, const std::strin
   TBMDEM_SAME(r, t, sz);
   TBMDEM_SAME(r, t, slot);
   EXPECT_EQ(r.slots_per_particle, t.slots_per_particle);
+  EXPECT_EQ(r.rotational, t.rotational);
+  TBMDEM_SAME(r, t, twist);
+  TBMDEM_SAME(r, t, bendx);
+  TBMDEM_SAME(r, t, bendy);
+  TBMDEM_SAME(r, t, bendz);
+  TBMDEM_SAME(r, t, mx);
+  TBMDEM_SAME(r, t, my);
+  TBMDEM_SAME(r, t, mz);
   const BoundaryPairList &u = a.boundary_pairs(), &v = b.boundary_pairs();
   TBMDEM_SAME(u, v, particle);
   TBMDEM_SAME(u, v, boundary);
@@ -211,6 +219,15 @@ std::unique_ptr<Simulation> breaking_scene() {
 }
 
 constexpr char kBreakingTag[] = "benchmark 1500 spheres, platen 1 m/s";
+
+std::unique_ptr<Simulation> parallel_bond_breaking_scene() {
+  BenchmarkSceneOptions o;
+  o.packing_file = benchmark_packing_file();
+  o.platen_speed = 1.0;
+  o.simulation.resort_every = 3;
+  o.law = benchmark_parallel_bond_law();
+  return std::move(build_benchmark_scene(o).simulation);
+}
 
 /// A bonded granite cube (~700 spheres of 0.5 mm) on a fixed floor, under gravity
 /// and local damping, pressed from the side by a moving wall while a small disc
@@ -373,6 +390,34 @@ TEST(Checkpoint, BreakingSceneResumedAtStep1000EqualsTheStraightRun) {
               r.straight->bond_counts().broken(), r.straight->bond_counts().broken() - half.broken(),
               static_cast<unsigned long long>(r.straight->statistics().rebuilds),
               static_cast<unsigned long long>(r.straight->state_hash()));
+}
+
+namespace {
+void expect_refused(Simulation& target, const std::string& bytes, std::string_view tag, const std::string& expected);
+}  // namespace
+
+// (1b) The same with moment-carrying bonds: their rotation state (twist, bending)
+// and last moments survive the checkpoint, the rebuilds and the re-sorts, and the
+// resumed run ends bitwise where the straight one does. The bonds must carry
+// moments and break after the checkpoint. A checkpoint of it is refused by the
+// same scene built with the paper's law (its pairs have no rotation state).
+TEST(Checkpoint, ParallelBondSceneResumedAtStep1000EqualsTheStraightRun) {
+  ResumeResult r = straight_and_resumed(parallel_bond_breaking_scene, kBreakingTag, 1000, 2000);
+  const BondCounts& half = r.bonds_at_checkpoint;
+  ASSERT_GT(half.broken(), 0u);
+  EXPECT_GT(r.straight->bond_counts().broken(), half.broken()) << "bonds break after the checkpoint";
+  EXPECT_GT(r.straight->statistics().resorts, r.statistics_at_checkpoint.resorts);
+  const PairList& pairs = r.straight->pairs();
+  ASSERT_TRUE(pairs.rotational);
+  double bending = 0.0;
+  for (std::size_t q = 0; q < pairs.size(); ++q)
+    bending = std::max(bending, std::hypot(pairs.mx[q], pairs.my[q], pairs.mz[q]));
+  EXPECT_GT(bending, 0.0);
+  expect_identical(*r.straight, *r.resumed, "resumed at 1000");
+
+  auto paper = breaking_scene();
+  expect_refused(*paper, bytes_of(*r.straight, kBreakingTag), kBreakingTag,
+                 "the checkpoint's pairs carry bond moments but the simulation's law elastic-brittle has none");
 }
 
 // (2) Moving boundaries: the floor–press–cutter scene resumed at step 700 of 1,400

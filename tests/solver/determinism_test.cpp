@@ -24,7 +24,7 @@ struct BreakingRun {
 
 /// The benchmark scene (bonded granite block, fixed base, top layer pressed down
 /// at 1 m/s) with ~1,500 spheres, built and run for 2,000 steps in an arena of T threads.
-BreakingRun run_breaking_scene(int threads) {
+BreakingRun run_breaking_scene(int threads, const ContactLawPtr& law = nullptr) {
   tbb::task_arena arena(threads);
   BreakingRun r;
   BenchmarkScene scene;
@@ -32,6 +32,7 @@ BreakingRun run_breaking_scene(int threads) {
     BenchmarkSceneOptions options;
     options.particles = 1500;
     options.platen_speed = 1.0;
+    options.law = law;
     scene = build_benchmark_scene(options);
   });
   scene.simulation->run(2000, arena);
@@ -64,6 +65,24 @@ TEST(Determinism, BreakingSceneStateHashIsIdenticalOnOneTwoAndFourThreads) {
   std::printf("breaking scene: %zu bonds, %zu broken (%zu tension, %zu shear), %llu rebuilds, hash %016llx\n",
               one.bonds_created, one.bonds.broken(), one.bonds.broken_tension, one.bonds.broken_shear,
               static_cast<unsigned long long>(one.rebuilds), static_cast<unsigned long long>(one.hash));
+}
+
+// The same with moment-carrying bonds (their rotation state, moments and the
+// second gather pass): bitwise the same on 1 and 2 threads, bonds breaking in both
+// modes under bending as well.
+TEST(Determinism, ParallelBondSceneStateHashIsIdenticalOnOneAndTwoThreads) {
+  const BreakingRun one = run_breaking_scene(1, benchmark_parallel_bond_law());
+  ASSERT_GT(one.bonds.broken(), 0u);
+  EXPECT_GT(one.bonds.broken_tension, 0u);
+  EXPECT_GT(one.bonds.broken_shear, 0u);
+  EXPECT_GT(one.rebuilds, 5u);
+  const BreakingRun two = run_breaking_scene(2, benchmark_parallel_bond_law());
+  EXPECT_EQ(two.hash, one.hash);
+  EXPECT_EQ(two.bonds.broken_tension, one.bonds.broken_tension);
+  EXPECT_EQ(two.bonds.broken_shear, one.bonds.broken_shear);
+  EXPECT_NE(one.hash, run_breaking_scene(1).hash) << "the moments change the trajectory";
+  std::printf("parallel-bond breaking scene: %zu broken (%zu tension, %zu shear), hash %016llx\n", one.bonds.broken(),
+              one.bonds.broken_tension, one.bonds.broken_shear, static_cast<unsigned long long>(one.hash));
 }
 
 namespace {

@@ -56,6 +56,17 @@ inline ContactLawPtr unbreakable_bond_law(double youngs_modulus, double stiffnes
                                   {youngs_modulus, stiffness_ratio, friction}, {damping_ratio});
 }
 
+/// Moment-carrying bonds (parallel-bond, λ = 1) with the benchmark's micro-parameters
+/// (benchmark_granite_law: E_c 60 GPa, k_t/k_n 0.3, σ_b 40 MPa, τ_b 80 MPa, μ 0.879, damping 0.05).
+inline ContactLawPtr benchmark_parallel_bond_law() {
+  return make_contact_law("parallel-bond", {{"youngs_modulus_Pa", 60e9},
+                                            {"stiffness_ratio", 0.3},
+                                            {"tensile_strength_Pa", 40e6},
+                                            {"shear_strength_Pa", 80e6},
+                                            {"friction", 0.879},
+                                            {"damping_ratio", 0.05}});
+}
+
 /// A dense random packing of about `count` spheres (mean radius r, ±10 %) in a cube
 /// at porosity 0.4, reproducible for a seed.
 inline Packing cube_packing(std::size_t count, double mean_radius, std::uint64_t seed = 7) {

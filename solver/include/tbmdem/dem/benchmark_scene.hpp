@@ -32,6 +32,7 @@ struct BenchmarkSceneOptions {
   std::string packing_file;            ///< if set, spheres come from this "x y z r" file instead
   double platen_speed = 0.4;           ///< m/s, downward speed of the top layer (bonds start to break after ~1,000 steps)
   SimulationOptions simulation{};
+  ContactLawPtr law;                   ///< the spheres' law; null: benchmark_granite_law()
   void validate() const;
 };
 

@@ -29,8 +29,9 @@
 
 namespace tbmdem::dem {
 
-/// Version 2: the ejected-sphere fields of the domain limit; 3: sleeping.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+/// Version 2: the ejected-sphere fields of the domain limit; 3: sleeping; 4: the
+/// rotation state and moments of moment-carrying bonds.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 
 /// Writes `simulation`'s state to `path` atomically (a killed run leaves the previous
 /// checkpoint or the new one, never half of one). `scene_tag`: an opaque string of

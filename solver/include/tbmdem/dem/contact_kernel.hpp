@@ -3,6 +3,8 @@
 // pieces (STYLE.md, MercuryDPM): a Bond (elastic-brittle, eqs. 12–15) while the
 // pair is bonded, a CoulombContact (eqs. 16–17) once it is not, NormalViscousDamping
 // throughout. Bond = NoBond gives a frictional contact law (walls, cutter, sand).
+// A Bond with kCarriesMoment (parallel_bond.hpp) also resists the relative rotation
+// of its spheres; the kernel then keeps the rotation state and returns the moment.
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +16,7 @@
 #include "tbmdem/dem/elastic_brittle_bond.hpp"
 #include "tbmdem/dem/mohr_coulomb_bond.hpp"
 #include "tbmdem/dem/pair_kinematics.hpp"
+#include "tbmdem/dem/parallel_bond.hpp"
 #include "tbmdem/dem/viscous_damping.hpp"
 
 namespace tbmdem::dem {
@@ -31,9 +34,35 @@ struct NoBond {
 inline constexpr double kTinySquare = 1e-200;  // m²
 inline constexpr double kTinyForce = 1e-200;   // N
 
+/// Whether a Bond type carries moments (declares kCarriesMoment = true).
+template <class Bond>
+constexpr bool carries_moment() {
+  if constexpr (requires { Bond::kCarriesMoment; }) return Bond::kCarriesMoment;
+  return false;
+}
+
+/// Carries a tangential state vector (x, y, z) of a pair along with it: projects it
+/// on the current tangent plane and restores its length (the pair rotated, the
+/// state rotates with it), then adds the tangential part of the rate (rx, ry, rz)
+/// times dt; zero when not `active`. Returns the rate's normal component.
+inline double advance_tangential(const PairInput& in, double rx, double ry, double rz, bool active, double dt,
+                                 double& x, double& y, double& z) {
+  const double s_n = x * in.nx + y * in.ny + z * in.nz;
+  const double px = x - s_n * in.nx, py = y - s_n * in.ny, pz = z - s_n * in.nz;
+  const double old2 = x * x + y * y + z * z;
+  const double new2 = px * px + py * py + pz * pz;
+  const double keep = new2 > 0.0 ? std::sqrt(old2 / std::max(new2, kTinySquare)) : 1.0;
+  const double r_n = rx * in.nx + ry * in.ny + rz * in.nz;
+  x = active ? px * keep + (rx - r_n * in.nx) * dt : 0.0;
+  y = active ? py * keep + (ry - r_n * in.ny) * dt : 0.0;
+  z = active ? pz * keep + (rz - r_n * in.nz) * dt : 0.0;
+  return r_n;
+}
+
 template <class Bond>
 struct ContactKernel {
   static constexpr bool kCanBond = !std::is_same_v<Bond, NoBond>;
+  static constexpr bool kCarriesMoment = carries_moment<Bond>();
 
   Bond bond{};
   CoulombContact contact{};
@@ -45,11 +74,23 @@ struct ContactKernel {
     damping.validate(prefix + "damping.");
   }
 
+  /// Radius of the area A = π R² a pair's springs and strengths act on, m: r_min,
+  /// or λ·r_min for a bond with a radius factor.
+  double area_radius(double contact_radius, bool bonded) const {
+    if constexpr (kCarriesMoment) return bonded ? bond.radius_factor * contact_radius : contact_radius;
+    return contact_radius;
+  }
+
   PairStiffness stiffness(double contact_radius, double length, bool bonded) const {
-    const double area = kPi * contact_radius * contact_radius;
     const bool b = kCanBond && bonded;
+    const double radius = area_radius(contact_radius, b);
+    const double area = kPi * radius * radius;
     const double kn = (b ? bond.youngs_modulus : contact.youngs_modulus) * area / length;
-    return {kn, (b ? bond.stiffness_ratio : contact.stiffness_ratio) * kn};
+    const double kt = (b ? bond.stiffness_ratio : contact.stiffness_ratio) * kn;
+    if constexpr (kCarriesMoment) {
+      if (b) return {kn, kt, Bond::bending_stiffness(kn, radius), Bond::twisting_stiffness(kt, radius)};
+    }
+    return {kn, kt};
   }
 
   /// k_n = E_c·A/L (L = L0 bonded, r_i + r_j otherwise), c = c_n·2√(m_eff k_n).
@@ -61,31 +102,27 @@ struct ContactKernel {
 
   /// Force on i for one pair at step n; advances the tangential spring (ux, uy, uz)
   /// by the relative surface velocity v(n−½) times dt (the motion from x(n−1) to
-  /// x(n); the pass gives dt = 0 on a bond's first step). Written without branches
-  /// so that the pair loop vectorizes.
+  /// x(n); the pass gives dt = 0 on a bond's first step). A moment-carrying bond
+  /// also advances its relative rotation — twist θ_t about n and bending θ_b normal
+  /// to it, rad — by (ω_j − ω_i)(n−½)·dt; other laws leave them untouched. Written
+  /// without branches so that the pair loop vectorizes.
   template <bool Energy>
   inline void respond(const PairInput& in, const PairConstants& k, std::uint8_t bonded_flag, double rest_length,
-                      double& ux, double& uy, double& uz, double dt, PairResponse& out) const {
+                      double& ux, double& uy, double& uz, double& twist, double& bx, double& by, double& bz,
+                      double dt, PairResponse& out) const {
     const bool bonded = kCanBond && bonded_flag != 0;
-    const double area = kPi * in.contact_radius * in.contact_radius;
+    const double bond_radius = area_radius(in.contact_radius, bonded);
+    const double area = kPi * bond_radius * bond_radius;
     const double length = bonded ? rest_length : in.radius_sum;
     const double kn = k.normal_stiffness;
     const double kt = (bonded ? bond.stiffness_ratio : contact.stiffness_ratio) * kn;
     const double stretch = in.distance - length;  // bond: elongation (+ tension); contact: −overlap δ
     const bool touching = bonded || stretch < 0.0;
 
-    // Keep u_t in the current tangent plane: project, then restore its length
-    // (the pair rotated; the spring rotates with it).
-    const double u_n = ux * in.nx + uy * in.ny + uz * in.nz;
-    double px = ux - u_n * in.nx, py = uy - u_n * in.ny, pz = uz - u_n * in.nz;
-    const double old2 = ux * ux + uy * uy + uz * uz;
-    const double new2 = px * px + py * py + pz * pz;
-    const double keep = new2 > 0.0 ? std::sqrt(old2 / std::max(new2, kTinySquare)) : 1.0;
-    // Advance by the tangential relative velocity at the contact point (spins included).
-    const double v_n = in.rvx * in.nx + in.rvy * in.ny + in.rvz * in.nz;
-    px = touching ? px * keep + (in.rvx - v_n * in.nx) * dt : 0.0;
-    py = touching ? py * keep + (in.rvy - v_n * in.ny) * dt : 0.0;
-    pz = touching ? pz * keep + (in.rvz - v_n * in.nz) * dt : 0.0;
+    // u_t follows the pair: kept in the current tangent plane, advanced by the
+    // tangential relative velocity at the contact point (spins included).
+    double px = ux, py = uy, pz = uz;
+    const double v_n = advance_tangential(in, in.rvx, in.rvy, in.rvz, touching, dt, px, py, pz);
 
     // Elastic forces: eq. 12 (bond, tension positive) or eq. 16 (contact, compression only).
     const double f_elastic = bonded ? kn * stretch : std::min(kn * stretch, 0.0);
@@ -106,8 +143,31 @@ struct ContactKernel {
     ftz *= scale;
     out.slip_energy = slipping ? 0.5 * kt * u2_trial * (1.0 - scale * scale) : 0.0;
 
-    // Bond failure (eqs. 14–15) on this step's forces; applied by the breakage stage.
-    out.broke = bonded ? bond.failure(f_elastic, ft2, area) : std::uint8_t(0);
+    // A moment-carrying bond: bending θ_b follows the pair like u_t, twist θ_t is
+    // about n; M on i = k_b·θ_b + k_tw·θ_t·n.
+    double mbx = 0.0, mby = 0.0, mbz = 0.0, mt = 0.0, kb = 0.0, ktw = 0.0;
+    if constexpr (kCarriesMoment) {
+      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded, dt, bx, by, bz);
+      twist = bonded ? twist + w_n * dt : 0.0;
+      kb = Bond::bending_stiffness(kn, bond_radius);
+      ktw = Bond::twisting_stiffness(kt, bond_radius);
+      mbx = kb * bx;
+      mby = kb * by;
+      mbz = kb * bz;
+      mt = ktw * twist;
+    }
+    out.mx = mbx + mt * in.nx;
+    out.my = mby + mt * in.ny;
+    out.mz = mbz + mt * in.nz;
+
+    // Bond failure (eqs. 14–15, or the moment bond's stresses) on this step's
+    // forces; applied by the breakage stage.
+    if constexpr (kCarriesMoment) {
+      out.broke = bonded ? bond.failure(f_elastic, ft2, mbx * mbx + mby * mby + mbz * mbz, std::abs(mt), bond_radius)
+                         : std::uint8_t(0);
+    } else {
+      out.broke = bonded ? bond.failure(f_elastic, ft2, area) : std::uint8_t(0);
+    }
 
     // Normal contact damping; an unbonded contact never pulls (eq. 16).
     const double f_damped = f_elastic + (touching ? k.damping_coefficient * v_n : 0.0);
@@ -123,12 +183,26 @@ struct ContactKernel {
     ux = px;
     uy = py;
     uz = pz;
-    if constexpr (Energy) {
-      const double kt_part = 0.5 * kt * (px * px + py * py + pz * pz);
-      out.elastic_energy = touching ? 0.5 * kn * stretch * stretch + kt_part : 0.0;
+    out.elastic_energy = Energy ? stored_energy(in, kn, bonded_flag, rest_length, px, py, pz, twist, bx, by, bz) : 0.0;
+  }
+
+  /// Elastic energy a pair stores in its state after a step, J: ½k_n s² + ½k_t|u_t|²
+  /// (+ ½k_b|θ_b|² + ½k_tw θ_t² for a moment-carrying bond) while bonded or touching.
+  /// A function of the state alone, so that measuring it never changes a trajectory.
+  double stored_energy(const PairInput& in, double kn, std::uint8_t bonded_flag, double rest_length, double ux,
+                       double uy, double uz, double twist, double bx, double by, double bz) const {
+    const bool bonded = kCanBond && bonded_flag != 0;
+    const double kt = (bonded ? bond.stiffness_ratio : contact.stiffness_ratio) * kn;
+    const double stretch = in.distance - (bonded ? rest_length : in.radius_sum);
+    double springs = 0.5 * kt * (ux * ux + uy * uy + uz * uz);
+    if constexpr (kCarriesMoment) {
+      const double radius = area_radius(in.contact_radius, bonded);
+      springs += 0.5 * Bond::bending_stiffness(kn, radius) * (bx * bx + by * by + bz * bz) +
+                 0.5 * Bond::twisting_stiffness(kt, radius) * twist * twist;
     } else {
-      out.elastic_energy = 0.0;
+      (void)twist, (void)bx, (void)by, (void)bz;
     }
+    return bonded || stretch < 0.0 ? 0.5 * kn * stretch * stretch + springs : 0.0;
   }
 };
 
@@ -136,6 +210,8 @@ struct ContactKernel {
 using ElasticBrittleKernel = ContactKernel<ElasticBrittleBond>;
 /// Bonds with Mohr–Coulomb shear strength, then Coulomb contacts.
 using MohrCoulombKernel = ContactKernel<MohrCoulombBond>;
+/// Moment-carrying (parallel) bonds, then Coulomb contacts.
+using ParallelBondKernel = ContactKernel<ParallelBond>;
 /// Unbonded frictional contact only (boundaries, granular beds).
 using FrictionalContactKernel = ContactKernel<NoBond>;
 

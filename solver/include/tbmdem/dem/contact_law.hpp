@@ -50,6 +50,9 @@ class ContactLaw {
   virtual void validate(const std::string& prefix) const = 0;
   /// Whether pairs under this law can carry a bond.
   virtual bool can_bond() const = 0;
+  /// Whether its bonds resist relative rotation (the pairs then keep a rotation
+  /// state and the pass writes a moment per pair).
+  virtual bool carries_moments() const = 0;
   /// Stiffness of a pair with contact radius r (m) and reference length L (m).
   virtual PairStiffness stiffness(double contact_radius, double reference_length, bool bonded) const = 0;
   /// Contact damping as a fraction of critical.
@@ -61,15 +64,17 @@ class ContactLaw {
   virtual void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
                                 std::size_t end) const = 0;
 
-  /// Forces of sphere pairs [begin, end): writes force, torque lever and break
-  /// flag per pair and advances u_t. Pure per pair: any order, any thread.
+  /// Forces of sphere pairs [begin, end): writes force, torque lever, moment (laws
+  /// that carry moments) and break flag per pair and advances u_t (and the rotation
+  /// state). Pure per pair: any order, any thread.
   virtual PassSums particle_pairs(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
                                   std::size_t end, const StepContext& context) const = 0;
 
   /// One pair from its PairInput (boundary pairs, tests, energy of a breaking bond).
-  /// Advances ut[3] like the pass does; always fills elastic_energy.
+  /// Advances ut[3] and rotation[4] (twist θ_t, bending θ_b x, y, z, rad; untouched
+  /// by laws without moments) like the pass does; always fills elastic_energy.
   virtual PairResponse respond(const PairInput& input, bool bonded, double rest_length, double ut[3],
-                               double dt) const = 0;
+                               double rotation[4], double dt) const = 0;
 };
 
 using ContactLawPtr = std::shared_ptr<const ContactLaw>;

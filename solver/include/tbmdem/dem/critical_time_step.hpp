@@ -3,7 +3,8 @@
 //
 // Each pair p adds a stiffness block whose largest eigenvalue in mass-scaled
 // coordinates is λ_p = max(k_n (1/m_i + 1/m_j), k_t (1/m_i + 1/m_j + a_i²/I_i + a_j²/I_j))
-// (normal mode; tangential mode with both spins). By Cauchy–Schwarz,
+// (normal mode; tangential mode with both spins; a moment-carrying bond's bending
+// and twisting modes join them, see pair_eigenvalue). By Cauchy–Schwarz,
 // ω_max² ≤ max_i Σ_{p∋i} λ_p, which for equal spheres and normal springs is the
 // Σ 2k/m rule. Then Δt_crit = 2/ω_max·(√(1+ζ²) − ζ) for damping ratio ζ.
 // Every sphere is also assumed to touch as many partners of its own size as it has

@@ -34,7 +34,7 @@ struct ParticleView {
 
 /// Contact point splits the centre line in the ratio of the radii: arms
 /// a_i = d·r_i/(r_i+r_j), a_j = d·r_j/(r_i+r_j). Relative surface velocity
-/// v_j − v_i − (a_i ω_i + a_j ω_j) × n.
+/// v_j − v_i − (a_i ω_i + a_j ω_j) × n; relative spin ω_j − ω_i.
 inline PairInput sphere_pair_input(const ParticleView& p, std::uint32_t i, std::uint32_t j) {
   PairInput in;
   const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
@@ -58,6 +58,9 @@ inline PairInput sphere_pair_input(const ParticleView& p, std::uint32_t i, std::
   in.rvz = p.vz[j] - p.vz[i] - (sx * in.ny - sy * in.nx);
   const double mi = p.mass[i], mj = p.mass[j];
   in.mass_eff = mi * mj / (mi + mj);
+  in.rwx = p.wx[j] - p.wx[i];
+  in.rwy = p.wy[j] - p.wy[i];
+  in.rwz = p.wz[j] - p.wz[i];
   return in;
 }
 

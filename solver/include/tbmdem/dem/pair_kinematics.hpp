@@ -17,6 +17,7 @@ struct PairInput {
   double contact_radius;  ///< r_min (r_i for a boundary), m: contact area A = π r² (DESIGN.md)
   double rvx, rvy, rvz;   ///< velocity of j's surface relative to i's at the contact point, m/s
   double mass_eff;        ///< m_i m_j / (m_i + m_j) (m_i for a boundary), kg
+  double rwx, rwy, rwz;   ///< spin of j relative to i, ω_j − ω_i, rad/s (0 for a boundary); moment-carrying bonds only
 };
 
 /// A law's answer for a pair at step n.
@@ -27,6 +28,7 @@ struct PairResponse {
   double damping_power;   ///< W, ≥ 0: power dissipated by contact damping
   double slip_energy;     ///< J, ≥ 0: energy dissipated by Coulomb slip this step
   double elastic_energy;  ///< J: energy stored in the pair (only when asked for)
+  double mx, my, mz;      ///< moment of a moment-carrying bond on i, N·m (j receives −M); 0 otherwise
 };
 
 /// What a law derives once per pair from its radii, masses and bond state: set
@@ -36,10 +38,13 @@ struct PairConstants {
   double damping_coefficient;  ///< c = c_n·2·√(m_eff·k_n), N·s/m
 };
 
-/// Normal and tangential stiffness of a pair, N/m.
+/// Normal and tangential stiffness of a pair, N/m, and the rotational stiffness of
+/// a moment-carrying bond against bending and twisting, N·m/rad (0 for others).
 struct PairStiffness {
   double normal;
   double tangential;
+  double bending = 0.0;
+  double twisting = 0.0;
 };
 
 }  // namespace tbmdem::dem

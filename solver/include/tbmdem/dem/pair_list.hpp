@@ -1,7 +1,8 @@
 #pragma once
 // Flat lists of interacting pairs (structure of arrays) and the per-particle
 // gather slots. Pairs are sorted by (i, j), i < j; their state (bonded flag, L0,
-// tangential spring u_t) survives every neighbour rebuild.
+// tangential spring u_t, and the rotation state of moment-carrying bonds) survives
+// every neighbour rebuild.
 
 #include <cstdint>
 #include <vector>
@@ -25,11 +26,17 @@ struct PairList {
   std::vector<std::uint8_t> broke;       ///< BreakMode set by this step's force pass
   std::vector<double> rest_length;       ///< L0 of a bond, m (centre distance at bonding)
   std::vector<double> utx, uty, utz;     ///< tangential relative displacement of j's surface w.r.t. i's, m
+  /// Set once from the law (ContactLaw::carries_moments): only then are the rotation
+  /// state and the moments below sized (state n, moments n + 1); otherwise empty.
+  bool rotational = false;
+  std::vector<double> twist;                ///< relative rotation of j w.r.t. i about n, rad
+  std::vector<double> bendx, bendy, bendz;  ///< relative rotation of j w.r.t. i normal to n (bending), rad
   std::vector<double> stiffness;         ///< k_n for the pair's current state, N/m (ContactLaw::update_constants)
   std::vector<double> damping;           ///< damping coefficient, N·s/m (ContactLaw::update_constants)
   // Per-step results; one extra zero entry at index size() is the target of padded slots.
   std::vector<double> fx, fy, fz;        ///< force on i, N (−F on j)
   std::vector<double> sx, sy, sz;        ///< torque lever: torque on i = r_i·S, on j = r_j·S, N
+  std::vector<double> mx, my, mz;        ///< bond moment on i, N·m (−M on j); rotational lists only
   // Gather slots: slots_per_particle entries per particle, each (pair << 1) | side,
   // side = 1 when the particle is the pair's j. Unused slots point at the zero entry.
   std::uint32_t slots_per_particle = 0;
@@ -39,12 +46,17 @@ struct PairList {
   std::size_t blocks() const { return (size() + kPairBlock - 1) / kPairBlock; }
   /// Resizes the state arrays to n pairs and the result arrays to n + 1.
   void resize(std::size_t n);
-  /// Only what survives a rebuild: i, j, bonded, fresh, rest_length, u_t.
+  /// Only what survives a rebuild: i, j, bonded, fresh, rest_length, u_t, rotation.
   void resize_state(std::size_t n);
   /// Only what is recomputed: constants, break flags, forces (zeroed, n + 1).
   void resize_results(std::size_t n);
   /// Moves the recomputed arrays (their storage, not their meaning) from `other`.
   void take_results(PairList& other);
+  /// Copies pair `from` of `source`'s persistent state (bonded .. rotation, not i, j)
+  /// into pair `to`, or resets it (an unbonded new pair) when `from` is negative.
+  void copy_state(std::size_t to, const PairList& source, std::int64_t from);
+  /// The persistent per-pair double arrays (rest_length, u_t, rotation if any).
+  std::vector<std::vector<double>*> state_arrays();
   std::size_t bytes() const;
 };
 
