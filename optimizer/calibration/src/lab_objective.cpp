@@ -1,0 +1,63 @@
+#include "tbmdem/calibration/lab_objective.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include "tbmdem/dem/material.hpp"
+
+namespace tbmdem::calibration {
+
+LabObjective::LabObjective(MicroParameters parameters, dem::LabPropertiesOptions lab, tbb::task_arena& arena)
+    : parameters_(std::move(parameters)), lab_(lab), arena_(arena) {}
+
+std::vector<dem::LabProperties> LabObjective::evaluate(const std::vector<std::vector<double>>& points) {
+  std::vector<dem::LabProperties> out(points.size());
+  std::vector<std::size_t> missing;  // first occurrence of each point not in the cache
+  {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (const auto it = cache_.find(points[i]); it != cache_.end()) {
+        out[i] = it->second;
+        ++cache_hits_;
+        continue;
+      }
+      bool repeated = false;
+      for (const std::size_t j : missing) repeated = repeated || points[j] == points[i];
+      if (!repeated) missing.push_back(i);
+    }
+  }
+  // Materials are built (and validated) before any simulation starts.
+  std::vector<dem::LabMaterial> materials;
+  for (const std::size_t i : missing) materials.push_back(dem::make_lab_material(parameters_.material(points[i])));
+  std::vector<dem::LabProperties> results(missing.size());
+  // One task per point; each lab test's own parallel loops share the same arena, so
+  // the arena's thread count bounds everything (no oversubscription).
+  arena_.execute([&] {
+    tbb::parallel_for(std::size_t(0), missing.size(),
+                      [&](std::size_t k) { results[k] = dem::measure_lab_properties(materials[k], lab_); });
+  });
+  std::lock_guard lock(mutex_);
+  for (std::size_t k = 0; k < missing.size(); ++k) {
+    cache_.emplace(points[missing[k]], results[k]);
+    ++simulations_;
+    simulation_seconds_ += results[k].wall_seconds;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) out[i] = cache_.at(points[i]);
+  return out;
+}
+
+std::vector<dem::LabProperties> measure_on_seeds(const models::DemMaterial& material,
+                                                 const dem::LabPropertiesOptions& lab,
+                                                 const std::vector<std::uint64_t>& seeds, tbb::task_arena& arena) {
+  const dem::LabMaterial lab_material = dem::make_lab_material(material);
+  std::vector<dem::LabProperties> out(seeds.size());
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), seeds.size(), [&](std::size_t k) {
+      dem::LabPropertiesOptions o = lab;
+      o.seed = seeds[k];
+      out[k] = dem::measure_lab_properties(lab_material, o);
+    });
+  });
+  return out;
+}
+
+}  // namespace tbmdem::calibration
