@@ -1,0 +1,54 @@
+// The calibration recovers known micro-parameters: targets are the lab properties
+// that the known parameters produce (6 spheres across, seed 1), the fit starts from
+// a perturbed guess (E_c +30 %, σ_b −25 %, k_t/k_n −20 %) and must come back within
+// a few per cent. τ_b/σ_b is held (UCS and BTS hardly depend on it: tension governs).
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+
+#include "lab_material.hpp"
+#include "tbmdem/calibration/calibration.hpp"
+#include "tbmdem/dem/material.hpp"
+
+using namespace tbmdem;
+using namespace tbmdem::calibration;
+
+TEST(Calibration, RecoversKnownMicroParameters) {
+  const models::DemMaterial known = test::small_granite_like();
+  dem::LabPropertiesOptions lab;
+  lab.particles_across = 6;
+  lab.seed = 1;
+  tbb::task_arena arena(2);
+  dem::LabProperties produced;
+  arena.execute([&] { produced = dem::measure_lab_properties(dem::make_lab_material(known), lab); });
+
+  CalibrationTargets targets;
+  targets.target = produced;
+  targets.relative_tolerance = 0.005;
+  targets.poisson_tolerance = 0.002;
+  models::DemMaterial guess = known;
+  guess.bond_youngs_modulus *= 1.3;
+  guess.bond_tensile_strength *= 0.75;
+  guess.bond_shear_strength *= 0.75;
+  guess.stiffness_ratio *= 0.8;
+  const MicroParameters parameters(guess, {{Unknown::BondModulus, 1e9, 1000e9},
+                                           {Unknown::StiffnessRatio, 0.05, 1.0},
+                                           {Unknown::TensileStrength, 1e6, 1000e6}});
+  CalibrationOptions options;
+  options.lab = lab;
+  options.max_iterations = 10;
+  const CalibrationResult r = calibrate(parameters, targets, options, arena, [](const CalibrationProgress& p) {
+    std::printf("iteration %d cost %.3g errors %+.4f %+.4f %+.4f %+.4f (%zu simulations)\n", p.iteration, p.cost,
+                p.relative_errors[0], p.relative_errors[1], p.relative_errors[2], p.relative_errors[3], p.simulations);
+  });
+  std::printf("recovered after %d iterations, %zu simulations: E_c %.4g GPa, xi %.4g, sigma_b %.4g MPa\n%s\n",
+              r.iterations, r.simulations, r.material.bond_youngs_modulus / 1e9, r.material.stiffness_ratio,
+              r.material.bond_tensile_strength / 1e6, r.ceres_brief_report.c_str());
+  EXPECT_NEAR(r.material.bond_youngs_modulus / known.bond_youngs_modulus, 1.0, 0.03);
+  EXPECT_NEAR(r.material.stiffness_ratio / known.stiffness_ratio, 1.0, 0.05);
+  EXPECT_NEAR(r.material.bond_tensile_strength / known.bond_tensile_strength, 1.0, 0.03);
+  for (int i = 0; i < kPropertyCount; ++i) EXPECT_NEAR(r.relative_error[i], 0.0, 0.02) << property_keys()[i];
+  EXPECT_NE(r.ceres_full_report.find("Solver Summary"), std::string::npos);
+  EXPECT_LE(r.simulations, 20u);
+}
