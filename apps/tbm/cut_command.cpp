@@ -22,6 +22,7 @@
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/dem/disc_cutter_tool.hpp"
 #include "tbmdem/dem/vtk_output.hpp"
+#include "tbmdem/design/evaluation_cache.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/data_files.hpp"
@@ -63,17 +64,6 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
   j["steps"] = r.steps;
   j["wall_seconds"] = r.wall_seconds;
   return j;
-}
-
-std::string history_csv(const std::vector<ForceSample>& history) {
-  std::ostringstream out;
-  out << std::setprecision(8)
-      << "pass,time_s,cutter_x_mm,normal_kN,rolling_kN,side_kN,broken_bonds,contacts,contact_dx_mm,contact_z_mm\n";
-  for (const auto& s : history)
-    out << s.pass << ',' << s.time << ',' << s.cutter_x * 1e3 << ',' << s.normal / 1e3 << ',' << s.rolling / 1e3
-        << ',' << s.side / 1e3 << ',' << s.broken_bonds << ',' << s.contacts << ',' << s.contact_dx * 1e3 << ','
-        << s.contact_z * 1e3 << '\n';
-  return out.str();
 }
 
 int run_cut(const std::vector<std::string>& args) {
@@ -205,7 +195,7 @@ int run_cut(const std::vector<std::string>& args) {
 
   if (!out_dir.empty()) {
     const std::filesystem::path dir(out_dir);
-    write_file_atomically(dir / "forces.csv", history_csv(r.history));
+    write_file_atomically(dir / "forces.csv", design::force_history_csv(r.history));
     j["forces_file"] = (dir / "forces.csv").string();
     if (frames) j["vtk_frames"] = frames->frames(), j["vtk_folder"] = frames->directory().string();
     write_file_atomically(dir / "summary.json", j.dump(2) + "\n");

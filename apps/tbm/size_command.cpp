@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "command_line.hpp"
 #include "model_inputs.hpp"
+#include "sizing_json.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
@@ -24,49 +25,6 @@ namespace po = boost::program_options;
 using namespace tbmdem::models;
 
 namespace {
-
-/// The unit a limit's demand and capacity are printed in, and the SI -> unit map.
-struct LimitUnit {
-  const char* unit;
-  double (*from_si)(double);
-};
-
-LimitUnit limit_unit(SizingLimit limit) {
-  switch (limit) {
-    case SizingLimit::CutterLoad:
-    case SizingLimit::Thrust:
-      return {"kN", units::to_kN};
-    case SizingLimit::Torque:
-      return {"kN·m", units::to_kNm};
-    case SizingLimit::InstalledPower:
-      return {"kW", units::to_kW};
-    case SizingLimit::RimSpeed:
-      return {"m/min", units::to_m_per_min};
-    case SizingLimit::MachineSpeed:
-      return {"rpm", units::to_rpm};
-  }
-  return {"", units::identity};
-}
-
-const char* limit_title(SizingLimit limit) {
-  switch (limit) {
-    case SizingLimit::CutterLoad:
-      return "cutter load F_N";
-    case SizingLimit::Thrust:
-      return "thrust F_T";
-    case SizingLimit::Torque:
-      return "drive torque f_L·T";
-    case SizingLimit::InstalledPower:
-      return "power P";
-    case SizingLimit::RimSpeed:
-      return "gauge rim speed";
-    case SizingLimit::MachineSpeed:
-      return "cutterhead speed";
-  }
-  return "";
-}
-
-double per_day(double metres_per_second) { return metres_per_second * units::kSecondsPerHour * units::kHoursPerDay; }
 
 int run_size(const std::vector<std::string>& args) {
   std::string machine_file = kDefaultMachine;
@@ -176,38 +134,7 @@ int run_size(const std::vector<std::string>& args) {
   const TbmSizing s = size_tbm(machine.value, cutter.value, geometry, loads, layout_options);
   const auto& m = machine.value;
 
-  nlohmann::ordered_json j;
-  j["cutters"] = s.cutters();
-  j["centre_cutters"] = s.layout.count(CutterRole::Centre);
-  j["face_cutters"] = s.layout.count(CutterRole::Face);
-  j["gauge_cutters"] = s.layout.count(CutterRole::Gauge);
-  j["face_tracks_estimate"] = m.diameter / (2.0 * geometry.spacing);
-  j["thrust_kN"] = units::to_kN(s.thrust);
-  j["torque_kNm"] = units::to_kNm(s.torque);
-  j["torque_eq4_kNm"] = units::to_kNm(s.torque_eq4);
-  j["drive_torque_kNm"] = units::to_kNm(s.drive_torque);
-  j["power_kW"] = units::to_kW(s.power);
-  j["rpm"] = units::to_rpm(s.rotational_speed);
-  j["rpm_machine_limit"] = units::to_rpm(m.max_rotational_speed);
-  j["rpm_rim_speed_limit"] = units::to_rpm(s.rim_speed_limited_rotational_speed);
-  j["rpm_power_limit"] = units::to_rpm(s.power_limited_rotational_speed);
-  j["specific_energy_kWh_m3"] = units::to_kWh_per_m3(s.specific_energy);
-  j["penetration_rate_m_h"] = units::to_m_per_h(s.penetration_rate);
-  j["penetration_rate_eq6_m_h"] = units::to_m_per_h(s.penetration_rate_eq6);
-  j["implied_efficiency"] = s.implied_efficiency;
-  j["advance_rate_m_day"] = per_day(s.advance_rate);
-  j["binding_limit"] = std::string(sizing_limit_key(s.binding_limit));
-  j["feasible"] = s.feasible;
-  nlohmann::ordered_json limits;
-  for (const auto& c : s.limits) {
-    const LimitUnit u = limit_unit(c.limit);
-    limits[std::string(sizing_limit_key(c.limit))] = {{"demand", u.from_si(c.demand)},
-                                                      {"capacity", u.from_si(c.capacity)},
-                                                      {"unit", u.unit},
-                                                      {"ratio", c.ratio()},
-                                                      {"satisfied", c.satisfied()}};
-  }
-  j["limits"] = limits;
+  nlohmann::ordered_json j = sizing_json(s, m);
   j["forces_source"] = forces_given ? "given" : "csm";
   j["normal_kN"] = units::to_kN(loads.normal);
   j["rolling_kN"] = units::to_kN(loads.rolling);
@@ -228,13 +155,7 @@ int run_size(const std::vector<std::string>& args) {
     j["rock"] = rock_json(*rock);
     j["csm"] = csm_json(*csm, csm_opts, cutter.value, geometry);
   }
-  nlohmann::ordered_json layout = nlohmann::ordered_json::array();
-  for (const auto& c : s.layout.cutters)
-    layout.push_back({{"role", std::string(cutter_role_key(c.role))},
-                      {"radius_mm", units::to_mm(c.radius)},
-                      {"angle_deg", units::to_deg(c.angle)},
-                      {"tilt_deg", units::to_deg(c.tilt)}});
-  j["layout"] = layout;
+  j["layout"] = layout_json(s.layout);
 
   if (json) {
     std::cout << j.dump(2) << "\n";

@@ -1,0 +1,106 @@
+// The evaluation cache and the batch layer on tiny DEM cuts (a 100 mm disc in a
+// block of a few hundred 3 mm spheres, seconds each): a cached result comes back
+// bitwise without simulating, and a batch's results do not depend on how its cuts
+// shared the threads.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "tbmdem/design/evaluation_batch.hpp"
+#include "tbmdem/design/evaluation_cache.hpp"
+#include "tbmdem/models/preset_files.hpp"
+#include "tbmdem/models/units.hpp"
+
+using namespace tbmdem::design;
+namespace fs = std::filesystem;
+
+namespace {
+
+DesignInputs tiny_scene() {
+  DesignInputs in;
+  in.cutter.name = "test disc";
+  in.cutter.diameter = 0.100;
+  in.cutter.tip_width = 0.010;
+  in.cutter.tip_fillet_radius = 0.002;
+  in.cutter.flank_half_angle = tbmdem::models::units::from_deg(20.0);
+  in.cutter.rated_load = 100e3;
+  in.cutter.max_rim_speed = 165.0 / 60.0;
+  in.material = tbmdem::models::load_dem_material(fs::path(TBMDEM_SOURCE_DIR) / "data/materials/granite-initial.toml");
+  in.scene.radius = 3e-3;
+  in.scene.speed = 10.0;
+  in.scene.steady_length = 0.03;
+  in.scene.side_margin = 0.02;
+  in.scene.below_margin = 0.03;
+  return in;
+}
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("tbmdem_cache_" + std::to_string(::getpid()));
+  TempDir() { fs::remove_all(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+void expect_same(const Evaluation& a, const Evaluation& b) {
+  EXPECT_EQ(a.normal, b.normal);
+  EXPECT_EQ(a.rolling, b.rolling);
+  EXPECT_EQ(a.side, b.side);
+  EXPECT_EQ(a.specific_energy, b.specific_energy);
+  EXPECT_EQ(a.normal_peak, b.normal_peak);
+  EXPECT_EQ(a.unrelieved_normal, b.unrelieved_normal);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.key, b.key);
+}
+
+}  // namespace
+
+TEST(EvaluationCache, ARerunReturnsTheSameResultWithoutSimulating) {
+  TempDir dir;
+  const DesignCase at{0.03, 0.004};
+  const DesignCase cases[] = {at, at};  // a repeated case is simulated once
+  Evaluation first;
+  {
+    const Objective dem(tiny_scene(), Fidelity::dem("coarse"));
+    const EvaluationCache cache(dir.path);
+    const auto r = evaluate_cases(dem, cases, &cache, local_runner(2));
+    EXPECT_EQ(dem.simulations(), 1u);
+    expect_same(r[0], r[1]);
+    EXPECT_FALSE(r[0].from_cache);
+    EXPECT_GT(r[0].normal, 0.0);
+    EXPECT_GT(r[0].specific_energy, 0.0);
+    first = r[0];
+    EXPECT_TRUE(fs::exists(cache.entry_file(first.key)));
+    EXPECT_TRUE(fs::exists(cache.history_file(first.key)));
+  }
+  // A new run (new objective, new cache object on the same folder) reads it back.
+  const Objective dem(tiny_scene(), Fidelity::dem("coarse"));
+  const EvaluationCache cache(dir.path);
+  const auto again = evaluate_cases(dem, cases, &cache, local_runner(2));
+  EXPECT_EQ(dem.simulations(), 0u);
+  expect_same(again[0], first);
+  EXPECT_TRUE(again[0].from_cache);
+  // Any scene option is part of the key: another packing seed is another entry.
+  DesignInputs other = tiny_scene();
+  other.scene.seed = 2;
+  EXPECT_NE(Objective(other, Fidelity::dem("coarse")).canonical(at).key, first.key);
+  // No temporary files left beside the entries (atomic writes renamed them).
+  for (const auto& f : fs::directory_iterator(dir.path)) {
+    const std::string name = f.path().filename().string();
+    EXPECT_TRUE(name.ends_with(".json") || name.ends_with(".forces.csv")) << name;
+  }
+}
+
+// Two cuts side by side on one thread each give bitwise the results each gives
+// alone on two threads (the engine is deterministic across thread counts).
+TEST(EvaluationBatch, ResultsDoNotDependOnHowTheBatchSharesTheThreads) {
+  const Objective dem(tiny_scene(), Fidelity::dem("coarse"));
+  const DesignCase cases[] = {{0.03, 0.004}, {0.036, 0.003}};
+  const auto together = evaluate_cases(dem, cases, nullptr, local_runner(2));  // 2 at a time, 1 thread each
+  ASSERT_EQ(batch_shape(2, 2).threads_per_case, 1);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const DesignCase one[] = {cases[i]};
+    const auto alone = evaluate_cases(dem, one, nullptr, local_runner(2));  // 1 case, 2 threads
+    expect_same(alone[0], together[i]);
+  }
+  EXPECT_EQ(dem.simulations(), 4u);
+}
