@@ -57,7 +57,7 @@ bool receive_result(bool wait, std::size_t& i, std::string& text) {
 std::vector<std::string> evaluate_cases(const RankGroup& ranks, std::size_t n, const CaseEvaluator& evaluate,
                                         const CaseResultSink& on_result) {
   const int k = ranks.size(), r = ranks.rank();
-  std::vector<std::string> results(ranks.is_root() ? n : 0);
+  std::vector<std::string> results(n);
   std::vector<bool> known(ranks.is_root() ? n : 0, false);
   std::size_t received = 0;
   auto keep = [&](std::size_t i, std::string text) {
@@ -98,7 +98,8 @@ std::vector<std::string> evaluate_cases(const RankGroup& ranks, std::size_t n, c
   if (ranks.is_root())
     while (received < n) take_arrived(true);
 #endif
-  ranks.barrier();
+  if (ranks.size() > 1)
+    for (auto& result : results) result = ranks.broadcast(result);  // every rank continues with the same results
   return results;
 }
 

@@ -22,9 +22,20 @@ int main() {
         std::snprintf(text, sizeof text, "case %zu: %.17g", i, x);
         return std::string(text);
       },
-      [&](std::size_t i, const std::string&) { arrival += " " + std::to_string(i); });
+      [&](std::size_t i, const std::string&) {
+        arrival += ' ';
+        arrival += std::to_string(i);
+      });
+  // Every rank holds every result; each prints a digest so the test can compare them.
+  std::string all;
+  for (const auto& r : results) all += r + "\n";
+  const std::string root_view = ranks.broadcast(all);
+  if (root_view != all) {
+    std::fprintf(stderr, "rank %d holds other results than rank 0\n", ranks.rank());
+    return 1;
+  }
   if (ranks.is_root()) {
-    for (const auto& r : results) std::printf("%s\n", r.c_str());
+    std::printf("%s", all.c_str());
     std::printf("ranks %d\n", ranks.size());
     std::fprintf(stderr, "arrival order:%s\n", arrival.c_str());
   }

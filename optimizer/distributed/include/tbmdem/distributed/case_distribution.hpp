@@ -11,7 +11,10 @@
 // end, and hands every result to `on_result` in the order they arrive (that is where
 // the caller writes its cache entry, atomically). So when a rank dies, what the
 // others finished is already on disk, and a rerun computes only what is missing.
-// The returned vector, in case order, is the same with 1 or K ranks.
+// Then rank 0 sends the whole vector to every rank, so that a caller whose next
+// step depends on the results (an optimizer's next point) runs in lockstep on all
+// ranks; only rank 0 writes files. The returned vector, in case order, is the same
+// with 1 or K ranks, on every rank.
 
 #include <cstddef>
 #include <functional>
@@ -25,8 +28,8 @@ namespace tbmdem::distributed {
 using CaseEvaluator = std::function<std::string(std::size_t case_index)>;
 using CaseResultSink = std::function<void(std::size_t case_index, const std::string& result)>;
 
-/// Evaluates cases [0, n) over `ranks`. On rank 0: every result, in case order;
-/// on the other ranks: an empty vector. `on_result` (if set) runs on rank 0 only.
+/// Evaluates cases [0, n) over `ranks` and returns every result, in case order, on
+/// every rank. `on_result` (if set) runs on rank 0 only, once per case.
 /// An exception in `evaluate` on any rank aborts the job with exit code 3 after
 /// printing the message (one line, naming the rank and the case) on stderr.
 std::vector<std::string> evaluate_cases(const RankGroup& ranks, std::size_t n, const CaseEvaluator& evaluate,
