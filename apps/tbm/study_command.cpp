@@ -113,6 +113,17 @@ void write_study(const std::filesystem::path& dir, const std::string& name, cons
                  svg.string().c_str(), script.string().c_str());
 }
 
+/// Writes the study's files when `out_dir` is given; prints JSON or the markdown table.
+int finish_study(const std::string& out_dir, const std::string& name, const FidelityTable& t,
+                 const nlohmann::ordered_json& j, const std::string& title, bool json) {
+  if (!out_dir.empty()) write_study(out_dir, name, t, j, title);
+  if (json)
+    std::cout << j.dump(2) << "\n";
+  else
+    std::cout << t.markdown(title);
+  return kExitOk;
+}
+
 void report_run(const FidelityRun& r, std::size_t k, std::size_t n) {
   std::fprintf(stderr, "tbm study: run %zu of %zu: %s %s (seed %llu): %zu spheres, %zu steps, %.1f s;", k + 1, n,
                r.knob.c_str(), r.setting.c_str(), (unsigned long long)r.seed, r.particles, r.steps, r.wall_seconds);
@@ -251,12 +262,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   j["pass"] = single_pass ? 1 : 2;
   j["threads"] = threads;
   j["cutter"] = cutter_json(cutter);
-  if (!out_dir.empty()) write_study(out_dir, "fidelity", table, j, title.str());
-  if (json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << table.markdown(title.str());
-  return kExitOk;
+  return finish_study(out_dir, "fidelity", table, j, title.str(), json);
 }
 
 int run_lab_study(const std::vector<std::string>& args) {
@@ -299,12 +305,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   j["material"] = dem.name;
   j["material_file"] = path.string();
   j["threads"] = threads;
-  if (!out_dir.empty()) write_study(out_dir, "lab", table, j, title.str());
-  if (json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << table.markdown(title.str());
-  return kExitOk;
+  return finish_study(out_dir, "lab", table, j, title.str(), json);
 }
 
 int run_study(const std::vector<std::string>& args) {

@@ -8,11 +8,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <unistd.h>
 
-#include "tbmdem/dem/contact_laws.hpp"
+#include "common/small_cutting_scene.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -20,30 +21,9 @@ using namespace tbmdem::dem;
 
 namespace {
 
-/// The small disc of tests/lab/linear_cutting_test.cpp (100 mm, 10 mm tip).
-tbmdem::models::DiscCutter small_cutter() {
-  tbmdem::models::DiscCutter c;
-  c.name = "test disc";
-  c.diameter = 0.100;
-  c.tip_width = 0.010;
-  c.tip_fillet_radius = 0.002;
-  c.flank_half_angle = 20.0 * kPi / 180.0;
-  c.rated_load = 100e3;
-  c.max_rim_speed = 165.0 / 60.0;
-  return c;
-}
+using tbmdem::test::small_cutter;
 
-/// granite-initial's micro-parameters on 3 mm spheres.
-LabMaterial rock(bool bonded = true) {
-  LabMaterial m;
-  if (bonded)
-    m.law = make_elastic_brittle_law({76.5e9, 0.19, 33e6, 66e6}, {76.5e9, 0.19, 0.879}, {0.05});
-  else
-    m.law = make_frictional_contact_law({76.5e9, 0.19, 0.879}, {0.05});
-  m.assembly.radii = {3e-3, 0.1};
-  m.local_damping = 0.7;
-  return m;
-}
+LabMaterial rock(bool bonded = true) { return tbmdem::test::small_scene_rock(bonded); }
 
 LinearCuttingOptions scene(double spacing, double penetration) {
   LinearCuttingOptions o;
@@ -191,4 +171,38 @@ TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
     ASSERT_EQ(r->history.size(), one.history.size());
     for (std::size_t k = 0; k < one.history.size(); ++k) ASSERT_EQ(r->history[k].normal, one.history[k].normal) << k;
   }
+}
+
+// A cutter 100 times slower than the scene's 10 m/s (the quasi-static limit) against
+// the default's packing-seed scatter (3 seeds): the means must agree within twice the
+// seeds' standard deviation. 100 times the steps: a benchmark, not a test — run by
+// tests/benchmarks/slow_cutter.sh (TBMDEM_SLOW_FACTOR=10 for a quicker look).
+TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatter) {
+  const char* env = std::getenv("TBMDEM_SLOW_FACTOR");
+  const double factor = env ? std::atof(env) : 100.0;
+  LinearCuttingOptions o = scene(0.03, 0.004);
+  o.second_pass = false;
+  o.margins.steady_length = 0.02;
+  double sum_n = 0.0, sum_r = 0.0, sq_n = 0.0, sq_r = 0.0, wall = 0.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    o.seed = seed;
+    const auto r = cut(rock(), o);
+    std::printf("%.3g m/s, seed %llu: F_N %.3f kN, F_R %.3f kN, %zu steps, %.1f s\n", o.speed,
+                (unsigned long long)seed, r.pass1.normal.mean / 1e3, r.pass1.rolling.mean / 1e3, r.steps,
+                r.wall_seconds);
+    sum_n += r.pass1.normal.mean, sum_r += r.pass1.rolling.mean, wall += r.wall_seconds / 3.0;
+    sq_n += r.pass1.normal.mean * r.pass1.normal.mean, sq_r += r.pass1.rolling.mean * r.pass1.rolling.mean;
+  }
+  const double mean_n = sum_n / 3.0, mean_r = sum_r / 3.0;
+  const double sd_n = std::sqrt((sq_n - 3.0 * mean_n * mean_n) / 2.0), sd_r = std::sqrt((sq_r - 3.0 * mean_r * mean_r) / 2.0);
+  o.seed = 1;
+  o.speed /= factor;
+  const auto slow = cut(rock(), o);
+  std::printf("default 3 seeds: F_N %.3f ± %.3f kN, F_R %.3f ± %.3f kN, %.1f s each; %.3g m/s (x1/%g): F_N %.3f kN, "
+              "F_R %.3f kN, %zu steps, %.1f s\n",
+              mean_n / 1e3, sd_n / 1e3, mean_r / 1e3, sd_r / 1e3, wall, o.speed, factor, slow.pass1.normal.mean / 1e3,
+              slow.pass1.rolling.mean / 1e3, slow.steps, slow.wall_seconds);
+  EXPECT_TRUE(finite_and_positive(slow.pass1));
+  EXPECT_LT(std::abs(slow.pass1.normal.mean - mean_n), 2.0 * sd_n);
+  EXPECT_LT(std::abs(slow.pass1.rolling.mean - mean_r), 2.0 * sd_r);
 }
