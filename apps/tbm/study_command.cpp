@@ -137,6 +137,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   std::string radii_text, safety_text = "0.25,0.8", speeds_text, dampings_text = "0.5,0.85",
               margins_text = "0.5,1.5", steady_text;
   std::size_t seeds = 3;
+  double steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   int threads = tbb::info::default_concurrency();
   bool json = false, single_pass = false;
   CutterFlags cutter_flags;
@@ -164,6 +165,9 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("margin-factors", po::value(&margins_text)->default_value(margins_text), "side and below margins x these")
       ("steady-mm", po::value(&steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
       ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
+      ("reference-steady-mm", po::value(&steady_mm), "the reference's steady length, mm (default: the preset's)")
+      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40))")
+      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 25))")
       ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir), "write fidelity.csv/.json/.md and the plot fidelity.svg into DIR")
@@ -205,7 +209,9 @@ int run_fidelity(const std::vector<std::string>& args) {
   ref.spacing = models::units::from_mm(sp[0]);
   ref.penetration = models::units::from_mm(sp[1]);
   ref.speed = preset.speed;
-  ref.margins.steady_length = preset.steady_length;
+  ref.margins.steady_length = vm.count("reference-steady-mm") ? models::units::from_mm(steady_mm) : preset.steady_length;
+  if (vm.count("reference-side-margin-mm")) ref.margins.side = models::units::from_mm(side_mm);
+  if (vm.count("reference-depth-margin-mm")) ref.margins.below = models::units::from_mm(below_mm);
   ref.second_pass = !single_pass;
   o.reference_radius = preset.radius > 0.0 ? preset.radius : base.radius_mean;
   o.seeds = seeds;

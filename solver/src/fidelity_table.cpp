@@ -12,6 +12,12 @@ namespace tbmdem::dem {
 namespace {
 bool in_scatter(const FidelityRun& r) { return r.knob == "reference" || r.knob == "seed"; }
 
+/// Text as one CSV field: commas become semicolons.
+std::string csv_field(std::string text) {
+  std::replace(text.begin(), text.end(), ',', ';');
+  return text;
+}
+
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "–";
   std::ostringstream s;
@@ -97,14 +103,12 @@ std::string FidelityTable::csv() const {
   out << ",max_error,pareto,note\n";
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
-    out << r.knob << ',' << r.setting << ',' << r.seed << ',' << r.particles << ',' << r.steps << ',' << r.wall_seconds;
+    out << csv_field(r.knob) << ',' << csv_field(r.setting) << ',' << r.seed << ',' << r.particles << ',' << r.steps << ',' << r.wall_seconds;
     for (double v : r.values) out << ',' << v;
     for (double e : r.errors) out << ',' << e;
     for (bool w : r.within_scatter) out << ',' << (w ? 1 : 0);
     const bool front = std::find(front_.begin(), front_.end(), i) != front_.end();
-    std::string note = r.note;
-    std::replace(note.begin(), note.end(), ',', ';');
-    out << ',' << r.max_error << ',' << (front ? 1 : 0) << ',' << note << '\n';
+    out << ',' << r.max_error << ',' << (front ? 1 : 0) << ',' << csv_field(r.note) << '\n';
   }
   return out.str();
 }
@@ -149,14 +153,15 @@ std::string FidelityTable::gnuplot_data() const {
   out << std::setprecision(8) << "# wall_s max_error_percent pareto label\n";
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
-    if (r.knob == "seed") continue;
+    if (r.knob == "seed" || r.knob == "reference") continue;  // the reference: a vertical line (log scale)
     const bool front = std::find(front_.begin(), front_.end(), i) != front_.end();
     std::string label = r.knob == "reference" ? "reference" : r.knob + " " + r.setting;
     std::replace(label.begin(), label.end(), '"', '\'');
     out << r.wall_seconds << ' ' << 100.0 * r.max_error << ' ' << (front ? 1 : 0) << " \"" << label << "\"\n";
   }
   out << "\n\n# Pareto front, by wall time\n";
-  for (std::size_t i : front_) out << runs_[i].wall_seconds << ' ' << 100.0 * runs_[i].max_error << '\n';
+  for (std::size_t i : front_)
+    if (runs_[i].max_error > 0.0) out << runs_[i].wall_seconds << ' ' << 100.0 * runs_[i].max_error << '\n';
   return out.str();
 }
 
@@ -168,13 +173,16 @@ std::string FidelityTable::gnuplot_script(const std::string& data_file, const st
   std::ostringstream g;
   g << "set terminal svg size 900,600 dynamic enhanced font 'sans,11'\n"
     << "set output '" << svg_file << "'\n"
-    << "set title '" << title << "' noenhanced\n"
+    << "set title '" << title << "' noenhanced font ',9'\n"
     << "set xlabel 'wall time per cut, s'\nset ylabel 'largest |error| against the reference, %'\n"
-    << "set logscale x\nset grid\nset key top right\n";
+    << "set logscale xy\nset grid\nset key top right\n"
+    << "set arrow from " << reference().wall_seconds << ", graph 0 to " << reference().wall_seconds
+    << ", graph 1 nohead lw 2 lc rgb '#2ca02c'\n"
+    << "set label 'reference' at " << reference().wall_seconds << ", graph 0.95 offset 0.5,0 tc rgb '#2ca02c'\n";
   if (scatter > 0.0)
     g << "set arrow from graph 0, first " << 100.0 * kScatterMultiple * scatter << " to graph 1, first "
       << 100.0 * kScatterMultiple * scatter << " nohead dt 2 lc rgb '#888888'\n"
-      << "set label 'seed scatter x" << kScatterMultiple << "' at graph 0.02, first "
+      << "set label 'seed scatter x" << kScatterMultiple << " (largest metric)' at graph 0.02, first "
       << 100.0 * kScatterMultiple * scatter << " offset 0,0.6 tc rgb '#888888'\n";
   g << "plot '" << data_file << "' index 0 using 1:2 with points pt 7 ps 1 lc rgb '#1f77b4' title 'settings', \\\n"
     << "     '' index 0 using 1:2:4 with labels offset 0.8,0.6 left font ',8' noenhanced notitle, \\\n"

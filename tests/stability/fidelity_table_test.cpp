@@ -28,7 +28,7 @@ TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
   t.add(run("seed", "3", 10.0, {9.0, 20.0}));
   t.add(run("radius", "5 mm", 5.0, {10.5, 21.0}));   // +5 %, +5 %: cheaper, within F's scatter
   t.add(run("radius", "3 mm", 40.0, {13.0, 20.0}));  // +30 %: dearer and worse → beaten by the reference
-  t.add(run("speed", "10 m/s", 2.0, {7.0, 14.0}));   // −30 %: the cheapest
+  t.add(run("speed", "10 m/s, fast", 2.0, {7.0, 14.0}));  // −30 %: the cheapest (a comma in a setting)
   t.finish();
   EXPECT_EQ(t.seeds(), 3u);
   // mean F = 10, sample SD = 1 → 10 %; G has no scatter.
@@ -47,6 +47,7 @@ TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
   // Front by wall time: speed (2 s, 30 %), radius 5 mm (5 s, 5 %), reference (10 s, 0).
   EXPECT_EQ(t.pareto_front(), (std::vector<std::size_t>{5, 3, 0}));
   EXPECT_NE(t.csv().find("radius,5 mm,1,0,0,5,10.5,21,0.05,0.05,1,0,0.05,1,"), std::string::npos) << t.csv();
+  EXPECT_NE(t.csv().find("\nspeed,10 m/s; fast,1,"), std::string::npos) << t.csv();  // one field, still
   EXPECT_NE(t.markdown("t").find("+5.0 % (in scatter)"), std::string::npos) << t.markdown("t");
   EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("Pareto front"), std::string::npos);
 }
