@@ -634,7 +634,7 @@ void Simulation::check_divergence() const {
   const double critical = stats_.min_critical_time_step > 0.0 ? stats_.min_critical_time_step : dt_critical_;
   if (dt_ > critical)
     cause = "the time step " + format_number(dt_) + " s is above the critical step " + format_number(critical) +
-            " s (safety factor " + format_number(dt_ / critical) + "): lower it to at most 1";
+            " s (safety factor " + format_number(dt_ / critical) + "): the safety factor must be at most 1";
   else
     cause = "a force diverged although the time step " + format_number(dt_) + " s is below the critical step " +
             format_number(critical) +

@@ -13,6 +13,8 @@
 //                             more than its radius in the step (a diverging run: Δt too
 //                             large for the stiffness), stops the run with a
 //                             SimulationError naming the step, the sphere and the cause
+//                             (cheaply: Σ|v|² per block against (r_min/Δt)², then the
+//                             exact check sphere by sphere, spins included, when it trips)
 // The engine owns no threads: it runs in the caller's tbb::task_arena. Results are
 // bitwise identical for any thread count.
 
