@@ -73,9 +73,9 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
   if (!o.margin_factors.empty()) {
     const BlockMargins base = effective_margins(ref, cutter);
     for (double f : o.margin_factors) {
-      Setting s{"margins", "x" + text(f, "") + " (side " + text(f * base.side * 1e3, "mm") + ", below " +
-                               text(f * base.below * 1e3, "mm") + ")",
-                ref, o.reference_radius};
+      std::ostringstream label;
+      label << "x" << f << " (side " << f * base.side * 1e3 << " mm, below " << f * base.below * 1e3 << " mm)";
+      Setting s{"margins", label.str(), ref, o.reference_radius};
       s.options.margins.side = f * base.side;
       s.options.margins.below = f * base.below;
       settings.push_back(s);

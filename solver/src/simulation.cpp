@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <string>
 
 #include "tbmdem/dem/critical_time_step.hpp"
@@ -611,9 +612,9 @@ void Simulation::integrate(bool measure_energy) {
 void Simulation::check_divergence() const {
   // The first sphere (by the user's index) that diverged in this step, if any.
   const auto& p = particles_;
-  std::string what;
+  std::ostringstream what;
   std::size_t sphere = p.size();
-  for (std::size_t s = 0; s < p.size() && what.empty(); ++s) {
+  for (std::size_t s = 0; s < p.size() && what.tellp() == 0; ++s) {
     const std::uint32_t i = slot_of_sphere_[s];
     if (p.motion[i] != std::uint8_t(Motion::Free) || p.asleep[i]) continue;
     const double v[6] = {p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]};
@@ -622,27 +623,27 @@ void Simulation::check_divergence() const {
     const double turn = r * std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
     sphere = s;
     if (!std::isfinite(speed) || !std::isfinite(p.x[i] + p.y[i] + p.z[i]))
-      what = "has a non-finite velocity or position";
+      what << "has a non-finite velocity or position";
     else if (!std::isfinite(turn))
-      what = "has a non-finite spin";
+      what << "has a non-finite spin";
     else if (dt_ * dt_ * (speed * speed + turn * turn) > r * r)
-      what = "moved " + format_number(dt_ * speed) + " m and its surface turned " + format_number(dt_ * turn) +
-             " m in one step, more than its radius " + format_number(r) + " m";
+      what << "moved " << format_number(dt_ * speed) << " m and its surface turned " << format_number(dt_ * turn)
+           << " m in one step, more than its radius " << format_number(r) << " m";
   }
-  if (what.empty()) return;  // many spheres moved fast, none by its radius
-  std::string cause;
+  if (what.tellp() == 0) return;  // many spheres moved fast, none by its radius
   const double critical = stats_.min_critical_time_step > 0.0 ? stats_.min_critical_time_step : dt_critical_;
+  std::ostringstream m;
+  m << "the simulation diverged at step " << step_ + 1 << " (t = " << format_number(time_ + dt_) << " s): sphere "
+    << sphere << ' ' << what.str() << ". Likely cause: ";
   if (dt_ > critical)
-    cause = "the time step " + format_number(dt_) + " s is above the critical step " + format_number(critical) +
-            " s (safety factor " + format_number(dt_ / critical) + "): the safety factor must be at most 1";
+    m << "the time step " << format_number(dt_) << " s is above the critical step " << format_number(critical)
+      << " s (safety factor " << format_number(dt_ / critical) << "): the safety factor must be at most 1.";
   else
-    cause = "a force diverged although the time step " + format_number(dt_) + " s is below the critical step " +
-            format_number(critical) +
-            " s: look for a stiffness far above the rest (a boundary or a contact law), large initial overlaps, "
-            "or a boundary driven into the spheres";
-  throw SimulationError("the simulation diverged at step " + std::to_string(step_ + 1) + " (t = " +
-                        format_number(time_ + dt_) + " s): sphere " + std::to_string(sphere) + " " +
-                        what + ". Likely cause: " + cause + ".");
+    m << "a force diverged although the time step " << format_number(dt_) << " s is below the critical step "
+      << format_number(critical)
+      << " s: look for a stiffness far above the rest (a boundary or a contact law), large initial overlaps, "
+         "or a boundary driven into the spheres.";
+  throw SimulationError(m.str());
 }
 
 void Simulation::update_sleep(bool decide) {
