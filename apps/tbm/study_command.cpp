@@ -113,6 +113,17 @@ void write_study(const std::filesystem::path& dir, const std::string& name, cons
                  svg.string().c_str(), script.string().c_str());
 }
 
+/// Writes the study's files when `out_dir` is given; prints JSON or the markdown table.
+int finish_study(const std::string& out_dir, const std::string& name, const FidelityTable& t,
+                 const nlohmann::ordered_json& j, const std::string& title, bool json) {
+  if (!out_dir.empty()) write_study(out_dir, name, t, j, title);
+  if (json)
+    std::cout << j.dump(2) << "\n";
+  else
+    std::cout << t.markdown(title);
+  return kExitOk;
+}
+
 void report_run(const FidelityRun& r, std::size_t k, std::size_t n) {
   std::fprintf(stderr, "tbm study: run %zu of %zu: %s %s (seed %llu): %zu spheres, %zu steps, %.1f s;", k + 1, n,
                r.knob.c_str(), r.setting.c_str(), (unsigned long long)r.seed, r.particles, r.steps, r.wall_seconds);
@@ -126,6 +137,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   std::string radii_text, safety_text = "0.25,0.8", speeds_text, dampings_text = "0.5,0.85",
               margins_text = "0.5,1.5", steady_text;
   std::size_t seeds = 3;
+  double steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   int threads = tbb::info::default_concurrency();
   bool json = false, single_pass = false;
   CutterFlags cutter_flags;
@@ -153,6 +165,9 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("margin-factors", po::value(&margins_text)->default_value(margins_text), "side and below margins x these")
       ("steady-mm", po::value(&steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
       ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
+      ("reference-steady-mm", po::value(&steady_mm), "the reference's steady length, mm (default: the preset's)")
+      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40))")
+      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 25))")
       ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir), "write fidelity.csv/.json/.md and the plot fidelity.svg into DIR")
@@ -194,7 +209,9 @@ int run_fidelity(const std::vector<std::string>& args) {
   ref.spacing = models::units::from_mm(sp[0]);
   ref.penetration = models::units::from_mm(sp[1]);
   ref.speed = preset.speed;
-  ref.margins.steady_length = preset.steady_length;
+  ref.margins.steady_length = vm.count("reference-steady-mm") ? models::units::from_mm(steady_mm) : preset.steady_length;
+  if (vm.count("reference-side-margin-mm")) ref.margins.side = models::units::from_mm(side_mm);
+  if (vm.count("reference-depth-margin-mm")) ref.margins.below = models::units::from_mm(below_mm);
   ref.second_pass = !single_pass;
   o.reference_radius = preset.radius > 0.0 ? preset.radius : base.radius_mean;
   o.seeds = seeds;
@@ -251,12 +268,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   j["pass"] = single_pass ? 1 : 2;
   j["threads"] = threads;
   j["cutter"] = cutter_json(cutter);
-  if (!out_dir.empty()) write_study(out_dir, "fidelity", table, j, title.str());
-  if (json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << table.markdown(title.str());
-  return kExitOk;
+  return finish_study(out_dir, "fidelity", table, j, title.str(), json);
 }
 
 int run_lab_study(const std::vector<std::string>& args) {
@@ -299,12 +311,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   j["material"] = dem.name;
   j["material_file"] = path.string();
   j["threads"] = threads;
-  if (!out_dir.empty()) write_study(out_dir, "lab", table, j, title.str());
-  if (json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << table.markdown(title.str());
-  return kExitOk;
+  return finish_study(out_dir, "lab", table, j, title.str(), json);
 }
 
 int run_study(const std::vector<std::string>& args) {
