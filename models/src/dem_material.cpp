@@ -11,7 +11,7 @@ constexpr double from_GPa(double GPa) { return GPa * 1e9; }
 constexpr double to_GPa(double Pa) { return Pa / 1e9; }
 
 // Ranges: wide enough for any rock model, narrow enough to catch a wrong unit.
-const std::array<QuantityField<DemMaterial>, 14> kFields{{
+const std::array<QuantityField<DemMaterial>, 15> kFields{{
     {"bond_youngs_modulus_GPa", "bond modulus E_c", &DemMaterial::bond_youngs_modulus, from_GPa, to_GPa, 0.01,
      2000.0, true, true},
     {"stiffness_ratio", "bond stiffness ratio k_t/k_n", &DemMaterial::stiffness_ratio, units::identity,
@@ -24,6 +24,8 @@ const std::array<QuantityField<DemMaterial>, 14> kFields{{
      &DemMaterial::bond_friction_coefficient, units::identity, units::identity, 0.0, 10.0, true, true, true, 0.0},
     {"bond_radius_factor", "bond radius over the smaller sphere's radius λ (parallel-bond law)",
      &DemMaterial::bond_radius_factor, units::identity, units::identity, 0.1, 2.0, true, true, true, 1.0},
+    {"bond_moment_factor", "share of the bond moments in the bond strength β (parallel-bond law)",
+     &DemMaterial::bond_moment_factor, units::identity, units::identity, 0.0, 1.0, true, true, true, 1.0},
     {"friction", "contact friction coefficient μ", &DemMaterial::friction, units::identity, units::identity, 0.0,
      10.0, true, true},
     {"density_kg_m3", "sphere density", &DemMaterial::density, units::identity, units::identity, 100.0, 30000.0,

@@ -30,6 +30,7 @@ void ParallelBond::validate(const std::string& prefix) const {
   require_positive(prefix + "shear_strength (Pa)", shear_strength);
   require_in_range(prefix + "friction_coefficient (tan of the bond friction angle)", friction_coefficient, 0.0, 10.0);
   require_in_range(prefix + "radius_factor (bond radius / r_min)", radius_factor, 0.1, 2.0);
+  require_in_range(prefix + "moment_factor (share of the moments in the strength)", moment_factor, 0.0, 1.0);
 }
 
 void CoulombContact::validate(const std::string& prefix) const {
@@ -113,7 +114,8 @@ const std::map<std::string, Factory>& registry() {
          ParameterReader r("parallel-bond", p);
          ParallelBond bond{r.get("youngs_modulus_Pa"),      r.get("stiffness_ratio"),
                            r.get("tensile_strength_Pa"),    r.get("shear_strength_Pa"),
-                           r.get_or("bond_friction_coefficient", 0.0), r.get_or("bond_radius_factor", 1.0)};
+                           r.get_or("bond_friction_coefficient", 0.0), r.get_or("bond_radius_factor", 1.0),
+                           r.get_or("bond_moment_factor", 1.0)};
          const CoulombContact contact = read_contact(r, bond.youngs_modulus, bond.stiffness_ratio);
          const NormalViscousDamping damping{r.get_or("damping_ratio", 0.0)};
          r.finish();

@@ -16,6 +16,9 @@ ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   if (!parallel && m.bond_radius_factor != 1.0)
     throw InputError(name + ": bond_radius_factor = " + format_number(m.bond_radius_factor) +
                      " is not allowed with law " + m.law + ": it must be 1 unless the law is parallel-bond.");
+  if (!parallel && m.bond_moment_factor != 1.0)
+    throw InputError(name + ": bond_moment_factor = " + format_number(m.bond_moment_factor) +
+                     " is not allowed with law " + m.law + ": it must be 1 unless the law is parallel-bond.");
   LawParameters parameters{{"youngs_modulus_Pa", m.bond_youngs_modulus},
                            {"stiffness_ratio", m.stiffness_ratio},
                            {"friction", m.friction},
@@ -25,7 +28,10 @@ ContactLawPtr make_contact_law(const models::DemMaterial& m) {
     parameters["shear_strength_Pa"] = m.bond_shear_strength;
   }
   if (m.law == "mohr-coulomb" || parallel) parameters["bond_friction_coefficient"] = m.bond_friction_coefficient;
-  if (parallel) parameters["bond_radius_factor"] = m.bond_radius_factor;
+  if (parallel) {
+    parameters["bond_radius_factor"] = m.bond_radius_factor;
+    parameters["bond_moment_factor"] = m.bond_moment_factor;
+  }
   return tbmdem::dem::make_contact_law(m.law, parameters);
 }
 

@@ -19,13 +19,14 @@ constexpr double kR = 1e-3, kEc = 50e9, kRatio = 0.4;
 constexpr double kL0 = 2 * kR;  // the spheres touch when bonded
 
 ContactLawPtr parallel_law(double lambda, double sigma_b = kUnbreakable, double tau_b = kUnbreakable,
-                           double friction_coefficient = 0.0, double ratio = kRatio) {
+                           double friction_coefficient = 0.0, double ratio = kRatio, double moment_factor = 1.0) {
   return make_contact_law("parallel-bond", {{"youngs_modulus_Pa", kEc},
                                             {"stiffness_ratio", ratio},
                                             {"tensile_strength_Pa", sigma_b},
                                             {"shear_strength_Pa", tau_b},
                                             {"bond_friction_coefficient", friction_coefficient},
                                             {"bond_radius_factor", lambda},
+                                            {"bond_moment_factor", moment_factor},
                                             {"friction", 0.5}});
 }
 
@@ -122,6 +123,20 @@ TEST(ParallelBond, BreaksExactlyWhenTheExtremeFibreReachesTheStrength) {
     EXPECT_EQ(twist->bond_counts().broken(), 0u);
     twist->run(1);
     EXPECT_EQ(twist->bond_counts().broken_shear, margin < 0 ? 1u : 0u);
+  }
+  // β = 0.25 counts a quarter of the moment's stress: the bond bent to θ holds, it
+  // breaks at 4θ (to a step); β = 0 never breaks from bending.
+  for (double beta : {0.25, 0.0}) {
+    auto bend = spinning_pair(parallel_law(lambda, sigma, kUnbreakable, 0.0, kRatio, beta),
+                              kOmega * Eigen::Vector3d::UnitY(), Motion::Prescribed, kDt);
+    bend->run(5 * steps);
+    if (beta > 0.0) {
+      ASSERT_EQ(bend->bond_counts().broken_tension, 1u);
+      const double at = 2 * kOmega * kDt * double(bend->broken_bonds().at(0).step);
+      EXPECT_NEAR(at / theta, 4.0, 2.0 / steps);
+    } else {
+      EXPECT_EQ(bend->bond_counts().intact, 1u);
+    }
   }
   // Bending and tension add on the same fibre: stretched so that F_n/A = σ_b/2, the
   // bond breaks at half the bending stress (within a step's rotation).
@@ -269,13 +284,21 @@ TEST(ParallelBond, WithoutRotationItIsThePaperBond) {
   EXPECT_EQ(moment->stiffness(kR, kL0, false).bending, 0.0);  // an unbonded contact carries no moment
 }
 
-TEST(ParallelBond, BadRadiusFactorIsRefusedNamingTheField) {
+TEST(ParallelBond, BadRadiusOrMomentFactorIsRefusedNamingTheField) {
   for (double lambda : {0.0, -1.0, 2.5}) {
     try {
       parallel_law(lambda);
       FAIL() << lambda;
     } catch (const tbmdem::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("radius_factor"), std::string::npos) << e.what();
+    }
+  }
+  for (double beta : {-0.1, 1.5}) {
+    try {
+      parallel_law(1.0, kUnbreakable, kUnbreakable, 0.0, kRatio, beta);
+      FAIL() << beta;
+    } catch (const tbmdem::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("moment_factor"), std::string::npos) << e.what();
     }
   }
 }

@@ -23,6 +23,7 @@ struct DemMaterial {
   double bond_shear_strength = 0.0;    ///< τ_b, Pa: R_t = τ_b·A (eq. 15)
   double bond_friction_coefficient = 0.0;  ///< tan φ_b of a mohr-coulomb or parallel-bond bond (optional key, 0 otherwise)
   double bond_radius_factor = 1.0;   ///< λ of a parallel-bond bond: bond radius λ·r_min (optional key, 1 otherwise)
+  double bond_moment_factor = 1.0;   ///< β of a parallel-bond bond: share of its moments in the strength (optional, 1)
   double friction = 0.0;             ///< μ of unbonded contacts (eq. 17)
   double density = 0.0;              ///< sphere density, kg/m³
   double damping_ratio = 0.0;        ///< contact damping, fraction of critical

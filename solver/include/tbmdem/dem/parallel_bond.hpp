@@ -8,10 +8,11 @@
 // (θ_b the part of θ normal to the centre line, θ_t the part along it). It breaks,
 // replacing eqs. 14–15, when the largest stresses on its cross-section reach the
 // strengths:
-//   tension  σ = F_n/A + |M_b|·R/I ≥ σ_b        (F_n tension positive)
-//   shear    τ = |F_t|/A + |M_t|·R/J ≥ τ_b + tan φ_b·σ_c,  σ_c = max(−F_n, 0)/A
-// (the Mohr–Coulomb term as in mohr_coulomb_bond.hpp; tan φ_b = 0 is PFC's parallel
-// bond). The paper's law caps UCS/BTS near 6: a bond breaks only when its two
+//   tension  σ = F_n/A + β·|M_b|·R/I ≥ σ_b        (F_n tension positive)
+//   shear    τ = |F_t|/A + β·|M_t|·R/J ≥ τ_b + tan φ_b·σ_c,  σ_c = max(−F_n, 0)/A
+// (the Mohr–Coulomb term as in mohr_coulomb_bond.hpp; tan φ_b = 0, β = 1 is PFC's
+// parallel bond; β in [0, 1] is PFC5's moment-contribution factor: β = 0 lets the
+// bond resist rotation without the moment loading its strength). The paper's law caps UCS/BTS near 6: a bond breaks only when its two
 // spheres separate or slide, and the bending a column of spheres carries under
 // compression is free. λ = 1 with no rotation is the paper's bond exactly.
 
@@ -32,7 +33,8 @@ struct ParallelBond {
   double tensile_strength = 0.0;      ///< σ_b, Pa (> 0)
   double shear_strength = 0.0;        ///< τ_b, Pa (> 0)
   double friction_coefficient = 0.0;  ///< tan φ_b, ≥ 0
-  double radius_factor = 1.0;         ///< λ: bond radius R = λ·r_min, in (0, 2]
+  double radius_factor = 1.0;         ///< λ: bond radius R = λ·r_min, in [0.1, 2]
+  double moment_factor = 1.0;         ///< β: share of the moments' stresses in the strength test, in [0, 1]
 
   void validate(const std::string& prefix) const;
 
@@ -52,8 +54,9 @@ struct ParallelBond {
                        double twisting_moment, double radius) const {
     const double area = kPi * radius * radius;
     const double inertia = 0.25 * area * radius * radius;  // I = π R⁴/4, m⁴; J = 2I
-    const double sigma = normal_force / area + std::sqrt(bending_moment_squared) * radius / inertia;
-    const double tau = std::sqrt(tangential_force_squared) / area + twisting_moment * radius / (2.0 * inertia);
+    const double sigma = normal_force / area + moment_factor * std::sqrt(bending_moment_squared) * radius / inertia;
+    const double tau =
+        std::sqrt(tangential_force_squared) / area + moment_factor * twisting_moment * radius / (2.0 * inertia);
     const double compression = normal_force < 0.0 ? -normal_force / area : 0.0;
     const bool tension = sigma >= tensile_strength;
     const bool shear = tau >= shear_strength + friction_coefficient * compression;
