@@ -8,27 +8,30 @@
 
 namespace tbmdem::dem {
 
-void ElasticBrittleBond::validate(const std::string& prefix) const {
-  require_positive(prefix + "youngs_modulus (Pa)", youngs_modulus);
-  require_in_range(prefix + "stiffness_ratio (k_t/k_n)", stiffness_ratio, 0.0, 1.0);
-  require_positive(prefix + "tensile_strength (Pa)", tensile_strength);
-  require_positive(prefix + "shear_strength (Pa)", shear_strength);
+namespace {
+/// The fields every bond has: E_c, k_t/k_n, σ_b, τ_b.
+template <class Bond>
+void validate_bond(const Bond& b, const std::string& prefix) {
+  require_positive(prefix + "youngs_modulus (Pa)", b.youngs_modulus);
+  require_in_range(prefix + "stiffness_ratio (k_t/k_n)", b.stiffness_ratio, 0.0, 1.0);
+  require_positive(prefix + "tensile_strength (Pa)", b.tensile_strength);
+  require_positive(prefix + "shear_strength (Pa)", b.shear_strength);
 }
+void validate_friction_coefficient(double friction_coefficient, const std::string& prefix) {
+  require_in_range(prefix + "friction_coefficient (tan of the bond friction angle)", friction_coefficient, 0.0, 10.0);
+}
+}  // namespace
+
+void ElasticBrittleBond::validate(const std::string& prefix) const { validate_bond(*this, prefix); }
 
 void MohrCoulombBond::validate(const std::string& prefix) const {
-  require_positive(prefix + "youngs_modulus (Pa)", youngs_modulus);
-  require_in_range(prefix + "stiffness_ratio (k_t/k_n)", stiffness_ratio, 0.0, 1.0);
-  require_positive(prefix + "tensile_strength (Pa)", tensile_strength);
-  require_positive(prefix + "shear_strength (Pa)", shear_strength);
-  require_in_range(prefix + "friction_coefficient (tan of the bond friction angle)", friction_coefficient, 0.0, 10.0);
+  validate_bond(*this, prefix);
+  validate_friction_coefficient(friction_coefficient, prefix);
 }
 
 void ParallelBond::validate(const std::string& prefix) const {
-  require_positive(prefix + "youngs_modulus (Pa)", youngs_modulus);
-  require_in_range(prefix + "stiffness_ratio (k_t/k_n)", stiffness_ratio, 0.0, 1.0);
-  require_positive(prefix + "tensile_strength (Pa)", tensile_strength);
-  require_positive(prefix + "shear_strength (Pa)", shear_strength);
-  require_in_range(prefix + "friction_coefficient (tan of the bond friction angle)", friction_coefficient, 0.0, 10.0);
+  validate_bond(*this, prefix);
+  validate_friction_coefficient(friction_coefficient, prefix);
   require_in_range(prefix + "radius_factor (bond radius / r_min)", radius_factor, 0.1, 2.0);
   require_in_range(prefix + "moment_factor (share of the moments in the strength)", moment_factor, 0.0, 1.0);
 }

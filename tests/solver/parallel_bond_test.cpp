@@ -60,6 +60,22 @@ BondSection section(double lambda, double ratio = kRatio) {
 
 constexpr double kDt = 1e-8;  // s, far below Δt_crit of these pairs (~1e-7 s)
 constexpr double kOmega = 0.5;  // rad/s: 2ω·Δt = 1e-8 rad of relative rotation per step
+
+/// Spins ±ω about axis `axis` (0 = x, the centre line: twist; 1 = y: bending) for N
+/// steps: the moment on sphere 0 is stiffness·θ about that axis, −that on sphere 1,
+/// nothing about the others, no force, and the stored energy ½·stiffness·θ².
+void expect_pure_moment(double lambda, int axis, double stiffness) {
+  auto sim = spinning_pair(parallel_law(lambda), kOmega * Eigen::Vector3d::Unit(axis), Motion::Prescribed, kDt);
+  const int steps = 1000;
+  sim->run(steps);
+  const double theta = 2 * kOmega * kDt * (steps - 1);
+  const double moment = stiffness * theta;
+  EXPECT_NEAR(sim->torque(0)[axis], moment, 1e-12 * moment);
+  EXPECT_NEAR(sim->torque(1)[axis], -moment, 1e-12 * moment);
+  EXPECT_LT(sim->torque(0).norm() - std::abs(sim->torque(0)[axis]), 1e-12 * moment);
+  EXPECT_LT(sim->force(0).norm(), 1e-9 * moment / kR);
+  EXPECT_NEAR(sim->energy().elastic, 0.5 * moment * theta, 1e-10 * moment * theta);
+}
 }  // namespace
 
 // Prescribed spheres spinning at −ω and +ω about y: their surfaces at the bond
@@ -68,31 +84,12 @@ constexpr double kOmega = 0.5;  // rad/s: 2ω·Δt = 1e-8 rad of relative rotati
 // nothing). The moment on sphere 0 is M = E_c·I/L0·θ about y, −M on sphere 1, and no
 // force; λ = 1.3 puts I = π(λr)⁴/4 to the test.
 TEST(ParallelBond, BendingMomentIsEcTimesIOverL0TimesTheRelativeRotation) {
-  const BondSection b = section(1.3);
-  auto sim = spinning_pair(parallel_law(1.3), kOmega * Eigen::Vector3d::UnitY(), Motion::Prescribed, kDt);
-  const int steps = 1000;
-  sim->run(steps);
-  const double theta = 2 * kOmega * kDt * (steps - 1);
-  const double moment = b.bending * theta;
-  EXPECT_NEAR(sim->torque(0).y(), moment, 1e-12 * moment);
-  EXPECT_NEAR(sim->torque(1).y(), -moment, 1e-12 * moment);
-  EXPECT_LT(std::abs(sim->torque(0).x()) + std::abs(sim->torque(0).z()), 1e-12 * moment);
-  EXPECT_LT(sim->force(0).norm(), 1e-9 * moment / kR);
-  // Stored energy ½ k_b θ².
-  EXPECT_NEAR(sim->energy().elastic, 0.5 * b.bending * theta * theta, 1e-10 * b.bending * theta * theta);
+  expect_pure_moment(1.3, 1, section(1.3).bending);
 }
 
 // Spins about the centre line (x): pure twist θ_t = 2ω·Δt·(N − 1), M_t = (k_t/k_n)·E_c·J/L0·θ_t.
 TEST(ParallelBond, TwistingMomentIsKtOverKnTimesEcTimesJOverL0TimesTheTwist) {
-  const BondSection b = section(0.8);
-  auto sim = spinning_pair(parallel_law(0.8), kOmega * Eigen::Vector3d::UnitX(), Motion::Prescribed, kDt);
-  const int steps = 1000;
-  sim->run(steps);
-  const double theta = 2 * kOmega * kDt * (steps - 1);
-  const double moment = b.twisting * theta;
-  EXPECT_NEAR(sim->torque(0).x(), moment, 1e-12 * moment);
-  EXPECT_NEAR(sim->torque(1).x(), -moment, 1e-12 * moment);
-  EXPECT_LT(std::abs(sim->torque(0).y()) + std::abs(sim->torque(0).z()), 1e-12 * moment);
+  expect_pure_moment(0.8, 0, section(0.8).twisting);
 }
 
 // Breakage from bending alone: the extreme fibre's stress |M|·R/I = E_c·θ·R/L0 reaches
