@@ -9,6 +9,8 @@
 #include <cstdio>
 
 #include "test_scenes.hpp"
+#include "tbmdem/dem/material.hpp"
+#include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;
@@ -297,5 +299,35 @@ TEST(ParallelBond, BadRadiusOrMomentFactorIsRefusedNamingTheField) {
     } catch (const tbmdem::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("moment_factor"), std::string::npos) << e.what();
     }
+  }
+}
+
+// A material file selects the law and its optional keys; the keys of the moment
+// bond are refused with another law, naming the key and the value.
+TEST(ParallelBond, MaterialFileKeysSelectTheRadiusAndMomentFactors) {
+  const std::string base = R"(name = "pb"
+bond_youngs_modulus_GPa = 50
+stiffness_ratio = 0.4
+bond_tensile_strength_MPa = 30
+bond_shear_strength_MPa = 60
+friction = 0.5
+density_kg_m3 = 2650
+damping_ratio = 0.05
+local_damping = 0.7
+radius_mm = 1
+radius_spread = 0.1
+porosity = 0.4
+bond_range = 1.05
+bond_radius_factor = 1.5
+bond_moment_factor = 0.5
+)";
+  const auto law = make_contact_law(tbmdem::models::parse_dem_material(base + "law = \"parallel-bond\"\n", "pb.toml"));
+  EXPECT_TRUE(law->carries_moments());
+  EXPECT_NEAR(law->stiffness(kR, kL0, true).bending, section(1.5).bending, 1e-12 * section(1.5).bending);
+  try {
+    make_contact_law(tbmdem::models::parse_dem_material(base + "law = \"elastic-brittle\"\n", "eb.toml"));
+    FAIL();
+  } catch (const tbmdem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bond_radius_factor = 1.5"), std::string::npos) << e.what();
   }
 }
