@@ -331,3 +331,23 @@ bond_moment_factor = 0.5
     EXPECT_NE(std::string(e.what()).find("bond_radius_factor = 1.5"), std::string::npos) << e.what();
   }
 }
+
+// An undamped block of ~300 spheres bonded up to 1.4·(r_i + r_j) (bonds longer than
+// the spheres' contact, where the tangential and bending modes couple) with random
+// velocities and spins, at the automatic Δt = 0.5·Δt_crit: the modified energy
+// stays within 1e-3 over 10,000 steps — the estimate bounds the rotational modes too.
+TEST(ParallelBond, UndampedBlockWithLongBondsConservesEnergyAtTheAutomaticTimeStep) {
+  std::vector<SphereSpec> spheres = make_spheres(cube_packing(300, kR), kRockDensity);
+  randomize_motion(spheres, 0.05);
+  Simulation sim(spheres, parallel_law(1.0));
+  ASSERT_GT(sim.bond_pairs_within(1.4), 4 * spheres.size());  // coordination above 8
+  sim.run(1);
+  const double e0 = sim.energy().total();
+  double drift = 0.0;
+  for (int chunk = 0; chunk < 100; ++chunk) {
+    sim.run(100);
+    drift = std::max(drift, std::abs(sim.energy().total() - e0) / e0);
+  }
+  EXPECT_LT(drift, 1e-3);
+  std::printf("long-bond block: %zu spheres, Δt %.3g s, max |ΔE|/E0 = %.2e\n", sim.size(), sim.time_step(), drift);
+}
