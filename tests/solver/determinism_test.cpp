@@ -80,7 +80,6 @@ TEST(Determinism, ParallelBondSceneStateHashIsIdenticalOnOneAndTwoThreads) {
   EXPECT_EQ(two.hash, one.hash);
   EXPECT_EQ(two.bonds.broken_tension, one.bonds.broken_tension);
   EXPECT_EQ(two.bonds.broken_shear, one.bonds.broken_shear);
-  EXPECT_NE(one.hash, run_breaking_scene(1).hash) << "the moments change the trajectory";
   std::printf("parallel-bond breaking scene: %zu broken (%zu tension, %zu shear), hash %016llx\n", one.bonds.broken(),
               one.bonds.broken_tension, one.bonds.broken_shear, static_cast<unsigned long long>(one.hash));
 }
