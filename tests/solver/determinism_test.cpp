@@ -91,7 +91,7 @@ constexpr double kEc = 1e8;             // Pa: soft, so that the cluster travels
 /// A bonded cluster of ~250 spheres flying at the floor, translating and spinning as
 /// a body while every sphere's own spin is zero (so bonds' tangential springs load
 /// from the first step); it hits a frictional floor and bounces. Elastic: bonds never break.
-std::unique_ptr<Simulation> flying_cluster(double skin_in_radii, double time_step) {
+std::unique_ptr<Simulation> flying_cluster(double skin_in_radii, double time_step, const ContactLawPtr& law) {
   const Packing packing = cube_packing(250, kMeanRadius, 3);
   std::vector<SphereSpec> spheres = make_spheres(packing, kRockDensity);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -108,7 +108,7 @@ std::unique_ptr<Simulation> flying_cluster(double skin_in_radii, double time_ste
   SimulationOptions options;
   options.skin = skin_in_radii * kMeanRadius;
   options.time_step = time_step;
-  auto sim = std::make_unique<Simulation>(spheres, unbreakable_bond_law(kEc, 0.3, 0.5, 0.05), options);
+  auto sim = std::make_unique<Simulation>(spheres, law, options);
   EXPECT_GT(sim->bond_pairs_within(1.05), spheres.size());
   const auto wall = make_frictional_contact_law({kEc, 0.3, 0.5}, {0.05});
   sim->add_boundary(std::make_unique<PlanarWall>("floor", wall, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
@@ -126,12 +126,13 @@ std::unique_ptr<Simulation> flying_cluster(double skin_in_radii, double time_ste
 // positions must agree to 1e-10 of the cluster size. Both runs must rebuild often
 // (a lost u_t would show at once) and the wall friction and the tangential springs
 // must carry load. Δt is fixed, below both runs' critical estimates.
-TEST(Determinism, VerletSkinDoesNotChangeTheTrajectoryOfAnElasticScene) {
+namespace {
+void expect_skin_independent(const ContactLawPtr& law) {
   double dt = INFINITY;
-  for (double skin : {0.05, 0.5}) dt = std::min(dt, flying_cluster(skin, 0.0)->critical_time_step());
+  for (double skin : {0.05, 0.5}) dt = std::min(dt, flying_cluster(skin, 0.0, law)->critical_time_step());
   dt *= 0.4;
-  auto thin = flying_cluster(0.05, dt);
-  auto thick = flying_cluster(0.5, dt);
+  auto thin = flying_cluster(0.05, dt, law);
+  auto thick = flying_cluster(0.5, dt, law);
   double wall_friction = 0.0, torque_max = 0.0;
   for (int chunk = 0; chunk < 40; ++chunk) {
     thin->run(100);
@@ -161,4 +162,20 @@ TEST(Determinism, VerletSkinDoesNotChangeTheTrajectoryOfAnElasticScene) {
               static_cast<unsigned long long>(thin->statistics().rebuilds),
               static_cast<unsigned long long>(thick->statistics().rebuilds), worst, worst_spin / spin_scale,
               wall_friction);
+}
+}  // namespace
+
+TEST(Determinism, VerletSkinDoesNotChangeTheTrajectoryOfAnElasticScene) {
+  expect_skin_independent(unbreakable_bond_law(kEc, 0.3, 0.5, 0.05));
+}
+
+// The same with moment-carrying bonds: their rotation state (twist, bending) survives
+// every rebuild and re-sort too.
+TEST(Determinism, VerletSkinDoesNotChangeTheTrajectoryOfAParallelBondScene) {
+  expect_skin_independent(make_contact_law("parallel-bond", {{"youngs_modulus_Pa", kEc},
+                                                             {"stiffness_ratio", 0.3},
+                                                             {"tensile_strength_Pa", kUnbreakable},
+                                                             {"shear_strength_Pa", kUnbreakable},
+                                                             {"friction", 0.5},
+                                                             {"damping_ratio", 0.05}}));
 }
