@@ -9,6 +9,8 @@
 #include <cstdio>
 
 #include "test_scenes.hpp"
+#include "tbmdem/dem/material.hpp"
+#include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;
@@ -19,13 +21,14 @@ constexpr double kR = 1e-3, kEc = 50e9, kRatio = 0.4;
 constexpr double kL0 = 2 * kR;  // the spheres touch when bonded
 
 ContactLawPtr parallel_law(double lambda, double sigma_b = kUnbreakable, double tau_b = kUnbreakable,
-                           double friction_coefficient = 0.0, double ratio = kRatio) {
+                           double friction_coefficient = 0.0, double ratio = kRatio, double moment_factor = 1.0) {
   return make_contact_law("parallel-bond", {{"youngs_modulus_Pa", kEc},
                                             {"stiffness_ratio", ratio},
                                             {"tensile_strength_Pa", sigma_b},
                                             {"shear_strength_Pa", tau_b},
                                             {"bond_friction_coefficient", friction_coefficient},
                                             {"bond_radius_factor", lambda},
+                                            {"bond_moment_factor", moment_factor},
                                             {"friction", 0.5}});
 }
 
@@ -59,6 +62,22 @@ BondSection section(double lambda, double ratio = kRatio) {
 
 constexpr double kDt = 1e-8;  // s, far below Δt_crit of these pairs (~1e-7 s)
 constexpr double kOmega = 0.5;  // rad/s: 2ω·Δt = 1e-8 rad of relative rotation per step
+
+/// Spins ±ω about axis `axis` (0 = x, the centre line: twist; 1 = y: bending) for N
+/// steps: the moment on sphere 0 is stiffness·θ about that axis, −that on sphere 1,
+/// nothing about the others, no force, and the stored energy ½·stiffness·θ².
+void expect_pure_moment(double lambda, int axis, double stiffness) {
+  auto sim = spinning_pair(parallel_law(lambda), kOmega * Eigen::Vector3d::Unit(axis), Motion::Prescribed, kDt);
+  const int steps = 1000;
+  sim->run(steps);
+  const double theta = 2 * kOmega * kDt * (steps - 1);
+  const double moment = stiffness * theta;
+  EXPECT_NEAR(sim->torque(0)[axis], moment, 1e-12 * moment);
+  EXPECT_NEAR(sim->torque(1)[axis], -moment, 1e-12 * moment);
+  EXPECT_LT(sim->torque(0).norm() - std::abs(sim->torque(0)[axis]), 1e-12 * moment);
+  EXPECT_LT(sim->force(0).norm(), 1e-9 * moment / kR);
+  EXPECT_NEAR(sim->energy().elastic, 0.5 * moment * theta, 1e-10 * moment * theta);
+}
 }  // namespace
 
 // Prescribed spheres spinning at −ω and +ω about y: their surfaces at the bond
@@ -67,31 +86,12 @@ constexpr double kOmega = 0.5;  // rad/s: 2ω·Δt = 1e-8 rad of relative rotati
 // nothing). The moment on sphere 0 is M = E_c·I/L0·θ about y, −M on sphere 1, and no
 // force; λ = 1.3 puts I = π(λr)⁴/4 to the test.
 TEST(ParallelBond, BendingMomentIsEcTimesIOverL0TimesTheRelativeRotation) {
-  const BondSection b = section(1.3);
-  auto sim = spinning_pair(parallel_law(1.3), kOmega * Eigen::Vector3d::UnitY(), Motion::Prescribed, kDt);
-  const int steps = 1000;
-  sim->run(steps);
-  const double theta = 2 * kOmega * kDt * (steps - 1);
-  const double moment = b.bending * theta;
-  EXPECT_NEAR(sim->torque(0).y(), moment, 1e-12 * moment);
-  EXPECT_NEAR(sim->torque(1).y(), -moment, 1e-12 * moment);
-  EXPECT_LT(std::abs(sim->torque(0).x()) + std::abs(sim->torque(0).z()), 1e-12 * moment);
-  EXPECT_LT(sim->force(0).norm(), 1e-9 * moment / kR);
-  // Stored energy ½ k_b θ².
-  EXPECT_NEAR(sim->energy().elastic, 0.5 * b.bending * theta * theta, 1e-10 * b.bending * theta * theta);
+  expect_pure_moment(1.3, 1, section(1.3).bending);
 }
 
 // Spins about the centre line (x): pure twist θ_t = 2ω·Δt·(N − 1), M_t = (k_t/k_n)·E_c·J/L0·θ_t.
 TEST(ParallelBond, TwistingMomentIsKtOverKnTimesEcTimesJOverL0TimesTheTwist) {
-  const BondSection b = section(0.8);
-  auto sim = spinning_pair(parallel_law(0.8), kOmega * Eigen::Vector3d::UnitX(), Motion::Prescribed, kDt);
-  const int steps = 1000;
-  sim->run(steps);
-  const double theta = 2 * kOmega * kDt * (steps - 1);
-  const double moment = b.twisting * theta;
-  EXPECT_NEAR(sim->torque(0).x(), moment, 1e-12 * moment);
-  EXPECT_NEAR(sim->torque(1).x(), -moment, 1e-12 * moment);
-  EXPECT_LT(std::abs(sim->torque(0).y()) + std::abs(sim->torque(0).z()), 1e-12 * moment);
+  expect_pure_moment(0.8, 0, section(0.8).twisting);
 }
 
 // Breakage from bending alone: the extreme fibre's stress |M|·R/I = E_c·θ·R/L0 reaches
@@ -122,6 +122,20 @@ TEST(ParallelBond, BreaksExactlyWhenTheExtremeFibreReachesTheStrength) {
     EXPECT_EQ(twist->bond_counts().broken(), 0u);
     twist->run(1);
     EXPECT_EQ(twist->bond_counts().broken_shear, margin < 0 ? 1u : 0u);
+  }
+  // β = 0.25 counts a quarter of the moment's stress: the bond bent to θ holds, it
+  // breaks at 4θ (to a step); β = 0 never breaks from bending.
+  for (double beta : {0.25, 0.0}) {
+    auto bend = spinning_pair(parallel_law(lambda, sigma, kUnbreakable, 0.0, kRatio, beta),
+                              kOmega * Eigen::Vector3d::UnitY(), Motion::Prescribed, kDt);
+    bend->run(5 * steps);
+    if (beta > 0.0) {
+      ASSERT_EQ(bend->bond_counts().broken_tension, 1u);
+      const double at = 2 * kOmega * kDt * double(bend->broken_bonds().at(0).step);
+      EXPECT_NEAR(at / theta, 4.0, 2.0 / steps);
+    } else {
+      EXPECT_EQ(bend->bond_counts().intact, 1u);
+    }
   }
   // Bending and tension add on the same fibre: stretched so that F_n/A = σ_b/2, the
   // bond breaks at half the bending stress (within a step's rotation).
@@ -269,7 +283,7 @@ TEST(ParallelBond, WithoutRotationItIsThePaperBond) {
   EXPECT_EQ(moment->stiffness(kR, kL0, false).bending, 0.0);  // an unbonded contact carries no moment
 }
 
-TEST(ParallelBond, BadRadiusFactorIsRefusedNamingTheField) {
+TEST(ParallelBond, BadRadiusOrMomentFactorIsRefusedNamingTheField) {
   for (double lambda : {0.0, -1.0, 2.5}) {
     try {
       parallel_law(lambda);
@@ -278,4 +292,62 @@ TEST(ParallelBond, BadRadiusFactorIsRefusedNamingTheField) {
       EXPECT_NE(std::string(e.what()).find("radius_factor"), std::string::npos) << e.what();
     }
   }
+  for (double beta : {-0.1, 1.5}) {
+    try {
+      parallel_law(1.0, kUnbreakable, kUnbreakable, 0.0, kRatio, beta);
+      FAIL() << beta;
+    } catch (const tbmdem::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("moment_factor"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A material file selects the law and its optional keys; the keys of the moment
+// bond are refused with another law, naming the key and the value.
+TEST(ParallelBond, MaterialFileKeysSelectTheRadiusAndMomentFactors) {
+  const std::string base = R"(name = "pb"
+bond_youngs_modulus_GPa = 50
+stiffness_ratio = 0.4
+bond_tensile_strength_MPa = 30
+bond_shear_strength_MPa = 60
+friction = 0.5
+density_kg_m3 = 2650
+damping_ratio = 0.05
+local_damping = 0.7
+radius_mm = 1
+radius_spread = 0.1
+porosity = 0.4
+bond_range = 1.05
+bond_radius_factor = 1.5
+bond_moment_factor = 0.5
+)";
+  const auto law = make_contact_law(tbmdem::models::parse_dem_material(base + "law = \"parallel-bond\"\n", "pb.toml"));
+  EXPECT_TRUE(law->carries_moments());
+  EXPECT_NEAR(law->stiffness(kR, kL0, true).bending, section(1.5).bending, 1e-12 * section(1.5).bending);
+  try {
+    make_contact_law(tbmdem::models::parse_dem_material(base + "law = \"elastic-brittle\"\n", "eb.toml"));
+    FAIL();
+  } catch (const tbmdem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bond_radius_factor = 1.5"), std::string::npos) << e.what();
+  }
+}
+
+// An undamped block of ~300 spheres bonded up to 1.4·(r_i + r_j) (bonds longer than
+// the spheres' contact, where the tangential and bending modes couple) with random
+// velocities and spins, at the automatic Δt = 0.5·Δt_crit: the modified energy
+// stays within 1e-3 over 10,000 steps — the estimate bounds the rotational modes too.
+TEST(ParallelBond, UndampedBlockWithLongBondsConservesEnergyAtTheAutomaticTimeStep) {
+  std::vector<SphereSpec> spheres = make_spheres(cube_packing(300, kR), kRockDensity);
+  randomize_motion(spheres, 0.05);
+  Simulation sim(spheres, parallel_law(1.0));
+  ASSERT_GT(sim.bond_pairs_within(1.4), 4 * spheres.size());  // coordination above 8
+  sim.run(1);
+  const double e0 = sim.energy().total();
+  double drift = 0.0;
+  for (int chunk = 0; chunk < 100; ++chunk) {
+    sim.run(100);
+    drift = std::max(drift, std::abs(sim.energy().total() - e0) / e0);
+  }
+  EXPECT_LT(drift, 1e-3);
+  std::printf("long-bond block: %zu spheres, Δt %.3g s, max |ΔE|/E0 = %.2e\n", sim.size(), sim.time_step(), drift);
 }
