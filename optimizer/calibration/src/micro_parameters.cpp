@@ -68,19 +68,15 @@ MicroParameters::MicroParameters(models::DemMaterial base, std::vector<UnknownSp
   }
 }
 
-std::vector<double> MicroParameters::log_values() const {
-  std::vector<double> x;
-  for (const auto& s : free_) x.push_back(std::log(unknown_value(base_, s.unknown)));
-  return x;
-}
+std::vector<double> MicroParameters::log_values() const { return std::vector<double>(free_.size(), 0.0); }
 std::vector<double> MicroParameters::log_lower() const {
   std::vector<double> x;
-  for (const auto& s : free_) x.push_back(std::log(s.lower));
+  for (const auto& s : free_) x.push_back(std::log(s.lower / unknown_value(base_, s.unknown)));
   return x;
 }
 std::vector<double> MicroParameters::log_upper() const {
   std::vector<double> x;
-  for (const auto& s : free_) x.push_back(std::log(s.upper));
+  for (const auto& s : free_) x.push_back(std::log(s.upper / unknown_value(base_, s.unknown)));
   return x;
 }
 
@@ -89,7 +85,8 @@ models::DemMaterial MicroParameters::material(const std::vector<double>& log_val
   models::DemMaterial m = base_;
   double shear_to_tensile = base_.bond_shear_strength / base_.bond_tensile_strength;
   for (std::size_t i = 0; i < free_.size(); ++i) {
-    const double v = std::clamp(std::exp(log_values[i]), free_[i].lower, free_[i].upper);  // exp(ln b) may miss b by an ulp
+    const double v = std::clamp(unknown_value(base_, free_[i].unknown) * std::exp(log_values[i]), free_[i].lower,
+                                free_[i].upper);  // exp may miss a bound by an ulp
     if (free_[i].unknown == Unknown::ShearToTensile)
       shear_to_tensile = v;
     else

@@ -2,13 +2,14 @@
 // [provenance] table intact; the optional tan φ_b key only where the law has it.
 #include <gtest/gtest.h>
 
+#include "lab_material.hpp"
 #include "tbmdem/calibration/material_file.hpp"
 #include "tbmdem/models/preset_files.hpp"
 
 using namespace tbmdem;
 
 TEST(MaterialFile, RoundTripsThroughTheLoader) {
-  models::DemMaterial m;
+  models::DemMaterial m = test::small_granite_like();  // then values without a short decimal form
   m.name = "granite-test";
   m.source = "a \"quoted\" source";
   m.law = "mohr-coulomb";
@@ -17,13 +18,7 @@ TEST(MaterialFile, RoundTripsThroughTheLoader) {
   m.bond_tensile_strength = 33.3333e6;
   m.bond_shear_strength = 133.3332e6;
   m.bond_friction_coefficient = 0.7;
-  m.friction = 0.879;
-  m.density = 2650;
-  m.damping_ratio = 0.05;
-  m.local_damping = 0.7;
   m.radius_mean = 2.7e-3;
-  m.radius_spread = 0.1;
-  m.porosity = 0.4;
   m.bond_range = 1.41;
   const std::string text = calibration::format_material_file(m, "line one\nline two", "law = \"mohr-coulomb\"\nseeds = [1, 2]\n");
   EXPECT_EQ(text.rfind("# line one\n# line two\n", 0), 0u);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lab_material.hpp"
 #include "tbmdem/calibration/micro_parameters.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -12,21 +13,13 @@ using tbmdem::InputError;
 
 namespace {
 tbmdem::models::DemMaterial base() {
-  tbmdem::models::DemMaterial m;
-  m.name = "test";
+  tbmdem::models::DemMaterial m = tbmdem::test::small_granite_like();
   m.law = "mohr-coulomb";
-  m.bond_youngs_modulus = 60e9;
   m.stiffness_ratio = 0.2;
+  m.bond_youngs_modulus = 60e9;
   m.bond_tensile_strength = 30e6;
   m.bond_shear_strength = 120e6;
   m.bond_friction_coefficient = 1.0;
-  m.friction = 0.879;
-  m.density = 2650;
-  m.damping_ratio = 0.05;
-  m.local_damping = 0.7;
-  m.radius_mean = 4e-3;
-  m.radius_spread = 0.1;
-  m.porosity = 0.4;
   m.bond_range = 1.4;
   return m;
 }
@@ -36,7 +29,8 @@ TEST(MicroParameters, LogValuesRoundTripAndShearFollowsTension) {
   const MicroParameters p(base(), default_unknowns("mohr-coulomb", false, true));
   ASSERT_EQ(p.size(), 6u);  // E_c, ξ, σ_b, τ_b/σ_b, tan φ_b, bond range
   std::vector<double> x = p.log_values();
-  EXPECT_NEAR(x[3], std::log(4.0), 1e-15);
+  EXPECT_EQ(x[3], 0.0);  // x = ln(value/start)
+  EXPECT_NEAR(p.log_upper()[3], std::log(20.0 / 4.0), 1e-15);
   const auto same = p.material(x);
   EXPECT_NEAR(same.bond_youngs_modulus, 60e9, 60e9 * 1e-14);
   EXPECT_NEAR(same.bond_shear_strength, 120e6, 120e6 * 1e-14);
@@ -44,7 +38,7 @@ TEST(MicroParameters, LogValuesRoundTripAndShearFollowsTension) {
   const auto doubled = p.material(x);
   EXPECT_NEAR(doubled.bond_tensile_strength, 60e6, 60e6 * 1e-14);
   EXPECT_NEAR(doubled.bond_shear_strength, 240e6, 240e6 * 1e-14);
-  x[5] = std::log(2.0) + 1e-15;  // at the bound: clamped, never outside the material's range
+  x[5] = p.log_upper()[5] + 1e-15;  // at the bound: clamped, never outside the material's range
   EXPECT_LE(p.material(x).bond_range, 2.0);
 }
 

@@ -37,7 +37,7 @@ struct CalibrationOptions {
   ScaleJacobian scale_jacobian = ScaleJacobian::Dimensional;
   bool dimensional_start = true;       ///< step 1 above
   std::vector<std::uint64_t> held_out_seeds;  ///< checked after the fit (may be empty)
-  double function_tolerance = 1e-4;    ///< Ceres: relative cost decrease that ends the fit
+  double function_tolerance = 1e-3;    ///< Ceres: relative cost decrease that ends the fit
   double parameter_tolerance = 1e-3;   ///< Ceres: relative step in ln(unknown) that ends the fit
 
   void validate() const;

@@ -1,7 +1,8 @@
 #pragma once
 // The unknowns of a calibration and where they live in a material. Every unknown is
-// searched as its natural logarithm between bounds, so a step means the same
-// relative change for a modulus in GPa and a ratio near 1.
+// searched as x = ln(value/start value) between bounds, so a step means the same
+// relative change for a modulus in GPa and a ratio near 1, and x = 0 at the start
+// (Ceres' parameter tolerance is relative to |x|: no offset from the units).
 //
 // Dimensional analysis (data/materials/granite-initial.md): at fixed geometry the
 // lab properties are E = E_c·f(ξ, …), ν = h(ξ, …), UCS, BTS = σ_b·g(ξ, τ_b/σ_b,
@@ -44,11 +45,12 @@ class MicroParameters {
   const std::vector<UnknownSpec>& unknowns() const { return free_; }
   const models::DemMaterial& base() const { return base_; }
 
-  /// ln of the base material's values of the free unknowns.
+  /// x of the base material: zeros.
   std::vector<double> log_values() const;
+  /// ln(bound/start value).
   std::vector<double> log_lower() const;
   std::vector<double> log_upper() const;
-  /// The material at these log values (τ_b = (τ_b/σ_b)·σ_b).
+  /// The material at x: value = start·exp(x) (τ_b = (τ_b/σ_b)·σ_b).
   models::DemMaterial material(const std::vector<double>& log_values) const;
 
   /// Unknown is a pure scale of the lab properties (E_c or σ_b).
