@@ -47,7 +47,7 @@ struct CalibrateFlags {
   double weight_ucs = 1.0, weight_bts = 1.0, weight_e = 1.0, weight_nu = 1.0;
   double tolerance = CalibrationTargets{}.relative_tolerance, tolerance_nu = CalibrationTargets{}.poisson_tolerance;
   double difference_step = CalibrationOptions{}.difference_step;
-  int max_iterations = CalibrationOptions{}.max_iterations, held_out = 3;
+  int max_iterations = CalibrationOptions{}.max_iterations, held_out = 3, scale_seeds = 0;
   int threads = tbb::info::default_concurrency();
   std::uint64_t seed = 1;
   bool free_friction = false, free_bond_range = false, json = false;
@@ -105,7 +105,9 @@ int run_calibrate(const std::vector<std::string>& args) {
       ("threads", po::value(&f.threads)->default_value(f.threads), "TBB threads for all simulations")
       ("seed", po::value(&f.seed)->default_value(f.seed), "calibration packing seed (the same for every evaluation)")
       ("held-out-seeds", po::value(&f.held_out)->default_value(f.held_out),
-       "check on this many other seeds (seed+1, seed+2, ...)")
+       "check on this many other seeds (after the scale seeds)")
+      ("scale-seeds", po::value(&f.scale_seeds)->default_value(f.scale_seeds),
+       "correct E_c and σ_b with the mean over the calibration seed and this many more (seed+1, ...)")
       ("particles-across", po::value(&f.particles_across)->default_value(f.particles_across),
        "specimen diameter in mean particle diameters")
       ("strain-rate", po::value(&f.strain_rate)->default_value(f.strain_rate), "platen strain rate, 1/s")
@@ -138,6 +140,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   // Everything is checked before the first simulation.
   require_in_range("--threads", f.threads, 1, 256);
   require_in_range("--held-out-seeds", f.held_out, 0, 64);
+  require_in_range("--scale-seeds", f.scale_seeds, 0, 64);
   if (f.jacobian != "dimensional" && f.jacobian != "differences")
     throw InputError("--jacobian '" + f.jacobian + "' is not allowed: it must be dimensional or differences.");
   const dem::CuttingPreset& preset = dem::cutting_preset(f.preset);
@@ -194,7 +197,8 @@ int run_calibrate(const std::vector<std::string>& args) {
   o.difference_step = f.difference_step;
   o.scale_jacobian = f.jacobian == "dimensional" ? ScaleJacobian::Dimensional : ScaleJacobian::Differences;
   std::vector<std::uint64_t> held_out_seeds;
-  for (int k = 1; k <= f.held_out; ++k) held_out_seeds.push_back(f.seed + std::uint64_t(k));
+  for (int k = 1; k <= f.scale_seeds; ++k) o.scale_seeds.push_back(f.seed + std::uint64_t(k));
+  for (int k = 1; k <= f.held_out; ++k) held_out_seeds.push_back(f.seed + std::uint64_t(f.scale_seeds + k));
   o.validate();
   if (!f.out.empty()) {
     const auto dir = std::filesystem::absolute(f.out).parent_path();
@@ -259,7 +263,17 @@ int run_calibrate(const std::vector<std::string>& args) {
     seeds.push_back(double(r.held_out.seeds[k]));
     all.push_back(r.held_out.per_seed[k]);
   }
-  p << "seeds = " << toml_array(seeds) << "  # first: the calibration seed; then the held-out seeds\n";
+  if (!r.scale_correction.seeds.empty()) {
+    p << "scale_seeds = " << toml_array({r.scale_correction.seeds.begin(), r.scale_correction.seeds.end()})
+      << "  # E_c and sigma_b corrected with the mean over the calibration seed and these\n";
+    for (int i = 0; i < kPropertyCount; ++i)
+      p << "scale_seeds_mean_before_" << property_keys()[i] << " = "
+        << format_number(in_key_unit(r.scale_correction.mean_before, Property(i))) << "\n";
+    p << "scale_factor_bond_youngs_modulus = " << format_number(r.scale_correction.bond_modulus_factor) << "\n";
+    p << "scale_factor_bond_strengths = " << format_number(r.scale_correction.tensile_strength_factor) << "\n";
+  }
+  p << "seeds = " << toml_array(seeds)
+    << "  # first: the calibration seed (before any scale correction); then the held-out seeds\n";
   for (int i = 0; i < kPropertyCount; ++i) {
     std::vector<double> v;
     for (const auto& a : all) v.push_back(in_key_unit(a, Property(i)));
@@ -297,6 +311,12 @@ int run_calibrate(const std::vector<std::string>& args) {
   j["relative_error"] = properties_json(r.relative_error);
   j["ucs_to_bts"] = r.achieved.ucs / r.achieved.bts;
   j["within_tolerance"] = r.within_tolerance;
+  nlohmann::ordered_json sc;
+  sc["seeds"] = r.scale_correction.seeds;
+  sc["mean_before"] = properties_json(r.scale_correction.mean_before);
+  sc["bond_modulus_factor"] = r.scale_correction.bond_modulus_factor;
+  sc["bond_strength_factor"] = r.scale_correction.tensile_strength_factor;
+  j["scale_correction"] = sc;
   nlohmann::ordered_json micro;
   micro["bond_youngs_modulus_GPa"] = r.material.bond_youngs_modulus / 1e9;
   micro["stiffness_ratio"] = r.material.stiffness_ratio;

@@ -2,7 +2,9 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <chrono>
+#include <tuple>
 #include <cmath>
 #include <numeric>
 
@@ -114,24 +116,45 @@ class ProgressCallback final : public ceres::IterationCallback {
   const std::function<void(const CalibrationProgress&)>& progress_;
 };
 
-/// Step 1: E_c ← E_c·E_t/E; σ_b ← σ_b·s, ln s the weighted least-squares compromise
-/// of ln(UCS_t/UCS) and ln(BTS_t/BTS). Clamped to the bounds.
+/// The factors on E_c and σ_b that put `measured` on the targets by the scalings
+/// E ∝ E_c, strengths ∝ σ_b: E_t/E, and exp of the w²-weighted least-squares
+/// compromise of ln(UCS_t/UCS) and ln(BTS_t/BTS). 1 for a property of weight 0.
+std::pair<double, double> scale_factors(const CalibrationTargets& targets, const dem::LabProperties& measured) {
+  const double we = targets.weights[int(Property::YoungsModulus)];
+  const double wu = targets.weights[int(Property::Ucs)], wb = targets.weights[int(Property::Bts)];
+  const double modulus = we > 0.0 ? targets.target.youngs_modulus / measured.youngs_modulus : 1.0;
+  const double strength = wu * wu + wb * wb > 0.0
+                              ? std::exp((wu * wu * std::log(targets.target.ucs / measured.ucs) +
+                                          wb * wb * std::log(targets.target.bts / measured.bts)) /
+                                         (wu * wu + wb * wb))
+                              : 1.0;
+  return {modulus, strength};
+}
+
+/// Step 1: the start measured once, E_c and σ_b rescaled (clamped to the bounds).
 std::vector<double> dimensional_start(const MicroParameters& mp, const CalibrationTargets& targets,
                                       const dem::LabProperties& measured) {
   std::vector<double> x = mp.log_values();
   const auto lo = mp.log_lower(), hi = mp.log_upper();
-  const double wu = targets.weights[int(Property::Ucs)], wb = targets.weights[int(Property::Bts)];
+  const auto [modulus, strength] = scale_factors(targets, measured);
   for (std::size_t j = 0; j < x.size(); ++j) {
     const Unknown u = mp.unknowns()[j].unknown;
-    if (u == Unknown::BondModulus && targets.weights[int(Property::YoungsModulus)] > 0.0)
-      x[j] += std::log(targets.target.youngs_modulus / measured.youngs_modulus);
-    else if (u == Unknown::TensileStrength && wu * wu + wb * wb > 0.0)
-      x[j] += (wu * wu * std::log(targets.target.ucs / measured.ucs) +
-               wb * wb * std::log(targets.target.bts / measured.bts)) /
-              (wu * wu + wb * wb);
+    if (u == Unknown::BondModulus) x[j] += std::log(modulus);
+    if (u == Unknown::TensileStrength) x[j] += std::log(strength);
     x[j] = std::clamp(x[j], lo[j], hi[j]);
   }
   return x;
+}
+
+dem::LabProperties mean_properties(const std::vector<dem::LabProperties>& v) {
+  dem::LabProperties m;
+  for (const auto& p : v) {
+    m.ucs += p.ucs / double(v.size());
+    m.bts += p.bts / double(v.size());
+    m.youngs_modulus += p.youngs_modulus / double(v.size());
+    m.poisson_ratio += p.poisson_ratio / double(v.size());
+  }
+  return m;
 }
 
 }  // namespace
@@ -143,10 +166,17 @@ void CalibrationOptions::validate() const {
   require_in_range("difference step (ln)", difference_step, 1e-4, 0.5);
   require_in_range("function tolerance", function_tolerance, 0.0, 1.0, false);
   require_in_range("parameter tolerance", parameter_tolerance, 0.0, 1.0, false);
-  for (const auto s : held_out_seeds)
+  for (const auto s : scale_seeds)
+    if (s == lab.seed)
+      throw InputError("scale seed " + std::to_string(s) + " is not allowed: it is the calibration seed itself.");
+  for (const auto s : held_out_seeds) {
     if (s == lab.seed)
       throw InputError("held-out seed " + std::to_string(s) +
                        " is not allowed: it is the calibration seed, and a held-out seed must differ from it.");
+    if (std::find(scale_seeds.begin(), scale_seeds.end(), s) != scale_seeds.end())
+      throw InputError("held-out seed " + std::to_string(s) +
+                       " is not allowed: it is a scale-correction seed, and a held-out seed must be unseen.");
+  }
 }
 
 HeldOutStatistics held_out_statistics(const CalibrationTargets& targets, std::vector<std::uint64_t> seeds,
@@ -183,44 +213,65 @@ CalibrationResult calibrate(const MicroParameters& parameters, const Calibration
   result.start = objective.evaluate(x);
   if (options.dimensional_start) x = dimensional_start(parameters, targets, result.start);
 
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  problem.AddResidualBlock(new LabCostFunction(objective, targets, options), nullptr, x.data());
-  const auto lo = parameters.log_lower(), hi = parameters.log_upper();
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    problem.SetParameterLowerBound(x.data(), int(j), lo[j]);
-    problem.SetParameterUpperBound(x.data(), int(j), hi[j]);
-  }
-  ceres::Solver::Options so;
-  so.minimizer_type = ceres::TRUST_REGION;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = options.function_tolerance;
-  so.parameter_tolerance = options.parameter_tolerance;
-  so.gradient_tolerance = 1e-10;
-  so.num_threads = 1;  // the simulations are the parallel part (the arena)
-  so.minimizer_progress_to_stdout = false;
-  so.logging_type = ceres::SILENT;
-  so.update_state_every_iteration = true;
-  ProgressCallback callback(objective, targets, x.data(), progress);
-  so.callbacks.push_back(&callback);
-  std::string error;
-  if (!so.IsValid(&error)) throw InputError("calibration options are not valid: " + error + ".");
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  if (options.max_iterations > 0) {
+    ceres::Problem::Options problem_options;
+    problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+    ceres::Problem problem(problem_options);
+    problem.AddResidualBlock(new LabCostFunction(objective, targets, options), nullptr, x.data());
+    // No Ceres bounds: with bounds its trust region adds a projected line search that
+    // asks for the gradient (a full finite-difference Jacobian) at trial points. The
+    // bounds hold anyway: MicroParameters::material clamps every unknown to them.
+    ceres::Solver::Options so;
+    so.minimizer_type = ceres::TRUST_REGION;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = options.max_iterations;
+    so.function_tolerance = options.function_tolerance;
+    so.parameter_tolerance = options.parameter_tolerance;
+    so.gradient_tolerance = 1e-10;
+    so.num_threads = 1;  // the simulations are the parallel part (the arena)
+    so.minimizer_progress_to_stdout = false;
+    so.logging_type = ceres::SILENT;
+    so.update_state_every_iteration = true;
+    ProgressCallback callback(objective, targets, x.data(), progress);
+    so.callbacks.push_back(&callback);
+    std::string error;
+    if (!so.IsValid(&error)) throw InputError("calibration options are not valid: " + error + ".");
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
 
+    result.ceres_full_report = summary.FullReport();
+    result.ceres_brief_report = summary.BriefReport();
+    result.termination = summary.message;
+    result.iterations = int(summary.iterations.size()) - 1;  // iteration 0 is the start
+  } else {
+    result.ceres_full_report = result.ceres_brief_report =
+        "Ceres not run (max iterations 0): dimensional-analysis start only.";
+    result.termination = "max iterations 0";
+  }
   result.material = parameters.material(x);
-  result.achieved = objective.evaluate(x);
+  std::vector<std::uint64_t> batch = options.scale_seeds;  // seeds measured side by side
+  const bool fitted = options.max_iterations > 0;          // then x is in the objective's cache
+  if (!fitted) batch.insert(batch.begin(), options.lab.seed);
+  std::vector<dem::LabProperties> measured =
+      batch.empty() ? std::vector<dem::LabProperties>{} : measure_on_seeds(result.material, options.lab, batch, arena);
+  result.achieved = fitted ? objective.evaluate(x) : measured.front();
   result.relative_error = targets.relative_errors(result.achieved);
   result.within_tolerance = targets.within_tolerance(result.achieved);
-  result.ceres_full_report = summary.FullReport();
-  result.ceres_brief_report = summary.BriefReport();
-  result.termination = summary.message;
-  result.iterations = int(summary.iterations.size()) - 1;  // iteration 0 is the start
-  result.simulations = objective.simulations();
+  result.simulations = objective.simulations() + measured.size();
   result.cache_hits = objective.cache_hits();
+  if (!options.scale_seeds.empty()) {
+    // Step 4: the fit saw one packing; the pure scales E_c and σ_b are corrected with
+    // the mean over it and the scale seeds (ν and the ratios are left as fitted).
+    ScaleCorrection& c = result.scale_correction;
+    c.seeds = options.scale_seeds;
+    if (fitted) measured.insert(measured.begin(), result.achieved);
+    c.mean_before = mean_properties(measured);
+    std::tie(c.bond_modulus_factor, c.tensile_strength_factor) = scale_factors(targets, c.mean_before);
+    result.material.bond_youngs_modulus *= c.bond_modulus_factor;
+    result.material.bond_tensile_strength *= c.tensile_strength_factor;
+    result.material.bond_shear_strength *= c.tensile_strength_factor;
+  }
   result.wall_seconds = seconds_since(t0);
   if (!options.held_out_seeds.empty()) {
     const auto t1 = Clock::now();

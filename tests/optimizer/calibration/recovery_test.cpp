@@ -25,8 +25,8 @@ TEST(Calibration, RecoversKnownMicroParameters) {
 
   CalibrationTargets targets;
   targets.target = produced;
-  targets.relative_tolerance = 0.005;
-  targets.poisson_tolerance = 0.002;
+  targets.relative_tolerance = 0.015;  // the objective's jitter at 6 across is ~1 %
+  targets.poisson_tolerance = 0.003;
   models::DemMaterial guess = known;
   guess.bond_youngs_modulus *= 1.3;
   guess.bond_tensile_strength *= 0.75;
@@ -50,5 +50,5 @@ TEST(Calibration, RecoversKnownMicroParameters) {
   EXPECT_NEAR(r.material.bond_tensile_strength / known.bond_tensile_strength, 1.0, 0.03);
   for (int i = 0; i < kPropertyCount; ++i) EXPECT_NEAR(r.relative_error[i], 0.0, 0.02) << property_keys()[i];
   EXPECT_NE(r.ceres_full_report.find("Solver Summary"), std::string::npos);
-  EXPECT_LE(r.simulations, 20u);
+  EXPECT_LE(r.simulations, 16u);
 }
