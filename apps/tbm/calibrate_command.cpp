@@ -44,6 +44,7 @@ struct CalibrateFlags {
   std::string out, name, jacobian = "dimensional", fix;
   double particles_across = 10.0, strain_rate = dem::LabPropertiesOptions{}.strain_rate;
   double bond_range = 0.0, shear_to_tensile = 0.0, bond_friction = 1.0;  // 0: the start material's
+  double bond_radius_factor = 1.0;
   double weight_ucs = 1.0, weight_bts = 1.0, weight_e = 1.0, weight_nu = 1.0;
   double tolerance = CalibrationTargets{}.relative_tolerance, tolerance_nu = CalibrationTargets{}.poisson_tolerance;
   double difference_step = CalibrationOptions{}.difference_step;
@@ -97,7 +98,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   options.add_options()
       ("rock", po::value(&f.rock)->default_value(f.rock), "rock file or preset name: the targets")
       ("preset", po::value(&f.preset)->default_value(f.preset), "resolution: coarse (4 mm spheres) or paper (2.7 mm)")
-      ("law", po::value(&f.law)->default_value(f.law), "bond law to calibrate: elastic-brittle or mohr-coulomb")
+      ("law", po::value(&f.law)->default_value(f.law), "bond law to calibrate: elastic-brittle, mohr-coulomb or parallel-bond")
       ("start", po::value(&f.start)->default_value(f.start), "start material (file or preset name)")
       ("out", po::value(&f.out), "write the calibrated material file here (atomically)")
       ("name", po::value(&f.name), "material name (default <rock>-<preset>)")
@@ -117,6 +118,8 @@ int run_calibrate(const std::vector<std::string>& args) {
        "start τ_b/σ_b; 0: the start material's")
       ("bond-friction", po::value(&f.bond_friction)->default_value(f.bond_friction),
        "start tan φ_b (mohr-coulomb law)")
+      ("bond-radius-factor", po::value(&f.bond_radius_factor)->default_value(f.bond_radius_factor),
+       "start λ (parallel-bond law: bond radius λ·r_min)")
       ("free-friction", po::bool_switch(&f.free_friction), "fit μ too (otherwise the rock's friction_coefficient)")
       ("free-bond-range", po::bool_switch(&f.free_bond_range), "fit the bond range too")
       ("fix", po::value(&f.fix), "comma-separated unknowns held at their start values (e.g. shear_to_tensile_ratio)")
@@ -181,6 +184,12 @@ int run_calibrate(const std::vector<std::string>& args) {
     base.bond_shear_strength = f.shear_to_tensile * base.bond_tensile_strength;
   }
   base.bond_friction_coefficient = 0.0;
+  base.bond_radius_factor = 1.0;  // the other laws refuse anything else
+  base.bond_moment_factor = 1.0;
+  if (f.law == "parallel-bond") {
+    require_in_range("--bond-radius-factor", f.bond_radius_factor, 0.1, 2.0);
+    base.bond_radius_factor = f.bond_radius_factor;
+  }
   if (f.law == "mohr-coulomb") {
     require_in_range("--bond-friction", f.bond_friction, 0.05, 5.0);
     base.bond_friction_coefficient = f.bond_friction;
@@ -325,6 +334,8 @@ int run_calibrate(const std::vector<std::string>& args) {
   micro["bond_friction_coefficient"] = r.material.bond_friction_coefficient;
   micro["friction"] = r.material.friction;
   micro["bond_range"] = r.material.bond_range;
+  micro["bond_radius_factor"] = r.material.bond_radius_factor;
+  micro["bond_moment_factor"] = r.material.bond_moment_factor;
   j["micro_parameters"] = micro;
   nlohmann::ordered_json h;
   h["seeds"] = r.held_out.seeds;

@@ -17,6 +17,7 @@ double& member(models::DemMaterial& m, Unknown u) {
     case Unknown::BondFriction: return m.bond_friction_coefficient;
     case Unknown::ContactFriction: return m.friction;
     case Unknown::BondRange: return m.bond_range;
+    case Unknown::BondRadiusFactor: return m.bond_radius_factor;
     case Unknown::ShearToTensile: break;  // a ratio, no member
   }
   throw std::logic_error("unknown without a material member");
@@ -33,6 +34,7 @@ std::string unknown_key(Unknown u) {
     case Unknown::BondFriction: return "bond_friction_coefficient";
     case Unknown::ContactFriction: return "friction";
     case Unknown::BondRange: return "bond_range";
+    case Unknown::BondRadiusFactor: return "bond_radius_factor";
   }
   return "";
 }
@@ -96,7 +98,7 @@ models::DemMaterial MicroParameters::material(const std::vector<double>& log_val
   return m;
 }
 
-std::vector<std::string> calibratable_laws() { return {"elastic-brittle", "mohr-coulomb"}; }
+std::vector<std::string> calibratable_laws() { return {"elastic-brittle", "mohr-coulomb", "parallel-bond"}; }
 
 std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_friction, bool free_bond_range) {
   const auto laws = calibratable_laws();
@@ -112,6 +114,7 @@ std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_fric
                              {Unknown::TensileStrength, 0.01e6, 10000e6},
                              {Unknown::ShearToTensile, 0.25, 20.0}};
   if (law == "mohr-coulomb") u.push_back({Unknown::BondFriction, 0.05, 5.0});
+  if (law == "parallel-bond") u.push_back({Unknown::BondRadiusFactor, 0.1, 2.0});  // the material file's range
   if (free_friction) u.push_back({Unknown::ContactFriction, 0.05, 5.0});
   if (free_bond_range) u.push_back({Unknown::BondRange, 1.0, 2.0});
   return u;

@@ -45,6 +45,7 @@ TEST(MicroParameters, LogValuesRoundTripAndShearFollowsTension) {
 TEST(MicroParameters, UnknownsPerLaw) {
   EXPECT_EQ(default_unknowns("elastic-brittle", false, false).size(), 4u);
   EXPECT_EQ(default_unknowns("mohr-coulomb", true, false).size(), 6u);  // + tan φ_b, μ
+  EXPECT_EQ(default_unknowns("parallel-bond", false, false).back().unknown, Unknown::BondRadiusFactor);
   try {
     default_unknowns("no-such-law", false, false);
     FAIL() << "unknown law accepted";

@@ -26,6 +26,7 @@ enum class Unknown {
   BondFriction,        ///< tan φ_b of the mohr-coulomb law — shape
   ContactFriction,     ///< μ of unbonded contacts — shape (fixed from the rock unless freed)
   BondRange,           ///< bonding distance factor — shape (changes the bond network)
+  BondRadiusFactor,    ///< λ of the parallel-bond law (bond radius λ·r_min) — shape
 };
 
 struct UnknownSpec {
@@ -70,7 +71,7 @@ double unknown_in_key_unit(Unknown u, double value);
 double unknown_value(const models::DemMaterial& m, Unknown u);
 
 /// The default unknowns and bounds of a registered bond law: E_c, ξ, σ_b, τ_b/σ_b,
-/// and tan φ_b for mohr-coulomb; μ and the bond range when asked. InputError for a
+/// and tan φ_b for mohr-coulomb or λ for parallel-bond; μ and the bond range when asked. InputError for a
 /// law the calibration does not know.
 std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_friction, bool free_bond_range);
 /// Laws that can be calibrated.
