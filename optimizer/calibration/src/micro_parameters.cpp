@@ -17,6 +17,7 @@ double& member(models::DemMaterial& m, Unknown u) {
     case Unknown::BondFriction: return m.bond_friction_coefficient;
     case Unknown::ContactFriction: return m.friction;
     case Unknown::BondRange: return m.bond_range;
+    case Unknown::BondRadiusFactor: return m.bond_radius_factor;
     case Unknown::ShearToTensile: break;  // a ratio, no member
   }
   throw std::logic_error("unknown without a material member");
@@ -33,6 +34,7 @@ std::string unknown_key(Unknown u) {
     case Unknown::BondFriction: return "bond_friction_coefficient";
     case Unknown::ContactFriction: return "friction";
     case Unknown::BondRange: return "bond_range";
+    case Unknown::BondRadiusFactor: return "bond_radius_factor";
   }
   return "";
 }
@@ -68,19 +70,15 @@ MicroParameters::MicroParameters(models::DemMaterial base, std::vector<UnknownSp
   }
 }
 
-std::vector<double> MicroParameters::log_values() const {
-  std::vector<double> x;
-  for (const auto& s : free_) x.push_back(std::log(unknown_value(base_, s.unknown)));
-  return x;
-}
+std::vector<double> MicroParameters::log_values() const { return std::vector<double>(free_.size(), 0.0); }
 std::vector<double> MicroParameters::log_lower() const {
   std::vector<double> x;
-  for (const auto& s : free_) x.push_back(std::log(s.lower));
+  for (const auto& s : free_) x.push_back(std::log(s.lower / unknown_value(base_, s.unknown)));
   return x;
 }
 std::vector<double> MicroParameters::log_upper() const {
   std::vector<double> x;
-  for (const auto& s : free_) x.push_back(std::log(s.upper));
+  for (const auto& s : free_) x.push_back(std::log(s.upper / unknown_value(base_, s.unknown)));
   return x;
 }
 
@@ -89,7 +87,8 @@ models::DemMaterial MicroParameters::material(const std::vector<double>& log_val
   models::DemMaterial m = base_;
   double shear_to_tensile = base_.bond_shear_strength / base_.bond_tensile_strength;
   for (std::size_t i = 0; i < free_.size(); ++i) {
-    const double v = std::clamp(std::exp(log_values[i]), free_[i].lower, free_[i].upper);  // exp(ln b) may miss b by an ulp
+    const double v = std::clamp(unknown_value(base_, free_[i].unknown) * std::exp(log_values[i]), free_[i].lower,
+                                free_[i].upper);  // exp may miss a bound by an ulp
     if (free_[i].unknown == Unknown::ShearToTensile)
       shear_to_tensile = v;
     else
@@ -99,7 +98,7 @@ models::DemMaterial MicroParameters::material(const std::vector<double>& log_val
   return m;
 }
 
-std::vector<std::string> calibratable_laws() { return {"elastic-brittle", "mohr-coulomb"}; }
+std::vector<std::string> calibratable_laws() { return {"elastic-brittle", "mohr-coulomb", "parallel-bond"}; }
 
 std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_friction, bool free_bond_range) {
   const auto laws = calibratable_laws();
@@ -115,6 +114,7 @@ std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_fric
                              {Unknown::TensileStrength, 0.01e6, 10000e6},
                              {Unknown::ShearToTensile, 0.25, 20.0}};
   if (law == "mohr-coulomb") u.push_back({Unknown::BondFriction, 0.05, 5.0});
+  if (law == "parallel-bond") u.push_back({Unknown::BondRadiusFactor, 0.1, 2.0});  // the material file's range
   if (free_friction) u.push_back({Unknown::ContactFriction, 0.05, 5.0});
   if (free_bond_range) u.push_back({Unknown::BondRange, 1.0, 2.0});
   return u;
