@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, then runs the default study.
-# Until the design study exists (issue 7) this is the engine benchmark.
+# The main job: installs what is missing, builds, then runs the default design study
+# (tbm design: CFM sweep, NLopt search, DEM cuts around the optimum, sizing, report
+# in tbm-design/).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
-exec build/bin/tbm bench "$@"
+exec build/bin/tbm design "$@"

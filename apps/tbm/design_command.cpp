@@ -70,7 +70,7 @@ int run_design(const std::vector<std::string>& args) {
   std::fprintf(stderr, "tbm design: [3/3] report\n");
   write_design_report(setup.out, "design");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  print_optimum(std::cout, optimum);
+  print_optimum(std::cout, optimum, "design");
   std::cout << "\n  study folder " << setup.out.string() << " (report.html, report.md, results.json), " << std::fixed
             << std::setprecision(0) << seconds << " s\n";
   return kExitOk;

@@ -201,10 +201,10 @@ nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const Optimi
   return j;
 }
 
-void print_optimum(std::ostream& out, const nlohmann::ordered_json& j) {
+void print_optimum(std::ostream& out, const nlohmann::ordered_json& j, const char* command) {
   const auto& o = j.at("optimum");
   const auto& s = o.at("sizing");
-  out << "tbm optimize: " << (j.at("goal") == "min-se" ? "minimum specific energy" : "maximum penetration rate")
+  out << "tbm " << command << ": " << (j.at("goal") == "min-se" ? "minimum specific energy" : "maximum penetration rate")
       << " within the cutter's and the machine's limits\n";
   out << "  global stage  " << j.at("global").at("algorithm").get<std::string>() << " on "
       << j.at("global").at("fidelity").get<std::string>() << ", " << j.at("global").at("evaluations").get<int>()
@@ -223,10 +223,7 @@ void print_optimum(std::ostream& out, const nlohmann::ordered_json& j) {
   num("specific energy SE (eq. 1)", o.at("specific_energy_kWh_m3"), "kWh/m³");
   num("normal force F_N", o.at("normal_kN"), "kN");
   num("rolling force F_R", o.at("rolling_kN"), "kN");
-  print_row(out, "cutters N_c", std::to_string(s.at("cutters").get<int>()),
-            std::to_string(s.at("centre_cutters").get<int>()) + " centre, " +
-                std::to_string(s.at("face_cutters").get<int>()) + " face, " +
-                std::to_string(s.at("gauge_cutters").get<int>()) + " gauge");
+  print_row(out, "cutters N_c", std::to_string(s.at("cutters").get<int>()), cutter_roles_text(s));
   num("thrust F_T (eq. 2)", s.at("thrust_kN"), "kN");
   num("drive torque f_L·Σ r_k F_R", s.at("drive_torque_kNm"), "kN·m");
   num("power (eq. 5)", s.at("power_kW"), "kW");

@@ -34,6 +34,6 @@ nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const Optimi
                                           const char* command);
 
 /// Prints the optimum and its sizing as a table.
-void print_optimum(std::ostream& out, const nlohmann::ordered_json& optimum);
+void print_optimum(std::ostream& out, const nlohmann::ordered_json& optimum, const char* command);
 
 }  // namespace tbmdem::app

@@ -69,7 +69,7 @@ int run_optimize(const std::vector<std::string>& args) {
   if (json)
     std::cout << j.dump(2) << "\n";
   else
-    print_optimum(std::cout, j);
+    print_optimum(std::cout, j, "optimize");
   return kExitOk;
 }
 

@@ -12,6 +12,7 @@
 #include "design_study.hpp"
 #include "model_inputs.hpp"
 #include "report_document.hpp"
+#include "sizing_json.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -212,6 +213,25 @@ Json write_design_report(const fs::path& dir, const char* command) {
                    {"rolling force F_R", num(o.at("rolling_kN")), num(c.at("rolling_kN")), "kN"},
                    {"side force F_S", num(o.at("side_kN")), num(c.at("side_kN")), "kN"}}};
     opt.tables.push_back(t);
+    if (optimum.at("optimum_stage") != "global" && g.contains("best")) {
+      // The CFM optimum the local stage started from, and the machine sized on its forces.
+      const auto& b = g.at("best");
+      const auto& bs = b.at("sizing");
+      opt.tables.push_back({"Global (CFM) optimum, the local stage's start, and the TBM sized on its forces",
+                            {"quantity", "value", "unit"},
+                            {{"spacing S", num(b.at("spacing_mm")), "mm"},
+                             {"penetration p", num(b.at("penetration_mm")), "mm"},
+                             {"S/p", num(b.at("spacing_to_penetration")), ""},
+                             {"specific energy SE", num(b.at("specific_energy_kWh_m3")), "kWh/m³"},
+                             {"normal force F_N", num(b.at("normal_kN")), "kN"},
+                             {"cutters N_c", std::to_string(bs.at("cutters").get<int>()), cutter_roles_text(bs)},
+                             {"thrust F_T", num(bs.at("thrust_kN")), "kN"},
+                             {"drive torque", num(bs.at("drive_torque_kNm")), "kN·m"},
+                             {"power", num(bs.at("power_kW")), "kW"},
+                             {"cutterhead speed", num(bs.at("rpm")), "rpm"},
+                             {"penetration rate p·RPM", num(bs.at("penetration_rate_m_h")), "m/h"},
+                             {"binding limit", bs.at("binding_limit").get<std::string>(), ""}}});
+    }
     if (optimum.contains("dem_minus_cfm_percent_at_optimum")) {
       const auto& d = optimum.at("dem_minus_cfm_percent_at_optimum");
       opt.tables.push_back({"DEM − CFM at the optimum",
@@ -226,10 +246,7 @@ Json write_design_report(const fs::path& dir, const char* command) {
     mach.tables.push_back(
         {"TBM sizing (paper eqs. 2–6) on the optimum's forces",
          {"quantity", "value", "unit"},
-         {{"cutters N_c", std::to_string(s.at("cutters").get<int>()),
-           std::to_string(s.at("centre_cutters").get<int>()) + " centre, " +
-               std::to_string(s.at("face_cutters").get<int>()) + " face, " +
-               std::to_string(s.at("gauge_cutters").get<int>()) + " gauge"},
+         {{"cutters N_c", std::to_string(s.at("cutters").get<int>()), cutter_roles_text(s)},
           {"thrust F_T (eq. 2)", num(s.at("thrust_kN")), "kN"},
           {"torque Σ r_k F_R (eq. 3)", num(s.at("torque_kNm")), "kN·m"},
           {"torque (eq. 4)", num(s.at("torque_eq4_kNm")), "kN·m"},

@@ -80,6 +80,12 @@ nlohmann::ordered_json sizing_json(const TbmSizing& s, const Machine& m) {
   return j;
 }
 
+std::string cutter_roles_text(const nlohmann::ordered_json& s) {
+  return std::to_string(s.at("centre_cutters").get<int>()) + " centre, " +
+         std::to_string(s.at("face_cutters").get<int>()) + " face, " + std::to_string(s.at("gauge_cutters").get<int>()) +
+         " gauge";
+}
+
 nlohmann::ordered_json layout_json(const CutterheadLayout& head) {
   nlohmann::ordered_json layout = nlohmann::ordered_json::array();
   for (const auto& c : head.cutters)

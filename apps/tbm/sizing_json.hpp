@@ -23,6 +23,8 @@ double per_day(double metres_per_second);
 
 /// cutters, thrust_kN, torque_kNm, power_kW, rpm, rates, binding_limit, feasible, limits{...}.
 nlohmann::ordered_json sizing_json(const models::TbmSizing& s, const models::Machine& m);
+/// "4 centre, 14 face, 8 gauge" from sizing_json()'s counts.
+std::string cutter_roles_text(const nlohmann::ordered_json& sizing);
 /// [{role, radius_mm, angle_deg, tilt_deg}, ...].
 nlohmann::ordered_json layout_json(const models::CutterheadLayout& layout);
 

@@ -29,6 +29,11 @@ DesignGoal parse_design_goal(const std::string& text, const std::string& label) 
   throw InputError(label + " = " + text + " is not allowed: it must be min-se or max-pr.");
 }
 
+DesignCase snap_to_resolution(const DesignCase& c) {
+  auto snap = [](double v) { return std::round(v / kDesignResolution) * kDesignResolution; };
+  return {snap(c.spacing), snap(c.penetration)};
+}
+
 void DesignBounds::validate(const models::DiscCutter& cutter) const {
   auto corner = [&](double s, double p) {
     models::CuttingGeometry g;
@@ -123,9 +128,14 @@ std::size_t sizing_limit_count(const DesignProblem& problem) {
 class SearchSpace {
  public:
   using Evaluate = std::function<Evaluation(const DesignCase&)>;
-  SearchSpace(const DesignProblem& problem, Evaluate evaluate) : problem_(problem), evaluate_(std::move(evaluate)) {}
+  /// `snap`: evaluate at (S, p) rounded to kDesignResolution (the expensive local
+  /// stage); the cheap global stage evaluates exactly where NLopt asks, which its
+  /// convergence onto a constraint needs.
+  SearchSpace(const DesignProblem& problem, Evaluate evaluate, bool snap)
+      : problem_(problem), evaluate_(std::move(evaluate)), snap_(snap) {}
 
-  const DesignPoint& at(const DesignCase& c) {
+  const DesignPoint& at(const DesignCase& requested) {
+    const DesignCase c = snap_ ? snap_to_resolution(requested) : requested;
     const auto key = std::make_pair(c.spacing, c.penetration);
     auto it = memo_.find(key);
     if (it == memo_.end()) {
@@ -181,6 +191,7 @@ class SearchSpace {
   Evaluate evaluate_;
   std::map<std::pair<double, double>, DesignPoint> memo_;
   std::vector<DesignPoint> order_;
+  bool snap_ = false;
   int calls_ = 0;
 };
 
@@ -201,7 +212,7 @@ StageReport global_search(const DesignProblem& problem, const Objective& cheap, 
   require_in_range("direct evaluations", options.direct_evaluations, 10, 1000000);
   require_in_range("polish evaluations", options.polish_evaluations, 0, 1000000);
   (void)sizing_limit_count(problem);  // refuses a layout the bounds cannot hold, before any search
-  SearchSpace space(problem, [&](const DesignCase& c) { return cheap.evaluate(c); });
+  SearchSpace space(problem, [&](const DesignCase& c) { return cheap.evaluate(c); }, false);
 
   nlopt::opt direct(nlopt::GN_ORIG_DIRECT, 2);
   space.attach(direct);
@@ -249,7 +260,8 @@ StageReport global_search(const DesignProblem& problem, const Objective& cheap, 
 std::vector<DesignCase> local_stencil(const DesignBounds& b, const LocalSearchOptions& o) {
   std::vector<DesignCase> cases;
   auto add = [&](double s, double p) {
-    const DesignCase c{std::clamp(s, b.spacing_min, b.spacing_max), std::clamp(p, b.penetration_min, b.penetration_max)};
+    const DesignCase c = snap_to_resolution(
+        {std::clamp(s, b.spacing_min, b.spacing_max), std::clamp(p, b.penetration_min, b.penetration_max)});
     // Points closer than 1 % of a step to one already there (a bound reached by
     // round-off) are the same point.
     for (const auto& d : cases)
@@ -277,7 +289,7 @@ StageReport local_search(const DesignProblem& problem, const Objective& objectiv
   SearchSpace space(problem, [&](const DesignCase& c) {
     const DesignCase one[] = {c};
     return evaluate_cases(objective, one, cache, runner).front();
-  });
+  }, true);
   StageReport report;
   report.fidelity = objective.fidelity().key();
   report.algorithm = "LN_COBYLA";

@@ -181,3 +181,16 @@ TEST(DesignBatch, ThreadsAreSharedWithoutOversubscription) {
   EXPECT_EQ(batch_shape(2, 8).threads_per_case, 4);
   EXPECT_EQ(batch_shape(3, 8).concurrent * batch_shape(3, 8).threads_per_case, 6);
 }
+
+// COBYLA steps in mm and the stencil in m reach the same point up to round-off; the
+// search evaluates both at one snapped point, so the cut is not run twice.
+TEST(DesignSearch, PointsThatDifferByRoundOffAreOnePoint) {
+  const double s_mm = 187.44209739343341, p_mm = 4.0;
+  const DesignCase from_metres{s_mm / 1000.0 - 0.020, p_mm / 1000.0 + 0.002};
+  const DesignCase from_mm{(s_mm - 20.0) / 1000.0, (p_mm + 2.0) / 1000.0};
+  ASSERT_NE(from_metres.spacing, from_mm.spacing);  // they do differ before snapping
+  const DesignCase a = snap_to_resolution(from_metres), b = snap_to_resolution(from_mm);
+  EXPECT_EQ(a.spacing, b.spacing);
+  EXPECT_EQ(a.penetration, b.penetration);
+  EXPECT_NEAR(a.spacing, from_mm.spacing, kDesignResolution);
+}

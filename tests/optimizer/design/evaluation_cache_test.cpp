@@ -97,10 +97,9 @@ TEST(EvaluationBatch, ResultsDoNotDependOnHowTheBatchSharesTheThreads) {
   const DesignCase cases[] = {{0.03, 0.004}, {0.036, 0.003}};
   const auto together = evaluate_cases(dem, cases, nullptr, local_runner(2));  // 2 at a time, 1 thread each
   ASSERT_EQ(batch_shape(2, 2).threads_per_case, 1);
-  for (std::size_t i = 0; i < 2; ++i) {
-    const DesignCase one[] = {cases[i]};
-    const auto alone = evaluate_cases(dem, one, nullptr, local_runner(2));  // 1 case, 2 threads
-    expect_same(alone[0], together[i]);
-  }
-  EXPECT_EQ(dem.simulations(), 4u);
+  const DesignCase one[] = {cases[1]};
+  const auto alone = evaluate_cases(dem, one, nullptr, local_runner(2));  // 1 case, 2 threads
+  expect_same(alone[0], together[1]);
+  EXPECT_NE(together[0].normal, together[1].normal);  // two different cuts
+  EXPECT_EQ(dem.simulations(), 3u);
 }

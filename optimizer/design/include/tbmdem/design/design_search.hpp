@@ -30,6 +30,13 @@
 
 namespace tbmdem::design {
 
+/// Resolution of the design variables, m: the local stage evaluates (S, p) rounded
+/// to 1 µm, far below what a cut or a cutterhead can resolve, so that points that differ
+/// by round-off (COBYLA steps in mm, the stencil in m) are one point and one cut.
+inline constexpr double kDesignResolution = 1e-6;
+/// (S, p) rounded to kDesignResolution.
+DesignCase snap_to_resolution(const DesignCase& c);
+
 /// The search box, m (the paper's study: S 30…200 mm, p 4…12 mm).
 struct DesignBounds {
   double spacing_min = 0.030, spacing_max = 0.200;
