@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "sizing_json.hpp"
+#include "tbmdem/dem/cutting_presets.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
@@ -154,6 +155,11 @@ nlohmann::ordered_json inputs_json(const DesignSetup& s) {
     for (const auto& f : models::dem_material_fields()) mat[std::string(f.key)] = f.in_key_unit(s.inputs.material);
     mat["provenance"] = s.inputs.material.provenance;
     j["material"] = mat;
+    // The radius the cuts use: the scene's, else the preset's (coarse re-sizes the spheres), else the file's.
+    const double preset_radius = s.fidelity.is_dem() ? dem::cutting_preset(s.fidelity.preset).radius : 0.0;
+    j["dem_sphere_radius_mm"] = units::to_mm(s.inputs.scene.radius > 0.0 ? s.inputs.scene.radius
+                                             : preset_radius > 0.0       ? preset_radius
+                                                                         : s.inputs.material.radius_mean);
     const DemScene& sc = s.inputs.scene;
     j["scene"] = {{"radius_mm", units::to_mm(sc.radius)},        {"speed_m_s", sc.speed},
                   {"steady_mm", units::to_mm(sc.steady_length)}, {"side_margin_mm", units::to_mm(sc.side_margin)},
