@@ -165,11 +165,12 @@ Json write_design_report(const fs::path& dir, const char* command) {
       if (v.is_number()) t.rows.push_back({k, num(v)});
     cal.tables.push_back(t);
     const std::string provenance = material->at("provenance").get<std::string>();
-    cal.paragraphs.push_back("Source: " + material->at("source").get<std::string>() + ". The DEM cuts (" +
-                             inputs.at("fidelity").get<std::string>() + ") use spheres of mean radius " +
-                             num(inputs.at("dem_sphere_radius_mm")) +
-                             " mm (a preset may re-size the file's spheres; the micro-parameters are "
-                             "resolution-independent).");
+    std::string radius;  // absent from studies written before it was recorded
+    if (inputs.contains("dem_sphere_radius_mm"))
+      radius = " The DEM cuts (" + inputs.at("fidelity").get<std::string>() + ") use spheres of mean radius " +
+               num(inputs.at("dem_sphere_radius_mm")) +
+               " mm (a preset may re-size the file's spheres; the micro-parameters are resolution-independent).";
+    cal.paragraphs.push_back("Source: " + material->at("source").get<std::string>() + "." + radius);
     if (provenance.empty())
       cal.paragraphs.push_back("The material file has no [provenance] table: it is not a calibrated material, and the "
                                "DEM forces are those of its first-guess micro-parameters.");
