@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "job_ranks.hpp"
 #include "command_line.hpp"
 #include "design_inputs.hpp"
 #include "design_study.hpp"
@@ -68,7 +69,7 @@ int run_design(const std::vector<std::string>& args) {
   std::fprintf(stderr, "tbm design: [2/3] design search and sizing\n");
   const nlohmann::ordered_json optimum = run_optimize_study(setup, settings, "design");
   std::fprintf(stderr, "tbm design: [3/3] report\n");
-  write_design_report(setup.out, "design");
+  if (job_ranks().is_root()) write_design_report(setup.out, "design");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   print_optimum(std::cout, optimum, "design");
   std::cout << "\n  study folder " << setup.out.string() << " (report.html, report.md, results.json), " << std::fixed

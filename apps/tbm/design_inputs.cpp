@@ -1,5 +1,8 @@
 #include "design_inputs.hpp"
 
+#include "job_ranks.hpp"
+#include "tbmdem/design/distributed_runner.hpp"
+
 #include <tbb/info.h>
 
 #include <cstdio>
@@ -125,13 +128,17 @@ std::filesystem::path cache_directory(const std::filesystem::path& out) { return
 
 CaseRunner progress_runner(int threads, const char* command) {
   const std::string name = command;
-  return local_runner(threads, [name](const BatchProgress& p) {
+  auto report = [name](const BatchProgress& p) {
     const Evaluation& e = p.evaluation;
     std::fprintf(stderr, "tbm %s: DEM cut %zu/%zu done: S %.1f mm, p %.2f mm, F_N %.1f kN, SE %.2f kWh/m³, %.0f s on %d thread(s)\n",
                  name.c_str(), p.done, p.total, units::to_mm(e.at.spacing), units::to_mm(e.at.penetration),
                  units::to_kN(e.normal), units::to_kWh_per_m3(e.specific_energy), e.wall_seconds, p.threads_per_case);
     std::fflush(stderr);
-  });
+  };
+  // Under mpirun the cases go round the ranks (each with its share of the machine's
+  // threads); alone, they share this process's threads.
+  if (job_ranks().size() > 1) return distributed_runner(job_ranks(), threads_per_rank(threads), report);
+  return local_runner(threads, report);
 }
 
 nlohmann::ordered_json inputs_json(const DesignSetup& s) {

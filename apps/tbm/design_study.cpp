@@ -1,5 +1,7 @@
 #include "design_study.hpp"
 
+#include "job_ranks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -49,7 +51,7 @@ nlohmann::ordered_json difference_summary(const std::vector<std::pair<Evaluation
 }
 
 void write_study_file(const DesignSetup& setup, const char* name, const std::string& text) {
-  if (setup.out.empty()) return;
+  if (setup.out.empty() || !job_ranks().is_root()) return;  // under mpirun rank 0 writes
   write_file_atomically(setup.out / name, text);
 }
 

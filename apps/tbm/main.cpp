@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "job_ranks.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::app {
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? kExitBadInput : kExitOk;
   }
   const std::string name = argv[1];
+  start_job_ranks();  // MPI when started by mpirun; then only rank 0 prints
   for (const auto& c : commands()) {
     if (name != c.name) continue;
     const std::vector<std::string> args(argv + 2, argv + argc);

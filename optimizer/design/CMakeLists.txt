@@ -14,6 +14,7 @@ add_library(tbmdem_design
   src/evaluation_batch.cpp
   src/design_search.cpp
   src/sweep.cpp
+  src/distributed_runner.cpp
 )
 add_library(tbmdem::design ALIAS tbmdem_design)
 set_target_properties(tbmdem_design PROPERTIES EXPORT_NAME design OUTPUT_NAME tbmdem_design)
@@ -21,7 +22,7 @@ target_include_directories(tbmdem_design PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # nlohmann_json is header-only and used only inside src/: no dependency for consumers.
-target_link_libraries(tbmdem_design PUBLIC tbmdem::solver tbmdem::models TBB::tbb
+target_link_libraries(tbmdem_design PUBLIC tbmdem::solver tbmdem::models tbmdem::distributed TBB::tbb
                       PRIVATE ${TBMDEM_NLOPT_TARGET} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               $<BUILD_INTERFACE:tbmdem_build_flags>)
 # The code version in every cache key: a new release never reuses an old result.

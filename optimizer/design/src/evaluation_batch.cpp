@@ -23,7 +23,7 @@ BatchShape batch_shape(std::size_t cases, int threads) {
 
 CaseRunner local_runner(int threads, std::function<void(const BatchProgress&)> progress) {
   require_in_range("threads", threads, 1, 1024);
-  return [threads, progress](const Objective& objective, std::span<const CanonicalCase> cases) {
+  return [threads, progress](const Objective& objective, std::span<const CanonicalCase> cases, const CaseSink& sink) {
     std::vector<CaseResult> results(cases.size());
     const BatchShape shape = batch_shape(cases.size(), threads);
     std::mutex report_mutex;
@@ -31,10 +31,9 @@ CaseRunner local_runner(int threads, std::function<void(const BatchProgress&)> p
     auto run_one = [&](std::size_t i) {
       tbb::task_arena arena(shape.threads_per_case);
       results[i].evaluation = objective.evaluate(cases[i].at, &arena, &results[i].history);
-      if (progress) {
-        std::lock_guard lock(report_mutex);
-        progress({++done, cases.size(), results[i].evaluation, shape.threads_per_case});
-      }
+      std::lock_guard lock(report_mutex);
+      if (sink) sink(i, results[i]);
+      if (progress) progress({++done, cases.size(), results[i].evaluation, shape.threads_per_case});
     };
     if (shape.concurrent <= 1) {
       for (std::size_t i = 0; i < cases.size(); ++i) run_one(i);
@@ -74,14 +73,15 @@ std::vector<Evaluation> evaluate_cases(const Objective& objective, std::span<con
     }
     missing.push_back(std::move(c));
   }
-  const std::vector<CaseResult> ran = missing.empty() ? std::vector<CaseResult>{} : runner(objective, missing);
+  // Each result goes to the cache the moment it is known, not at the end of the batch.
+  const CaseSink store = [&](std::size_t k, const CaseResult& r) {
+    if (cache) cache->store(missing[k], r.evaluation, &r.history);
+  };
+  const std::vector<CaseResult> ran = missing.empty() ? std::vector<CaseResult>{} : runner(objective, missing, store);
   if (ran.size() != missing.size())
     throw std::logic_error("evaluate_cases: the runner returned " + std::to_string(ran.size()) + " results for " +
                            std::to_string(missing.size()) + " cases");
-  for (std::size_t k = 0; k < missing.size(); ++k) {
-    if (cache) cache->store(missing[k], ran[k].evaluation, &ran[k].history);
-    out[waiting[missing[k].key].front()] = ran[k].evaluation;
-  }
+  for (std::size_t k = 0; k < missing.size(); ++k) out[waiting[missing[k].key].front()] = ran[k].evaluation;
   // Repeated cases share the first one's result.
   for (const auto& [key, positions] : waiting)
     for (std::size_t j = 1; j < positions.size(); ++j) out[positions[j]] = out[positions.front()];

@@ -51,6 +51,9 @@ Evaluation from_json(const nlohmann::json& j) {
 
 }  // namespace
 
+std::string evaluation_to_text(const Evaluation& e) { return to_json(e).dump(); }
+Evaluation evaluation_from_text(const std::string& text) { return from_json(nlohmann::json::parse(text)); }
+
 std::string force_history_csv(const std::vector<dem::ForceSample>& history) {
   std::ostringstream out;
   out << std::setprecision(8)

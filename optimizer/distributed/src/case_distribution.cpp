@@ -14,7 +14,7 @@ namespace {
 
 [[noreturn]] void fail(const RankGroup& ranks, std::size_t i, const std::exception& e) {
   const std::string where = ranks.size() > 1 ? " (" + ranks.label() + ", case " + std::to_string(i) + ")" : "";
-  std::fprintf(stderr, "tbm: %s%s\n", e.what(), where.c_str());
+  ranks.report_error(std::string("tbm: ") + e.what() + where);
   ranks.abort(3);
 }
 

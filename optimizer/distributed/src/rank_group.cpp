@@ -1,5 +1,8 @@
 #include "tbmdem/distributed/rank_group.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -99,6 +102,26 @@ void RankGroup::abort(int exit_code) const {
   if (mpi_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, exit_code);
 #endif
   std::exit(exit_code);
+}
+
+void RankGroup::silence_followers() {
+  if (is_root() || error_fd_ != 2) return;
+  std::fflush(stdout);
+  std::fflush(stderr);
+  error_fd_ = ::dup(2);
+  const int null_fd = ::open("/dev/null", O_WRONLY);
+  if (null_fd >= 0) {
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    ::close(null_fd);
+  }
+}
+
+void RankGroup::report_error(const std::string& line) const {
+  const std::string text = line + "\n";
+  if (::write(error_fd_, text.data(), text.size()) < 0) {
+    // nothing left to tell it to
+  }
 }
 
 std::string RankGroup::label() const {

@@ -1,12 +1,13 @@
 #pragma once
 // Batches of evaluations: the cache is consulted first, the misses go to a
-// CaseRunner, and what it returns is written to the cache.
+// CaseRunner, and every result is written to the cache as soon as it is known (a
+// killed batch keeps the cases that finished).
 //
 // The runner is the seam for distribution (issue 9): a runner gets the canonical
-// cases that must be simulated and returns their results in the same order. The
-// local runner here spreads them over TBB threads without oversubscription; an MPI
-// runner would give rank r the cases i ≡ r (mod K) and gather them on rank 0, which
-// writes the cache (evaluate_cases with `cache` only on rank 0).
+// cases that must be simulated, hands each result to the sink as it finishes, and
+// returns them all in the same order. The local runner here spreads them over TBB
+// threads without oversubscription; the MPI runner (distributed_runner.hpp) gives
+// rank r the cases i ≡ r (mod K), and only rank 0 calls the sink (writes the cache).
 //
 // The engine is deterministic across thread counts, so a result is bitwise the same
 // whether its cut ran alone on all threads or beside others on one.
@@ -26,7 +27,10 @@ struct CaseResult {
   std::vector<dem::ForceSample> history;
 };
 
-using CaseRunner = std::function<std::vector<CaseResult>(const Objective&, std::span<const CanonicalCase>)>;
+/// Called once per case as soon as its result is known (in the order they finish).
+using CaseSink = std::function<void(std::size_t case_index, const CaseResult&)>;
+using CaseRunner =
+    std::function<std::vector<CaseResult>(const Objective&, std::span<const CanonicalCase>, const CaseSink&)>;
 
 /// Reported after each case of a batch finishes (from the thread that ran it).
 struct BatchProgress {

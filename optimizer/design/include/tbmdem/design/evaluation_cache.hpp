@@ -32,6 +32,10 @@ class EvaluationCache {
   std::filesystem::path directory_;
 };
 
+/// An evaluation as the JSON text of a cache entry's "result", and back (exact).
+std::string evaluation_to_text(const Evaluation& e);
+Evaluation evaluation_from_text(const std::string& text);
+
 /// The force history as CSV (pass, time_s, cutter_x_mm, normal_kN, rolling_kN, side_kN, ...),
 /// the columns of `tbm cut`'s forces.csv.
 std::string force_history_csv(const std::vector<dem::ForceSample>& history);

@@ -38,11 +38,19 @@ class RankGroup {
   /// the others waiting for it).
   [[noreturn]] void abort(int exit_code) const;
 
+  /// On every rank but 0: stdout and stderr go to /dev/null (rank 0 prints the
+  /// job's output and progress once), except what report_error() writes.
+  void silence_followers();
+
+  /// One line on this rank's real stderr, even when silenced.
+  void report_error(const std::string& line) const;
+
   /// "rank 1 of 2" or "" for a group of one (for progress lines).
   std::string label() const;
 
  private:
   int rank_ = 0, size_ = 1, local_size_ = 1;
+  int error_fd_ = 2;  ///< the real stderr (a duplicate once silenced)
   bool mpi_ = false;
 };
 
