@@ -247,10 +247,21 @@ int run_calibrate(const std::vector<std::string>& args) {
   // [provenance]
   std::ostringstream p;
   const auto tv = in_key_units(targets.target);
-  p << "method = " << quoted("Ceres Levenberg-Marquardt on relative residuals w_i(a_i/t_i - 1) of UCS, BTS, E, nu; "
-                             "log unknowns with bounds; dimensional-analysis start; " + f.jacobian +
-                             " Jacobian for E_c and sigma_b, forward differences (step " +
-                             format_number(f.difference_step) + " in ln) for the others") << "\n";
+  const std::string solve =
+      r.iterations > 0 || f.max_iterations > 0
+          ? "Ceres Levenberg-Marquardt (" + std::to_string(r.iterations) +
+                " iterations) on relative residuals w_i(a_i/t_i - 1) of UCS, BTS, E, nu over ln(unknown/start); " +
+                f.jacobian + " Jacobian for E_c and sigma_b, forward differences (step " +
+                format_number(f.difference_step) + " in ln) for the others"
+          : "no Ceres iterations (--max-iterations 0): the dimensional-analysis solve alone";
+  p << "method = "
+    << quoted("start material measured once on the calibration seed, E_c and sigma_b rescaled by E ~ E_c, "
+              "strengths ~ sigma_b (weighted compromise of UCS and BTS); then " + solve +
+              (o.scale_seeds.empty() ? std::string()
+                                     : "; then E_c and sigma_b rescaled to the mean over the calibration seed and "
+                                       "the scale seeds"))
+    << "\n";
+  p << "start = " << quoted(start_file.string()) << "\n";
   p << "rock = " << quoted(rock_file.string()) << "\n";
   p << "law = " << quoted(f.law) << "\n";
   p << "preset = " << quoted(preset.name) << "\n";
