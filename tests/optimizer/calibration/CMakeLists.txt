@@ -1,7 +1,7 @@
 # Calibration: unit tests without simulations (sanitizer build too), and the lab
 # tests that run small specimens (Release only, "no-sanitizer").
 tbmdem_add_test_executable(calibration_tests
-  SOURCES calibration_targets_test.cpp micro_parameters_test.cpp material_file_test.cpp
+  SOURCES calibration_targets_test.cpp micro_parameters_test.cpp material_file_test.cpp shipped_materials_test.cpp
   LIBS tbmdem::calibration LABELS "calibration")
 tbmdem_add_test_executable(calibration_lab_tests
   SOURCES recovery_test.cpp objective_determinism_test.cpp calibrate_command_test.cpp
