@@ -5,7 +5,8 @@ project(tbmdem VERSION 0.1.0
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)   # -std=c++20: also keeps -ffp-contract=off (no silent FMA)
+set(CMAKE_CXX_EXTENSIONS OFF)   # -std=c++20 (GCC still contracts a*b+c into FMA in C++: results are the
+                                # same for one binary on any thread count, not across compilers or ISAs)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

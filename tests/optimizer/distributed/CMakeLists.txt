@@ -13,3 +13,12 @@ if(TBMDEM_WITH_MPI)
                    "-DMPIRUN_FLAGS=${TBMDEM_MPIRUN_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.cmake)
   set_tests_properties(distributed_two_ranks_equal_one_process PROPERTIES LABELS "mpi;no-sanitizer" TIMEOUT 120)
 endif()
+
+if(TBMDEM_WITH_MPI)
+  # The issue-9 check: a small CFM + coarse-DEM sweep under mpirun -np 2 equals the serial one.
+  add_test(NAME distributed_sweep_two_ranks_equal_serial
+           COMMAND ${CMAKE_COMMAND} -DTBM=$<TARGET_FILE:tbm> -DMPIRUN=${TBMDEM_MPIRUN}
+                   "-DMPIRUN_FLAGS=${TBMDEM_MPIRUN_FLAGS}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweep.cmake)
+  set_tests_properties(distributed_sweep_two_ranks_equal_serial PROPERTIES LABELS "mpi;no-sanitizer" TIMEOUT 300)
+endif()
