@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "job_ranks.hpp"
 #include "command_line.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/calibration/calibration.hpp"
@@ -227,8 +228,9 @@ int run_calibrate(const std::vector<std::string>& args) {
               << " (" << std::showpos << 100 * p.relative_errors[3] << std::noshowpos << " %), " << p.simulations
               << " simulations" << std::endl;
   };
-  tbb::task_arena arena(f.threads);
-  CalibrationResult r = calibrate(parameters, targets, o, arena, progress);
+  // Under mpirun each rank simulates its share of every batch with its share of the threads.
+  tbb::task_arena arena(threads_per_rank(f.threads));
+  CalibrationResult r = calibrate(parameters, targets, o, arena, progress, &job_ranks());
 
   // The file's text is the material; the held-out check runs on the material read back from it.
   const std::string header =
@@ -239,7 +241,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   const auto t1 = std::chrono::steady_clock::now();
   if (!held_out_seeds.empty()) {
     std::cerr << "  held-out check on " << held_out_seeds.size() << " seed(s)" << std::endl;
-    r.held_out = held_out_statistics(targets, held_out_seeds, measure_on_seeds(written, o.lab, held_out_seeds, arena));
+    r.held_out = held_out_statistics(targets, held_out_seeds, measure_on_seeds(written, o.lab, held_out_seeds, arena, &job_ranks()));
   }
   r.held_out_wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const bool table1 = !held_out_seeds.empty() && meets_table1(targets, r.held_out);
@@ -315,7 +317,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   p << "date = " << quoted(utc_now()) << "\n";
   const std::string text = format_material_file(r.material, header, p.str());
   (void)models::parse_dem_material(text, "calibrated material");  // the file must load
-  if (!f.out.empty()) write_file_atomically(f.out, text);
+  if (!f.out.empty() && job_ranks().is_root()) write_file_atomically(f.out, text);  // rank 0 writes
 
   nlohmann::ordered_json j;
   j["rock"] = rock_file.string();

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <exception>
 #include <iomanip>
+#include <set>
 #include <iostream>
 
 #include "command.hpp"
@@ -52,6 +53,14 @@ int main(int argc, char** argv) {
   for (const auto& c : commands()) {
     if (name != c.name) continue;
     const std::vector<std::string> args(argv + 2, argv + argc);
+    // Under mpirun only the commands made of independent evaluations spread them;
+    // the others would run the same work on every rank.
+    static const std::set<std::string> spread{"sweep", "optimize", "design", "calibrate"};
+    if (job_ranks().size() > 1 && !spread.count(name)) {
+      std::cerr << "tbm " << name << ": tbm " << name << " runs on one machine: start it without mpirun (mpirun "
+                << "spreads tbm sweep, optimize, design and calibrate).\n";
+      return kExitBadInput;
+    }
     try {
       return c.run(args);
     } catch (const tbmdem::InputError& e) {

@@ -13,7 +13,7 @@ set_target_properties(tbmdem_calibration PROPERTIES EXPORT_NAME calibration OUTP
 target_include_directories(tbmdem_calibration PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(tbmdem_calibration PUBLIC tbmdem::solver tbmdem::models TBB::tbb
+target_link_libraries(tbmdem_calibration PUBLIC tbmdem::solver tbmdem::models tbmdem::distributed TBB::tbb
                       PRIVATE Ceres::ceres $<BUILD_INTERFACE:tbmdem_build_flags>)
 
 include(GNUInstallDirs)

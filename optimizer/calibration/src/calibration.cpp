@@ -203,11 +203,12 @@ HeldOutStatistics held_out_statistics(const CalibrationTargets& targets, std::ve
 
 CalibrationResult calibrate(const MicroParameters& parameters, const CalibrationTargets& targets,
                             const CalibrationOptions& options, tbb::task_arena& arena,
-                            const std::function<void(const CalibrationProgress&)>& progress) {
+                            const std::function<void(const CalibrationProgress&)>& progress,
+                            const distributed::RankGroup* ranks) {
   targets.validate();
   options.validate();
   const auto t0 = Clock::now();
-  LabObjective objective(parameters, options.lab, arena);
+  LabObjective objective(parameters, options.lab, arena, ranks);
   CalibrationResult result;
   std::vector<double> x = parameters.log_values();
   result.start = objective.evaluate(x);
@@ -254,7 +255,7 @@ CalibrationResult calibrate(const MicroParameters& parameters, const Calibration
   const bool fitted = options.max_iterations > 0;          // then x is in the objective's cache
   if (!fitted) batch.insert(batch.begin(), options.lab.seed);
   std::vector<dem::LabProperties> measured =
-      batch.empty() ? std::vector<dem::LabProperties>{} : measure_on_seeds(result.material, options.lab, batch, arena);
+      batch.empty() ? std::vector<dem::LabProperties>{} : measure_on_seeds(result.material, options.lab, batch, arena, ranks);
   result.achieved = fitted ? objective.evaluate(x) : measured.front();
   result.relative_error = targets.relative_errors(result.achieved);
   result.within_tolerance = targets.within_tolerance(result.achieved);
@@ -276,7 +277,7 @@ CalibrationResult calibrate(const MicroParameters& parameters, const Calibration
   if (!options.held_out_seeds.empty()) {
     const auto t1 = Clock::now();
     result.held_out = held_out_statistics(targets, options.held_out_seeds,
-                                          measure_on_seeds(result.material, options.lab, options.held_out_seeds, arena));
+                                          measure_on_seeds(result.material, options.lab, options.held_out_seeds, arena, ranks));
     result.held_out_wall_seconds = seconds_since(t1);
   }
   return result;

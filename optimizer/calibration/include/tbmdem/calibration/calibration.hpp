@@ -30,6 +30,7 @@
 #include "tbmdem/calibration/calibration_targets.hpp"
 #include "tbmdem/calibration/micro_parameters.hpp"
 #include "tbmdem/dem/lab_properties.hpp"
+#include "tbmdem/distributed/rank_group.hpp"
 
 namespace tbmdem::calibration {
 
@@ -93,10 +94,12 @@ struct CalibrationResult {
 HeldOutStatistics held_out_statistics(const CalibrationTargets& targets, std::vector<std::uint64_t> seeds,
                                       std::vector<dem::LabProperties> per_seed);
 
-/// The fit. `parameters.base()` is the start; `arena` sets the thread count.
+/// The fit. `parameters.base()` is the start; `arena` sets the thread count;
+/// `ranks` (if several) spreads every batch of lab runs over MPI ranks.
 /// `progress` (may be empty) is called once per iteration.
 CalibrationResult calibrate(const MicroParameters& parameters, const CalibrationTargets& targets,
                             const CalibrationOptions& options, tbb::task_arena& arena,
-                            const std::function<void(const CalibrationProgress&)>& progress = {});
+                            const std::function<void(const CalibrationProgress&)>& progress = {},
+                            const distributed::RankGroup* ranks = nullptr);
 
 }  // namespace tbmdem::calibration

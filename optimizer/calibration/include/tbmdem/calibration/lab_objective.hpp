@@ -4,17 +4,22 @@
 // numbers), so the objective is a deterministic function; results are cached in
 // memory (keyed by the exact bits of the point), so a point Ceres revisits is not
 // simulated again. Several points are simulated side by side in the caller's
-// tbb::task_arena — the finite-difference perturbations of one Jacobian.
+// tbb::task_arena — the finite-difference perturbations of one Jacobian — and,
+// under mpirun (a RankGroup of K > 1), spread over the ranks: rank r simulates the
+// batch's points i ≡ r (mod K) and every rank gets every result, so Ceres runs the
+// same iterations on every rank (issue 9).
 
 #include <tbb/task_arena.h>
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <vector>
 
 #include "tbmdem/calibration/micro_parameters.hpp"
 #include "tbmdem/dem/lab_properties.hpp"
+#include "tbmdem/distributed/rank_group.hpp"
 
 namespace tbmdem::calibration {
 
@@ -22,7 +27,9 @@ class LabObjective {
  public:
   /// `arena` runs every simulation (its thread count is the calibration's); it must
   /// outlive the objective.
-  LabObjective(MicroParameters parameters, dem::LabPropertiesOptions lab, tbb::task_arena& arena);
+  /// `ranks` (if given, and more than one) spreads each batch over MPI ranks.
+  LabObjective(MicroParameters parameters, dem::LabPropertiesOptions lab, tbb::task_arena& arena,
+               const distributed::RankGroup* ranks = nullptr);
 
   const MicroParameters& parameters() const { return parameters_; }
   const dem::LabPropertiesOptions& lab_options() const { return lab_; }
@@ -41,6 +48,7 @@ class LabObjective {
   MicroParameters parameters_;
   dem::LabPropertiesOptions lab_;
   tbb::task_arena& arena_;
+  const distributed::RankGroup* ranks_;
   std::map<std::vector<double>, dem::LabProperties> cache_;
   std::mutex mutex_;
   std::size_t simulations_ = 0, cache_hits_ = 0;
@@ -51,6 +59,12 @@ class LabObjective {
 /// (the held-out check).
 std::vector<dem::LabProperties> measure_on_seeds(const models::DemMaterial& material,
                                                  const dem::LabPropertiesOptions& lab,
-                                                 const std::vector<std::uint64_t>& seeds, tbb::task_arena& arena);
+                                                 const std::vector<std::uint64_t>& seeds, tbb::task_arena& arena,
+                                                 const distributed::RankGroup* ranks = nullptr);
+
+/// Runs `simulate(k)` for k in [0, n): side by side in `arena`, or over `ranks`
+/// when there are several (each rank runs its share side by side in its arena).
+std::vector<dem::LabProperties> run_lab_batch(std::size_t n, const std::function<dem::LabProperties(std::size_t)>& simulate,
+                                              tbb::task_arena& arena, const distributed::RankGroup* ranks);
 
 }  // namespace tbmdem::calibration
