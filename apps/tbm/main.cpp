@@ -55,10 +55,10 @@ int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 2, argv + argc);
     // Under mpirun only the commands made of independent evaluations spread them;
     // the others would run the same work on every rank.
-    static const std::set<std::string> spread{"sweep", "optimize", "design", "calibrate"};
+    static const std::set<std::string> spread{"sweep", "optimize", "design", "calibrate", "study"};
     if (job_ranks().size() > 1 && !spread.count(name)) {
       std::cerr << "tbm " << name << ": tbm " << name << " runs on one machine: start it without mpirun (mpirun "
-                << "spreads tbm sweep, optimize, design and calibrate).\n";
+                << "spreads tbm sweep, optimize, design, calibrate and study).\n";
       return kExitBadInput;
     }
     try {

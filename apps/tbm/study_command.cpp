@@ -17,6 +17,8 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "job_ranks.hpp"
+#include "tbmdem/distributed/case_distribution.hpp"
 #include "command_line.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/dem/cutting_fidelity_study.hpp"
@@ -116,12 +118,43 @@ void write_study(const std::filesystem::path& dir, const std::string& name, cons
 /// Writes the study's files when `out_dir` is given; prints JSON or the markdown table.
 int finish_study(const std::string& out_dir, const std::string& name, const FidelityTable& t,
                  const nlohmann::ordered_json& j, const std::string& title, bool json) {
-  if (!out_dir.empty()) write_study(out_dir, name, t, j, title);
+  if (!out_dir.empty() && job_ranks().is_root()) write_study(out_dir, name, t, j, title);  // rank 0 writes
   if (json)
     std::cout << j.dump(2) << "\n";
   else
     std::cout << t.markdown(title);
   return kExitOk;
+}
+
+/// Under mpirun: the study's runs round the ranks, each with its share of the
+/// threads; a run travels as JSON (doubles in their shortest exact form). Alone:
+/// none (the runs go one after the other, progress after each).
+FidelityRunMapper rank_mapper() {
+  if (job_ranks().size() <= 1) return {};
+  return [](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
+    const auto texts = distributed::evaluate_cases(job_ranks(), count, [&](std::size_t k) {
+      const FidelityRun r = run(k);
+      const nlohmann::json j{{"knob", r.knob},   {"setting", r.setting},   {"seed", r.seed},
+                             {"particles", r.particles}, {"steps", r.steps}, {"wall_seconds", r.wall_seconds},
+                             {"values", r.values}, {"note", r.note}};
+      return j.dump();
+    });
+    std::vector<FidelityRun> runs;
+    for (const auto& t : texts) {
+      const auto j = nlohmann::json::parse(t);
+      FidelityRun r;
+      r.knob = j.at("knob").get<std::string>();
+      r.setting = j.at("setting").get<std::string>();
+      r.seed = j.at("seed").get<std::uint64_t>();
+      r.particles = j.at("particles").get<std::size_t>();
+      r.steps = j.at("steps").get<std::size_t>();
+      r.wall_seconds = j.at("wall_seconds").get<double>();
+      r.values = j.at("values").get<std::vector<double>>();
+      r.note = j.at("note").get<std::string>();
+      runs.push_back(std::move(r));
+    }
+    return runs;
+  };
 }
 
 void report_run(const FidelityRun& r, std::size_t k, std::size_t n) {
@@ -249,8 +282,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   const ResolutionMaterial reference_material = material_for(o.reference_radius);
   if (!reference_material.note.empty()) std::fprintf(stderr, "tbm study: warning: %s\n", reference_material.note.c_str());
 
-  tbb::task_arena arena(threads);
-  const FidelityTable table = run_cutting_fidelity_study(material_for, cutter.value, o, &arena, report_run);
+  tbb::task_arena arena(threads_per_rank(threads));
+  const FidelityTable table = run_cutting_fidelity_study(material_for, cutter.value, o, &arena, report_run, rank_mapper());
 
   std::ostringstream title;
   title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
@@ -301,8 +334,8 @@ int run_lab_study(const std::vector<std::string>& args) {
   o.validate();
   const auto path = models::resolve_preset_file(material_file, models::PresetKind::Material);
   const models::DemMaterial dem = models::load_dem_material(path);
-  tbb::task_arena arena(threads);
-  const FidelityTable table = run_lab_fidelity_study(make_lab_material(dem), o, &arena, report_run);
+  tbb::task_arena arena(threads_per_rank(threads));
+  const FidelityTable table = run_lab_fidelity_study(make_lab_material(dem), o, &arena, report_run, rank_mapper());
   std::ostringstream title;
   title << "Fidelity of the virtual laboratory: " << dem.name << ", reference " << o.particles_across
         << " particles across at " << o.strain_rate << " 1/s, " << threads << " thread(s)";

@@ -44,7 +44,8 @@ FidelityTable make_cutting_fidelity_table() { return FidelityTable({"F_N", "F_R"
 
 FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, const models::DiscCutter& cutter,
                                          const CuttingFidelityOptions& o, tbb::task_arena* arena,
-                                         const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done) {
+                                         const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done,
+                                         const FidelityRunMapper& map) {
   o.validate(cutter);
   const LinearCuttingOptions& ref = o.reference;
   std::vector<Setting> settings;
@@ -92,8 +93,7 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
     settings.push_back(s);
   }
 
-  FidelityTable table = make_cutting_fidelity_table();
-  for (std::size_t k = 0; k < settings.size(); ++k) {
+  auto run_one = [&](std::size_t k) {
     const Setting& s = settings[k];
     const ResolutionMaterial m = material_for(s.radius);
     const LinearCuttingResult r = run_linear_cutting_test(m.material, cutter, s.options, arena);
@@ -110,9 +110,10 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
     for (double v : run.values)
       if (!std::isfinite(v))
         throw SimulationError("the fidelity run " + run.knob + " " + run.setting + " gave a non-finite force.");
-    table.add(run);
-    if (done) done(table.runs().back(), k, settings.size());
-  }
+    return run;
+  };
+  FidelityTable table = make_cutting_fidelity_table();
+  for (auto& run : map_fidelity_runs(settings.size(), run_one, map, done)) table.add(std::move(run));
   table.finish();
   return table;
 }

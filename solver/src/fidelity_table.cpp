@@ -191,3 +191,24 @@ std::string FidelityTable::gnuplot_script(const std::string& data_file, const st
 }
 
 }  // namespace tbmdem::dem
+
+namespace tbmdem::dem {
+
+std::vector<FidelityRun> map_fidelity_runs(std::size_t count, const std::function<FidelityRun(std::size_t)>& run,
+                                           const FidelityRunMapper& map,
+                                           const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done) {
+  std::vector<FidelityRun> runs;
+  if (map) {
+    runs = map(count, run);
+    if (done)
+      for (std::size_t k = 0; k < runs.size(); ++k) done(runs[k], k, count);
+    return runs;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    runs.push_back(run(k));
+    if (done) done(runs.back(), k, count);
+  }
+  return runs;
+}
+
+}  // namespace tbmdem::dem

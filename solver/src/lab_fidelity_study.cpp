@@ -31,7 +31,8 @@ FidelityTable make_lab_fidelity_table() {
 }
 
 FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidelityOptions& o, tbb::task_arena* arena,
-                                     const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done) {
+                                     const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done,
+                                     const FidelityRunMapper& map) {
   o.validate();
   material.validate();
   struct Setting {
@@ -58,7 +59,7 @@ FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidel
     settings.push_back(s);
   }
   FidelityTable table = make_lab_fidelity_table();
-  for (std::size_t k = 0; k < settings.size(); ++k) {
+  auto run_one = [&](std::size_t k) {
     const LabProperties p = measure_lab_properties(material, settings[k].options, arena);
     FidelityRun run;
     run.knob = settings[k].knob;
@@ -68,9 +69,9 @@ FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidel
     run.steps = p.steps;
     run.wall_seconds = p.wall_seconds;
     run.values = {p.ucs / 1e6, p.bts / 1e6, p.youngs_modulus / 1e9, p.poisson_ratio};
-    table.add(run);
-    if (done) done(table.runs().back(), k, settings.size());
-  }
+    return run;
+  };
+  for (auto& run : map_fidelity_runs(settings.size(), run_one, map, done)) table.add(std::move(run));
   table.finish();
   return table;
 }

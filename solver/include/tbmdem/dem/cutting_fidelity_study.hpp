@@ -43,9 +43,11 @@ struct CuttingFidelityOptions {
 FidelityTable make_cutting_fidelity_table();
 
 /// Runs every setting (reference first, then the seeds, then knob by knob) and
-/// returns the finished table. `done(run, index, total)` is called after each run.
+/// returns the finished table. `done(run, index, total)` is called after each run
+/// (after all of them, in order, when `map` runs them elsewhere).
 FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, const models::DiscCutter& cutter,
                                          const CuttingFidelityOptions& options, tbb::task_arena* arena = nullptr,
-                                         const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done = {});
+                                         const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done = {},
+                                         const FidelityRunMapper& map = {});
 
 }  // namespace tbmdem::dem

@@ -6,6 +6,7 @@
 // Pareto front of wall time against error.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@ struct FidelityRun {
   std::vector<bool> within_scatter;    ///< |error| ≤ kScatterMultiple × the seed scatter
   double max_error = 0.0;              ///< largest |error| over the metrics
 };
+
+/// Runs `count` independent study runs, `run(k)` for k in [0, count), wherever and
+/// in whatever order it likes (one after the other here; round the MPI ranks in
+/// `tbm study` under mpirun), and returns them in k order.
+using FidelityRunMapper =
+    std::function<std::vector<FidelityRun>(std::size_t count, const std::function<FidelityRun(std::size_t)>& run)>;
 
 class FidelityTable {
  public:
@@ -64,5 +71,10 @@ class FidelityTable {
   std::vector<std::size_t> front_;
   bool finished_ = false;
 };
+
+/// The runs of a study through `map` (or one after the other), `done` after each.
+std::vector<FidelityRun> map_fidelity_runs(std::size_t count, const std::function<FidelityRun(std::size_t)>& run,
+                                           const FidelityRunMapper& map,
+                                           const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done);
 
 }  // namespace tbmdem::dem

@@ -31,6 +31,7 @@ FidelityTable make_lab_fidelity_table();
 /// Runs the reference, the seeds and each setting; returns the finished table.
 FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidelityOptions& options,
                                      tbb::task_arena* arena = nullptr,
-                                     const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done = {});
+                                     const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done = {},
+                                         const FidelityRunMapper& map = {});
 
 }  // namespace tbmdem::dem
