@@ -81,6 +81,24 @@ std::string scene_tag(const LabMaterial& m, const models::DiscCutter& c, const L
   return t.str();
 }
 
+/// The cut state's fixed-size fields, in file order (one list for writing and reading).
+template <class State, class Visit>
+void for_each_scalar_field(State& st, Visit&& visit) {
+  visit(st.pass);
+  visit(st.pass_started);
+  visit(st.step0);
+  visit(st.work0);
+  visit(st.bonds0_tension);
+  visit(st.bonds0_shear);
+  visit(st.detached0);
+  visit(st.volume0);
+  visit(st.first_sample);
+  visit(st.next_frame);
+  visit(st.pass_wall);
+  visit(st.wall);
+  visit(st.pass1);
+}
+
 void write_cutting_checkpoint(const std::filesystem::path& file, const std::string& tag, const Simulation& sim,
                               const CuttingState& st) {
   std::ostringstream engine(std::ios::binary);
@@ -90,19 +108,7 @@ void write_cutting_checkpoint(const std::filesystem::path& file, const std::stri
   put(out, kCutCheckpointVersion);
   put(out, std::uint64_t(e.size()));
   out += e;
-  put(out, st.pass);
-  put(out, st.pass_started);
-  put(out, st.step0);
-  put(out, st.work0);
-  put(out, st.bonds0_tension);
-  put(out, st.bonds0_shear);
-  put(out, st.detached0);
-  put(out, st.volume0);
-  put(out, st.first_sample);
-  put(out, st.next_frame);
-  put(out, st.pass_wall);
-  put(out, st.wall);
-  put(out, st.pass1);
+  for_each_scalar_field(st, [&](const auto& v) { put(out, v); });
   put(out, std::uint64_t(st.history.size()));
   for (const auto& h : st.history) put(out, h);
   write_file_atomically(file, out);
@@ -128,19 +134,7 @@ void read_cutting_checkpoint(const std::filesystem::path& file, const std::strin
   std::istringstream engine(bytes.substr(at, engine_size), std::ios::binary);
   at += engine_size;
   CuttingState s;
-  get(bytes, at, s.pass, name);
-  get(bytes, at, s.pass_started, name);
-  get(bytes, at, s.step0, name);
-  get(bytes, at, s.work0, name);
-  get(bytes, at, s.bonds0_tension, name);
-  get(bytes, at, s.bonds0_shear, name);
-  get(bytes, at, s.detached0, name);
-  get(bytes, at, s.volume0, name);
-  get(bytes, at, s.first_sample, name);
-  get(bytes, at, s.next_frame, name);
-  get(bytes, at, s.pass_wall, name);
-  get(bytes, at, s.wall, name);
-  get(bytes, at, s.pass1, name);
+  for_each_scalar_field(s, [&](auto& v) { get(bytes, at, v, name); });
   std::uint64_t samples = 0;
   get(bytes, at, samples, name);
   if (samples > (bytes.size() - at) / sizeof(ForceSample))
