@@ -12,7 +12,16 @@ function(tbmdem_add_test_executable name)
   target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")
   add_dependencies(${name} tbm)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${T_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # Labels are set by a script ctest reads after the discovered tests: CMake 3.25's
+  # gtest_discover_tests flattens a list in PROPERTIES, so "lab;no-sanitizer" became
+  # LABELS lab and a stray property, and scripts/test.sh's -LE no-sanitizer let heavy
+  # suites into the sanitizer run.
+  if(T_LABELS)
+    set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${label_script} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
+  endif()
 endfunction()
 
 add_subdirectory(solver)
