@@ -287,25 +287,6 @@ void Simulation::step_once(bool measure_energy) {
   sec.integrate += seconds_since(clock);
 }
 
-double Simulation::dormant_energy(std::size_t begin, std::size_t end, const StepContext& context) {
-  auto& pr = pairs_;
-  constexpr std::size_t kMaxArrays = 16;
-  double saved[kMaxArrays * kSleepChunk];
-  std::uint8_t saved_fresh[kSleepChunk];
-  const std::size_t n = end - begin;
-  // What the pass writes: u_t, forces, levers, and the rotation state and moments of a rotational list.
-  std::vector<double>* arrays[kMaxArrays] = {&pr.utx, &pr.uty, &pr.utz, &pr.fx, &pr.fy, &pr.fz, &pr.sx, &pr.sy, &pr.sz,
-                                             &pr.twist, &pr.bendx, &pr.bendy, &pr.bendz, &pr.mx, &pr.my, &pr.mz};
-  const std::size_t count = pr.rotational ? 16 : 9;
-  for (std::size_t a = 0; a < count; ++a) std::copy_n(arrays[a]->begin() + std::ptrdiff_t(begin), n, saved + a * kSleepChunk);
-  std::copy_n(pr.fresh.begin() + std::ptrdiff_t(begin), n, saved_fresh);
-  const double energy = law_->particle_pairs(particles_, pr, begin, end, context).elastic_energy;
-  for (std::size_t a = 0; a < count; ++a) std::copy_n(saved + a * kSleepChunk, n, arrays[a]->begin() + std::ptrdiff_t(begin));
-  std::copy_n(saved_fresh, n, pr.fresh.begin() + std::ptrdiff_t(begin));
-  std::fill_n(pr.broke.begin() + std::ptrdiff_t(begin), n, std::uint8_t(0));
-  return energy;
-}
-
 PassSums Simulation::pair_forces(const StepContext& context) {
   const std::size_t np = pairs_.size();
   block_sums_.assign(pairs_.blocks(), PassSums{});
@@ -316,15 +297,15 @@ PassSums Simulation::pair_forces(const StepContext& context) {
       return;
     }
     // Pairs whose spheres are all at rest keep last step's forces: nothing moved.
-    // When the energy is measured their stored energy counts too: evaluate them and
-    // put their state back, so where run() calls end never changes a trajectory.
+    // When the energy is measured their stored energy counts too (read from their
+    // state, not recomputed, so where run() calls end never changes a trajectory).
     PassSums sums;
     for (std::size_t c = begin; c < end; c += kSleepChunk) {
       const std::size_t c_end = std::min(end, c + kSleepChunk);
       if (!dormant_pair_chunk_[c / kSleepChunk]) {
         sums += law_->particle_pairs(particles_, pairs_, c, c_end, context);
       } else if (context.measure_energy) {
-        sums.elastic_energy += dormant_energy(c, c_end, context);
+        sums.elastic_energy += law_->stored_energy(particles_, pairs_, c, c_end);
       }
     }
     block_sums_[b] = sums;

@@ -64,6 +64,10 @@ class ContactLaw {
   virtual void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
                                 std::size_t end) const = 0;
 
+  /// Elastic energy stored in pairs [begin, end) in their present state, J (reads only).
+  virtual double stored_energy(const ParticleArrays& particles, const PairList& pairs, std::size_t begin,
+                               std::size_t end) const = 0;
+
   /// Forces of sphere pairs [begin, end): writes force, torque lever, moment (laws
   /// that carry moments) and break flag per pair and advances u_t (and the rotation
   /// state). Pure per pair: any order, any thread.

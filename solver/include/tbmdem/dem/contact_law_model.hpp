@@ -47,6 +47,22 @@ class ContactLawModel final : public ContactLaw {
     return r;
   }
 
+  /// Elastic energy stored in pairs [begin, end) in their present state, J.
+  double stored_energy(const ParticleArrays& particles, const PairList& pairs, std::size_t begin,
+                       std::size_t end) const override {
+    const ParticleView pv(particles);
+    const bool moments = Kernel::kCarriesMoment;
+    double energy = 0.0;
+    for (std::size_t p = begin; p < end; ++p) {
+      const PairInput in = sphere_pair_input(pv, pairs.i[p], pairs.j[p]);
+      energy += kernel_.stored_energy(in, pairs.stiffness[p], pairs.bonded[p], pairs.rest_length[p], pairs.utx[p],
+                                      pairs.uty[p], pairs.utz[p], moments ? pairs.twist[p] : 0.0,
+                                      moments ? pairs.bendx[p] : 0.0, moments ? pairs.bendy[p] : 0.0,
+                                      moments ? pairs.bendz[p] : 0.0);
+    }
+    return energy;
+  }
+
   void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
                         std::size_t end) const override {
     const auto& r = particles.radius;
@@ -61,22 +77,6 @@ class ContactLawModel final : public ContactLaw {
   }
 
  private:
-  /// Elastic energy stored in pairs [begin, end) after this step's pass, J.
-  double stored_energy(const ParticleArrays& particles, const PairList& pairs, std::size_t begin,
-                       std::size_t end) const {
-    const ParticleView pv(particles);
-    const bool moments = Kernel::kCarriesMoment;
-    double energy = 0.0;
-    for (std::size_t p = begin; p < end; ++p) {
-      const PairInput in = sphere_pair_input(pv, pairs.i[p], pairs.j[p]);
-      energy += kernel_.stored_energy(in, pairs.stiffness[p], pairs.bonded[p], pairs.rest_length[p], pairs.utx[p],
-                                      pairs.uty[p], pairs.utz[p], moments ? pairs.twist[p] : 0.0,
-                                      moments ? pairs.bendx[p] : 0.0, moments ? pairs.bendy[p] : 0.0,
-                                      moments ? pairs.bendz[p] : 0.0);
-    }
-    return energy;
-  }
-
   PassSums pass(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end,
                 double dt) const {
     const ParticleView pv(particles);

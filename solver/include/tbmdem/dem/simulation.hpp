@@ -210,7 +210,6 @@ class Simulation {
 
   // stages
   PassSums pair_forces(const StepContext& c);
-  double dormant_energy(std::size_t begin, std::size_t end, const StepContext& c);
   PassSums boundary_forces(const StepContext& c, double& boundary_power);
   void gather();
   void breakage(const StepContext& c);
