@@ -4,8 +4,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # tbmdem_add_test_executable(NAME SOURCES sources... LIBS libs... [LABELS labels...])
+#
+# The sanitizer tree (TBMDEM_SANITIZE) holds only the suites that run under the
+# sanitizers: a suite labelled no-sanitizer is neither built nor listed there, which
+# keeps scripts/test.sh's second build to what it runs (CI's time budget).
 function(tbmdem_add_test_executable name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(TBMDEM_SANITIZE AND "no-sanitizer" IN_LIST T_LABELS)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main tbmdem_build_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
@@ -31,10 +38,12 @@ foreach(folder models lab stability optimizer apps)
   endif()
 endforeach()
 
-# Another CMake project finds the installed package and links the solver.
+# Another CMake project finds the installed package and links the solver (Release tree only).
+if(NOT TBMDEM_SANITIZE)
 add_test(NAME install_and_consume
          COMMAND ${CMAKE_COMMAND}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install_and_consume PROPERTIES LABELS "no-sanitizer" TIMEOUT 600)
+endif()

@@ -2,9 +2,10 @@
 # cases under `mpirun -np 2` giving the same bytes as one process (when built with MPI).
 tbmdem_add_test_executable(distributed_tests SOURCES case_distribution_test.cpp LIBS tbmdem::distributed)
 
-add_executable(distributed_probe distributed_probe.cpp)
-target_link_libraries(distributed_probe PRIVATE tbmdem::distributed tbmdem_build_flags)
-if(TBMDEM_WITH_MPI)
+# The MPI checks run in the Release tree only (no-sanitizer): the sanitizer tree skips them.
+if(TBMDEM_WITH_MPI AND NOT TBMDEM_SANITIZE)
+  add_executable(distributed_probe distributed_probe.cpp)
+  target_link_libraries(distributed_probe PRIVATE tbmdem::distributed tbmdem_build_flags)
   find_program(TBMDEM_MPIRUN NAMES mpirun mpiexec REQUIRED)
   # As root and with more ranks than cores: CI's machine (2 cores, root).
   set(TBMDEM_MPIRUN_FLAGS "--oversubscribe --allow-run-as-root" CACHE STRING "extra mpirun flags of the MPI tests")
@@ -14,7 +15,7 @@ if(TBMDEM_WITH_MPI)
   set_tests_properties(distributed_two_ranks_equal_one_process PROPERTIES LABELS "mpi;no-sanitizer" TIMEOUT 120)
 endif()
 
-if(TBMDEM_WITH_MPI)
+if(TBMDEM_WITH_MPI AND NOT TBMDEM_SANITIZE)
   # The issue-9 check: a small CFM + coarse-DEM sweep under mpirun -np 2 equals the serial one.
   add_test(NAME distributed_sweep_two_ranks_equal_serial
            COMMAND ${CMAKE_COMMAND} -DTBM=$<TARGET_FILE:tbm> -DMPIRUN=${TBMDEM_MPIRUN}
