@@ -47,6 +47,15 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
   j["normal_sd_kN"] = r.normal.standard_deviation / 1e3;
   j["rolling_sd_kN"] = r.rolling.standard_deviation / 1e3;
   j["side_sd_kN"] = r.side.standard_deviation / 1e3;
+  // Standard error of the means (batch means over quarter chords); null when the steady
+  // part holds fewer than two batches.
+  auto error_json = [&](const ForceStatistics& f) {
+    return f.batches >= 2 ? nlohmann::ordered_json(f.standard_error / 1e3) : nlohmann::ordered_json(nullptr);
+  };
+  j["normal_se_kN"] = error_json(r.normal);
+  j["rolling_se_kN"] = error_json(r.rolling);
+  j["side_se_kN"] = error_json(r.side);
+  j["error_batches"] = r.normal.batches;
   j["normal_peak_kN"] = r.normal.maximum / 1e3;
   j["rolling_peak_kN"] = r.rolling.maximum / 1e3;
   j["normal_p95_kN"] = r.normal.percentile95 / 1e3;
@@ -237,13 +246,17 @@ int run_cut(const std::vector<std::string>& args) {
       << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n\n";
   out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";
   auto line = [&](const std::string& name, double a, double b, double c_value, const std::string& unit) {
-    out << "  " << pad(name, 28) << pad(table_number(a), 12, true) << pad(table_number(b), 12, true)
+    auto cell = [](double v) { return std::isnan(v) ? std::string("—") : table_number(v); };  // — : undefined
+    out << "  " << pad(name, 28) << pad(cell(a), 12, true) << pad(cell(b), 12, true)
         << pad(std::isnan(c_value) ? "" : table_number(c_value), 12, true) << "  " << unit << "\n";
   };
   const double none = std::nan("");
   line("normal force F_N (mean)", r.pass1.normal.mean / 1e3, r.pass2.normal.mean / 1e3, cfm.normal / 1e3, "kN");
   line("rolling force F_R (mean)", r.pass1.rolling.mean / 1e3, r.pass2.rolling.mean / 1e3, cfm.rolling / 1e3, "kN");
   line("side force F_S (mean)", r.pass1.side.mean / 1e3, r.pass2.side.mean / 1e3, none, "kN");
+  auto error = [&](const ForceStatistics& f) { return f.batches >= 2 ? f.standard_error / 1e3 : none; };
+  line("F_N standard error of mean", error(r.pass1.normal), error(r.pass2.normal), none, "kN");
+  line("F_R standard error of mean", error(r.pass1.rolling), error(r.pass2.rolling), none, "kN");
   line("F_N peak (max / 95 %)", r.pass1.normal.maximum / 1e3, r.pass2.normal.maximum / 1e3, none, "kN");
   line("F_N 95th percentile", r.pass1.normal.percentile95 / 1e3, r.pass2.normal.percentile95 / 1e3, none, "kN");
   line("specific energy (eq. 1)", r.pass1.specific_energy / kJoulesPerKwh, r.pass2.specific_energy / kJoulesPerKwh,

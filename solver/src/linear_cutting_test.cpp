@@ -191,7 +191,7 @@ BlockMargins effective_margins(const LinearCuttingOptions& o, const models::Disc
   return m;
 }
 
-ForceStatistics force_statistics(std::vector<double> v) {
+ForceStatistics force_statistics(std::vector<double> v, std::size_t batch_samples) {
   ForceStatistics s;
   if (v.empty()) return s;
   const double n = double(v.size());
@@ -199,6 +199,21 @@ ForceStatistics force_statistics(std::vector<double> v) {
   double var = 0.0;
   for (double x : v) var += (x - s.mean) * (x - s.mean);
   s.standard_deviation = v.size() > 1 ? std::sqrt(var / (n - 1.0)) : 0.0;
+  // Batch means: consecutive samples are correlated, so sd/√n would understate the error.
+  batch_samples = std::max<std::size_t>(batch_samples, 1);
+  const std::size_t batches = v.size() / batch_samples;
+  if (batches >= 2) {
+    std::vector<double> means(batches, 0.0);
+    for (std::size_t b = 0; b < batches; ++b)
+      means[b] = std::accumulate(v.begin() + std::ptrdiff_t(b * batch_samples),
+                                 v.begin() + std::ptrdiff_t((b + 1) * batch_samples), 0.0) /
+                 double(batch_samples);
+    const double m = std::accumulate(means.begin(), means.end(), 0.0) / double(batches);
+    double bvar = 0.0;
+    for (double x : means) bvar += (x - m) * (x - m);
+    s.standard_error = std::sqrt(bvar / double(batches - 1) / double(batches));
+    s.batches = batches;
+  }
   std::sort(v.begin(), v.end());
   s.maximum = v.back();
   // Nearest-rank 95th percentile.
@@ -442,9 +457,16 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         fr.push_back(samples[k].rolling);
         fs.push_back(samples[k].side);
       }
-      r.normal = force_statistics(fn);
-      r.rolling = force_statistics(fr);
-      r.side = force_statistics(fs);
+      // Samples per standard-error batch: a quarter chord of travel (samples are evenly spaced).
+      std::size_t batch = 1;
+      if (b > a + 1) {
+        const double travel_per_sample = (samples[b - 1].cutter_x - samples[a].cutter_x) / double(b - a - 1);
+        if (travel_per_sample > 0.0)
+          batch = std::size_t(std::max(1.0, std::round(kStandardErrorBatchChords * chord / travel_per_sample)));
+      }
+      r.normal = force_statistics(fn, batch);
+      r.rolling = force_statistics(fr, batch);
+      r.side = force_statistics(fs, batch);
       r.steady_samples = b - a;
       if (b > a) {
         r.steady_from = samples[a].cutter_x;

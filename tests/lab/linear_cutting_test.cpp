@@ -77,6 +77,10 @@ TEST(LinearCutting, ForcesPointAsTheFrameSaysAndTheContactIsAheadOfTheLowestPoin
     EXPECT_LT(p->rolling.mean, p->normal.mean);
     EXPECT_GE(p->normal.maximum, p->normal.percentile95);
     EXPECT_GE(p->normal.percentile95, p->normal.mean);
+    // The mean's error: quarter-chord batches over the steady part, smaller than the spread.
+    EXPECT_GE(p->normal.batches, 2u);
+    EXPECT_GT(p->normal.standard_error, 0.0);
+    EXPECT_LT(p->normal.standard_error, p->normal.standard_deviation);
     EXPECT_GT(p->specific_energy, 0.0);
     EXPECT_GT(p->broken_bonds_tension + p->broken_bonds_shear, 0u);
   }

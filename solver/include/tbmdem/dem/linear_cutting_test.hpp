@@ -83,6 +83,11 @@ struct LinearCuttingOptions {
 /// Statistics of one force component over a pass's steady part, N.
 struct ForceStatistics {
   double mean = 0.0, standard_deviation = 0.0, maximum = 0.0, percentile95 = 0.0;
+  /// Standard error of the mean by batch means (consecutive batches of `batch_samples`
+  /// samples, sd of the batch means / √batches): how far another stretch of the same
+  /// rock would move the mean. 0 with fewer than two batches (see `batches`).
+  double standard_error = 0.0;
+  std::size_t batches = 0;
 };
 
 struct ForceSample {
@@ -149,6 +154,15 @@ BlockMargins effective_margins(const LinearCuttingOptions& options, const models
 std::pair<std::size_t, std::size_t> find_steady_part(const std::vector<ForceSample>& pass_samples, double chord,
                                                      double block_length);
 
-ForceStatistics force_statistics(std::vector<double> values);
+/// Mean, sample standard deviation, maximum, nearest-rank 95th percentile and the
+/// batch-means standard error of the mean (batches of `batch_samples` consecutive
+/// values; a trailing partial batch is left out of the error, not of the mean).
+ForceStatistics force_statistics(std::vector<double> values, std::size_t batch_samples);
+
+/// Travel per batch of the standard error: a quarter of the contact chord. The force
+/// history decorrelates within about 4 mm of travel at the paper's case (2.7 mm spheres,
+/// p 6 mm: autocorrelation 0.14 at 4 mm, below 0.1 beyond), and a quarter chord is 13 mm
+/// there, so batch means are nearly independent.
+constexpr double kStandardErrorBatchChords = 0.25;
 
 }  // namespace tbmdem::dem
