@@ -46,6 +46,7 @@ struct CalibrateFlags {
   double particles_across = 10.0, strain_rate = dem::LabPropertiesOptions{}.strain_rate;
   double bond_range = 0.0, shear_to_tensile = 0.0, bond_friction = 1.0;  // 0: the start material's
   double bond_radius_factor = 1.0;
+  double bond_moment_factor = 1.0;
   double weight_ucs = 1.0, weight_bts = 1.0, weight_e = 1.0, weight_nu = 1.0;
   double tolerance = CalibrationTargets{}.relative_tolerance, tolerance_nu = CalibrationTargets{}.poisson_tolerance;
   double difference_step = CalibrationOptions{}.difference_step;
@@ -121,6 +122,8 @@ int run_calibrate(const std::vector<std::string>& args) {
        "start tan φ_b (mohr-coulomb law)")
       ("bond-radius-factor", po::value(&f.bond_radius_factor)->default_value(f.bond_radius_factor),
        "start λ (parallel-bond law: bond radius λ·r_min)")
+      ("bond-moment-factor", po::value(&f.bond_moment_factor)->default_value(f.bond_moment_factor),
+       "start β (parallel-bond law: share of the bond moments in its strength, 0.5–1)")
       ("free-friction", po::bool_switch(&f.free_friction), "fit μ too (otherwise the rock's friction_coefficient)")
       ("free-bond-range", po::bool_switch(&f.free_bond_range), "fit the bond range too")
       ("fix", po::value(&f.fix), "comma-separated unknowns held at their start values (e.g. shear_to_tensile_ratio)")
@@ -190,6 +193,8 @@ int run_calibrate(const std::vector<std::string>& args) {
   if (f.law == "parallel-bond") {
     require_in_range("--bond-radius-factor", f.bond_radius_factor, 0.1, 2.0);
     base.bond_radius_factor = f.bond_radius_factor;
+    require_in_range("--bond-moment-factor", f.bond_moment_factor, kLowestBondMomentFactor, 1.0);
+    base.bond_moment_factor = f.bond_moment_factor;
   }
   if (f.law == "mohr-coulomb") {
     require_in_range("--bond-friction", f.bond_friction, 0.05, 5.0);

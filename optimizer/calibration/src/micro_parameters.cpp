@@ -18,6 +18,7 @@ double& member(models::DemMaterial& m, Unknown u) {
     case Unknown::ContactFriction: return m.friction;
     case Unknown::BondRange: return m.bond_range;
     case Unknown::BondRadiusFactor: return m.bond_radius_factor;
+    case Unknown::BondMomentFactor: return m.bond_moment_factor;
     case Unknown::ShearToTensile: break;  // a ratio, no member
   }
   throw std::logic_error("unknown without a material member");
@@ -35,6 +36,7 @@ std::string unknown_key(Unknown u) {
     case Unknown::ContactFriction: return "friction";
     case Unknown::BondRange: return "bond_range";
     case Unknown::BondRadiusFactor: return "bond_radius_factor";
+    case Unknown::BondMomentFactor: return "bond_moment_factor";
   }
   return "";
 }
@@ -114,7 +116,12 @@ std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_fric
                              {Unknown::TensileStrength, 0.01e6, 10000e6},
                              {Unknown::ShearToTensile, 0.25, 20.0}};
   if (law == "mohr-coulomb") u.push_back({Unknown::BondFriction, 0.05, 5.0});
-  if (law == "parallel-bond") u.push_back({Unknown::BondRadiusFactor, 0.1, 2.0});  // the material file's range
+  if (law == "parallel-bond") {
+    u.push_back({Unknown::BondRadiusFactor, 0.1, 2.0});  // the material file's range
+    // β: below 0.5 every specimen tried was damage-dominated (ν > 0.5 at half the peak,
+    // docs/parallel-bond.md); 1 is PFC's parallel bond.
+    u.push_back({Unknown::BondMomentFactor, kLowestBondMomentFactor, 1.0});
+  }
   if (free_friction) u.push_back({Unknown::ContactFriction, 0.05, 5.0});
   if (free_bond_range) u.push_back({Unknown::BondRange, 1.0, 2.0});
   return u;

@@ -30,6 +30,8 @@ TEST(CalibrateCommand, BadInputRefusedBeforeAnyWork) {
   expect_refused(tbm("calibrate --law parallel-noodle"), "tbm calibrate: law 'parallel-noodle' is not allowed");
   expect_refused(tbm("calibrate --preset huge"), "tbm calibrate: preset 'huge' is unknown");
   expect_refused(tbm("calibrate --weight-ucs -1"), "tbm calibrate: weight of ucs_MPa = -1 is not allowed");
+  expect_refused(tbm("calibrate --law parallel-bond --bond-moment-factor 0.3"),
+                 "tbm calibrate: --bond-moment-factor = 0.3 is not allowed");
   expect_refused(tbm("calibrate --fix nothing"), "tbm calibrate: --fix 'nothing' is not allowed");
   expect_refused(tbm("calibrate --out /no/such/dir/x.toml"), "tbm calibrate: --out '/no/such/dir/x.toml'");
   for (const auto& p : {nu, bts, missing}) fs::remove(p);

@@ -45,7 +45,14 @@ TEST(MicroParameters, LogValuesRoundTripAndShearFollowsTension) {
 TEST(MicroParameters, UnknownsPerLaw) {
   EXPECT_EQ(default_unknowns("elastic-brittle", false, false).size(), 4u);
   EXPECT_EQ(default_unknowns("mohr-coulomb", true, false).size(), 6u);  // + tan φ_b, μ
-  EXPECT_EQ(default_unknowns("parallel-bond", false, false).back().unknown, Unknown::BondRadiusFactor);
+  // parallel-bond adds λ and β; β's bounds keep the specimens out of the damage-dominated range.
+  const auto pb = default_unknowns("parallel-bond", false, false);
+  ASSERT_EQ(pb.size(), 6u);
+  EXPECT_EQ(pb[4].unknown, Unknown::BondRadiusFactor);
+  EXPECT_EQ(pb[5].unknown, Unknown::BondMomentFactor);
+  EXPECT_EQ(pb[5].lower, kLowestBondMomentFactor);
+  EXPECT_EQ(pb[5].upper, 1.0);
+  EXPECT_EQ(unknown_key(Unknown::BondMomentFactor), "bond_moment_factor");
   try {
     default_unknowns("no-such-law", false, false);
     FAIL() << "unknown law accepted";

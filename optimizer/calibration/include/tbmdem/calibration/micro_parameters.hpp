@@ -27,7 +27,13 @@ enum class Unknown {
   ContactFriction,     ///< μ of unbonded contacts — shape (fixed from the rock unless freed)
   BondRange,           ///< bonding distance factor — shape (changes the bond network)
   BondRadiusFactor,    ///< λ of the parallel-bond law (bond radius λ·r_min) — shape
+  BondMomentFactor,    ///< β of the parallel-bond law (share of the moments in the strength) — shape:
+                       ///< lower β raises UCS/BTS, below ≈ 0.55 the specimens turn damage-dominated
 };
+
+/// Lower bound of β in a calibration (parallel-bond law): below it the lab specimens
+/// are damage-dominated (docs/parallel-bond.md).
+constexpr double kLowestBondMomentFactor = 0.5;
 
 struct UnknownSpec {
   Unknown unknown;
