@@ -119,7 +119,7 @@ int run_calibrate(const std::vector<std::string>& args) {
       ("shear-to-tensile", po::value(&f.shear_to_tensile)->default_value(f.shear_to_tensile),
        "start τ_b/σ_b; 0: the start material's")
       ("bond-friction", po::value(&f.bond_friction)->default_value(f.bond_friction),
-       "start tan φ_b (mohr-coulomb law)")
+       "start tan φ_b (mohr-coulomb and parallel-bond laws; fitted for mohr-coulomb)")
       ("bond-radius-factor", po::value(&f.bond_radius_factor)->default_value(f.bond_radius_factor),
        "start λ (parallel-bond law: bond radius λ·r_min)")
       ("bond-moment-factor", po::value(&f.bond_moment_factor)->default_value(f.bond_moment_factor),
@@ -196,7 +196,7 @@ int run_calibrate(const std::vector<std::string>& args) {
     require_in_range("--bond-moment-factor", f.bond_moment_factor, kLowestBondMomentFactor, 1.0);
     base.bond_moment_factor = f.bond_moment_factor;
   }
-  if (f.law == "mohr-coulomb") {
+  if (f.law == "mohr-coulomb" || f.law == "parallel-bond") {  // both have τ_b + tan φ_b·σ
     require_in_range("--bond-friction", f.bond_friction, 0.05, 5.0);
     base.bond_friction_coefficient = f.bond_friction;
   }
