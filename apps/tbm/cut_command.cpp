@@ -103,7 +103,7 @@ int run_cut(const std::vector<std::string>& args) {
       ("block", po::value(&block)->default_value(block), "auto (sized from the scene) or paper (0.4 x 0.2 x 0.05 m)")
       ("steady-mm", po::value(&steady_mm), "steady length of each pass, mm (auto block; default: the preset's)")
       ("side-margin-mm", po::value(&side_mm), "rock beyond each outer groove edge, mm (default max(S, 40))")
-      ("depth-margin-mm", po::value(&below_mm), "rock below the cut, mm (default max(5p, 25))")
+      ("depth-margin-mm", po::value(&below_mm), "rock below the cut, mm (default max(5p, 45))")
       ("no-sleep", po::bool_switch(&no_sleep), "integrate every sphere every step (sleeping off)")
       ("seed", po::value(&seed)->default_value(seed), "packing seed")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")

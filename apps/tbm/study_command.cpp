@@ -200,7 +200,7 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
       ("reference-steady-mm", po::value(&steady_mm), "the reference's steady length, mm (default: the preset's)")
       ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40))")
-      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 25))")
+      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45))")
       ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir), "write fidelity.csv/.json/.md and the plot fidelity.svg into DIR")

@@ -23,7 +23,12 @@ using Clock = std::chrono::steady_clock;
 constexpr double kGravity = 9.81;             // m/s²
 constexpr double kDefaultSideMargin = 0.04;   // m, at least, beyond each outer groove edge
 constexpr double kDefaultDepthFactor = 5.0;   // default margin below the cut: 5 p ...
-constexpr double kDefaultDepthMargin = 0.025; // ... but at least 25 mm
+// ... but at least 45 mm. The edge-effect check at the paper's case (2.7 mm spheres,
+// S 80 / p 6 mm, docs/cut-shortcuts.md): with 30 mm (the old max(5p, 25 mm)) the fixed
+// base props the cut, relieved F_N +14 % against the paper's 0.4 x 0.2 x 0.05 m block;
+// with 44 mm (that block's depth under the cut) +3.5 % F_N and F_R, inside the means'
+// standard errors. At 4 mm spheres 30 to 80 mm moved nothing beyond the seed scatter.
+constexpr double kDefaultDepthMargin = 0.045;
 constexpr double kCarveLayers = 3.0;          // mean radii of packing above z = 0, cut away
 constexpr double kClearance = 2.0;            // mean radii between the cutter and the block at the start/end
 constexpr double kSteadyLevel = 0.8;          // steady part: moving average ≥ 80 % of its median

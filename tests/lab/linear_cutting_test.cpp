@@ -51,7 +51,7 @@ LinearCuttingOptions scene(double penetration) {
   o.speed = 10.0;
   o.margins.steady_length = 0.03;
   o.margins.side = 0.02;
-  o.margins.below = 0.03;  // a fixed base closer than ~10 sphere diameters props the cut up (see the issue 5 note)
+  o.margins.below = 0.03;  // small and fast; a base this close props the cut up (docs/cut-shortcuts.md)
   return o;
 }
 

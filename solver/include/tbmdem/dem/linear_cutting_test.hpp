@@ -32,7 +32,7 @@ struct BlockMargins {
   double steady_length = 0.12;  ///< length of each pass's steady part
   double exit = 0.0;            ///< beyond the steady part; default: half the contact chord
   double side = 0.0;            ///< beyond each outer groove edge; default max(S, 40 mm)
-  double below = 0.0;           ///< below the cut's depth p; default max(5p, 25 mm)
+  double below = 0.0;           ///< below the cut's depth p; default max(5p, 45 mm)
   void validate() const;
 };
 

@@ -38,7 +38,7 @@ struct DemScene {
   double speed = 0.0;          ///< cutter speed, m/s
   double steady_length = 0.0;  ///< steady part of each pass, m
   double side_margin = 0.0;    ///< rock beyond each outer groove edge, m (0: max(S, 40 mm))
-  double below_margin = 0.0;   ///< rock below the cut, m (0: max(5p, 25 mm))
+  double below_margin = 0.0;   ///< rock below the cut, m (0: max(5p, 45 mm))
   bool paper_block = false;    ///< the paper's 0.4 × 0.2 × 0.05 m block
   bool sleeping = true;        ///< resting spheres far from the cutter are not integrated
   std::uint64_t seed = 1;      ///< packing seed
