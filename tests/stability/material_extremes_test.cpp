@@ -110,9 +110,11 @@ TEST(MaterialExtremes, FrictionZeroSlidesForeverAndFrictionTenRollsAtFiveSeventh
 }
 
 // Unbonded spheres poured into a box with μ = 0 and μ = 10 (spheres and walls):
-// the heap settles (kinetic energy under 1e-3 of the potential energy released; a
-// frictionless heap still creeps, measured 9e-4, the μ = 10 one 1e-7) and the energy
-// budget closes — what gravity released is stored, dissipated or still moving —
+// the heap settles (kinetic energy under 1e-3 of the potential energy released within
+// 200,000 steps, checked every 10,000: when a heap comes to rest is chaotic — after
+// 60,000 steps the frictionless heap measured 8.6e-4 in Release and the μ = 10 heap
+// 1e-7 in Release but 2.7e-3 in the -O1 sanitizer build, whose rounding differs) and
+// the energy budget closes — what gravity released is stored, dissipated or still moving —
 // within 5 % of it (measured 3.4 % and 2.7 %: the damping is booked at first order
 // in Δt). Before the slip energy was booked as μN × slip, the frictionless heap
 // "dissipated" ten times what gravity released.
@@ -137,11 +139,16 @@ TEST(MaterialExtremes, UnbondedHeapSettlesAndItsEnergyBalanceClosesAtFrictionZer
     }
     sim.run(1);
     const double e0 = sim.energy().total(), g0 = sim.energy().gravity_potential;
-    sim.run(60000);
+    int steps = 0;
+    auto settled = [&] { return sim.energy().kinetic < 1e-3 * (g0 - sim.energy().gravity_potential); };
+    while (steps < 60000 || (steps < 200000 && !settled())) {
+      sim.run(10000);
+      steps += 10000;
+    }
     const EnergyBudget& e = sim.energy();
     const double released = g0 - e.gravity_potential;
-    std::printf("mu = %g: released %.4g J, kinetic %.3g J, dissipated %.4g J, balance error %.3g J\n", mu, released,
-                e.kinetic, e.dissipated(), e.total() - e0);
+    std::printf("mu = %g: %d steps, released %.4g J, kinetic %.3g J, dissipated %.4g J, balance error %.3g J\n", mu,
+                steps, released, e.kinetic, e.dissipated(), e.total() - e0);
     ASSERT_GT(released, 0.0);
     EXPECT_LT(e.kinetic, 1e-3 * released);
     EXPECT_LT(std::abs(e.total() - e0), 0.05 * released);
