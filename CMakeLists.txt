@@ -47,7 +47,11 @@ endif()
 add_subdirectory(models)
 add_subdirectory(solver)
 add_subdirectory(optimizer)
-add_subdirectory(apps)
+# The sanitizer tree (scripts/test.sh) runs the libraries' suites only; the `tbm`
+# program and the suites that drive it are built and run in the Release tree.
+if(NOT TBMDEM_SANITIZE)
+  add_subdirectory(apps)
+endif()
 
 if(TBMDEM_BUILD_TESTS)
   enable_testing()

@@ -16,9 +16,11 @@ function(tbmdem_add_test_executable name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main tbmdem_build_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
-  target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")
-  add_dependencies(${name} tbm)
+  target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET tbm)  # not in the sanitizer tree
+    target_compile_definitions(${name} PRIVATE TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")
+    add_dependencies(${name} tbm)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   # Labels are set by a script ctest reads after the discovered tests: CMake 3.25's
   # gtest_discover_tests flattens a list in PROPERTIES, so "lab;no-sanitizer" became
