@@ -50,7 +50,7 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
   // Standard error of the means (batch means over quarter chords); null when the steady
   // part holds fewer than two batches.
   auto error_json = [&](const ForceStatistics& f) {
-    return f.batches >= 2 ? nlohmann::ordered_json(f.standard_error / 1e3) : nlohmann::ordered_json(nullptr);
+    return f.has_standard_error() ? nlohmann::ordered_json(f.standard_error / 1e3) : nlohmann::ordered_json(nullptr);
   };
   j["normal_se_kN"] = error_json(r.normal);
   j["rolling_se_kN"] = error_json(r.rolling);
@@ -254,7 +254,7 @@ int run_cut(const std::vector<std::string>& args) {
   line("normal force F_N (mean)", r.pass1.normal.mean / 1e3, r.pass2.normal.mean / 1e3, cfm.normal / 1e3, "kN");
   line("rolling force F_R (mean)", r.pass1.rolling.mean / 1e3, r.pass2.rolling.mean / 1e3, cfm.rolling / 1e3, "kN");
   line("side force F_S (mean)", r.pass1.side.mean / 1e3, r.pass2.side.mean / 1e3, none, "kN");
-  auto error = [&](const ForceStatistics& f) { return f.batches >= 2 ? f.standard_error / 1e3 : none; };
+  auto error = [&](const ForceStatistics& f) { return f.has_standard_error() ? f.standard_error / 1e3 : none; };
   line("F_N standard error of mean", error(r.pass1.normal), error(r.pass2.normal), none, "kN");
   line("F_R standard error of mean", error(r.pass1.rolling), error(r.pass2.rolling), none, "kN");
   line("F_N peak (max / 95 %)", r.pass1.normal.maximum / 1e3, r.pass2.normal.maximum / 1e3, none, "kN");

@@ -70,6 +70,33 @@ std::vector<std::string> word_list(const std::string& text) {
   return out;
 }
 
+/// What one study run measured (the fields a run has before the table is finished).
+nlohmann::ordered_json measured_json(const FidelityRun& r) {
+  nlohmann::ordered_json j;
+  j["knob"] = r.knob;
+  j["setting"] = r.setting;
+  j["seed"] = r.seed;
+  j["particles"] = r.particles;
+  j["steps"] = r.steps;
+  j["wall_seconds"] = r.wall_seconds;
+  j["values"] = r.values;
+  return j;
+}
+
+/// The inverse of measured_json (+ note): a run received from another rank.
+FidelityRun measured_run(const nlohmann::json& j) {
+  FidelityRun r;
+  r.knob = j.at("knob").get<std::string>();
+  r.setting = j.at("setting").get<std::string>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  r.particles = j.at("particles").get<std::size_t>();
+  r.steps = j.at("steps").get<std::size_t>();
+  r.wall_seconds = j.at("wall_seconds").get<double>();
+  r.values = j.at("values").get<std::vector<double>>();
+  r.note = j.at("note").get<std::string>();
+  return r;
+}
+
 nlohmann::ordered_json table_json(const FidelityTable& t) {
   nlohmann::ordered_json j;
   j["metrics"] = t.metrics();
@@ -81,14 +108,7 @@ nlohmann::ordered_json table_json(const FidelityTable& t) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < t.runs().size(); ++i) {
     const auto& r = t.runs()[i];
-    nlohmann::ordered_json row;
-    row["knob"] = r.knob;
-    row["setting"] = r.setting;
-    row["seed"] = r.seed;
-    row["particles"] = r.particles;
-    row["steps"] = r.steps;
-    row["wall_seconds"] = r.wall_seconds;
-    row["values"] = r.values;
+    nlohmann::ordered_json row = measured_json(r);
     row["errors"] = r.errors;
     row["within_scatter"] = r.within_scatter;
     row["max_error"] = r.max_error;
@@ -134,25 +154,12 @@ FidelityRunMapper rank_mapper() {
   return [](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
     const auto texts = distributed::evaluate_cases(job_ranks(), count, [&](std::size_t k) {
       const FidelityRun r = run(k);
-      const nlohmann::json j{{"knob", r.knob},   {"setting", r.setting},   {"seed", r.seed},
-                             {"particles", r.particles}, {"steps", r.steps}, {"wall_seconds", r.wall_seconds},
-                             {"values", r.values}, {"note", r.note}};
+      nlohmann::ordered_json j = measured_json(r);
+      j["note"] = r.note;
       return j.dump();
     });
     std::vector<FidelityRun> runs;
-    for (const auto& t : texts) {
-      const auto j = nlohmann::json::parse(t);
-      FidelityRun r;
-      r.knob = j.at("knob").get<std::string>();
-      r.setting = j.at("setting").get<std::string>();
-      r.seed = j.at("seed").get<std::uint64_t>();
-      r.particles = j.at("particles").get<std::size_t>();
-      r.steps = j.at("steps").get<std::size_t>();
-      r.wall_seconds = j.at("wall_seconds").get<double>();
-      r.values = j.at("values").get<std::vector<double>>();
-      r.note = j.at("note").get<std::string>();
-      runs.push_back(std::move(r));
-    }
+    for (const auto& t : texts) runs.push_back(measured_run(nlohmann::json::parse(t)));
     return runs;
   };
 }

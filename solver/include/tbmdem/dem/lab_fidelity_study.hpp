@@ -32,6 +32,6 @@ FidelityTable make_lab_fidelity_table();
 FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidelityOptions& options,
                                      tbb::task_arena* arena = nullptr,
                                      const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done = {},
-                                         const FidelityRunMapper& map = {});
+                                     const FidelityRunMapper& map = {});
 
 }  // namespace tbmdem::dem

@@ -88,6 +88,7 @@ struct ForceStatistics {
   /// rock would move the mean. 0 with fewer than two batches (see `batches`).
   double standard_error = 0.0;
   std::size_t batches = 0;
+  bool has_standard_error() const { return batches >= 2; }
 };
 
 struct ForceSample {
