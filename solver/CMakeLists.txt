@@ -25,6 +25,7 @@ add_library(tbmdem_solver
   src/lab_properties.cpp
   src/linear_cutting_test.cpp
   src/cutting_presets.cpp
+  src/cutting_speed.cpp
   src/fidelity_table.cpp
   src/cutting_fidelity_study.cpp
   src/lab_fidelity_study.cpp

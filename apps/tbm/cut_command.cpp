@@ -18,6 +18,7 @@
 #include "command_line.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/dem/cutting_presets.hpp"
+#include "tbmdem/dem/cutting_speed.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/dem/disc_cutter_tool.hpp"
@@ -83,7 +84,7 @@ int run_cut(const std::vector<std::string>& args) {
   double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
-  bool json = false, no_sleep = false, progress_flag = false, resume = false;
+  bool json = false, no_sleep = false, no_gravity = false, progress_flag = false, resume = false;
 
   po::options_description options(
       "tbm cut: the linear cutting test in DEM — a disc cutter rolls over a bonded rock block at penetration p\n"
@@ -105,6 +106,7 @@ int run_cut(const std::vector<std::string>& args) {
       ("side-margin-mm", po::value(&side_mm), "rock beyond each outer groove edge, mm (default max(S, 40))")
       ("depth-margin-mm", po::value(&below_mm), "rock below the cut, mm (default max(5p, 45))")
       ("no-sleep", po::bool_switch(&no_sleep), "integrate every sphere every step (sleeping off)")
+      ("no-gravity", po::bool_switch(&no_gravity), "a scene without gravity (to study what settles the debris)")
       ("seed", po::value(&seed)->default_value(seed), "packing seed")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir), "write summary.json and forces.csv into DIR")
@@ -135,12 +137,13 @@ int run_cut(const std::vector<std::string>& args) {
   LinearCuttingOptions o;
   o.spacing = models::units::from_mm(spacing_mm);
   o.penetration = models::units::from_mm(penetration_mm);
-  o.speed = vm.count("speed-m-s") ? speed : preset.speed;
+  o.speed = vm.count("speed-m-s") ? speed : preset_cutter_speed(preset, dem);
   o.paper_block = block == "paper";
   o.margins.steady_length = vm.count("steady-mm") ? models::units::from_mm(steady_mm) : preset.steady_length;
   if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(side_mm);
   if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
   o.sleeping = !no_sleep;
+  o.gravity = !no_gravity;
   o.seed = seed;
   std::unique_ptr<VtkFrameSeries> frames;
   if (vm.count("vtk-every-mm")) {
@@ -168,6 +171,13 @@ int run_cut(const std::vector<std::string>& args) {
       std::fprintf(stderr, "tbm cut: no checkpoint %s yet: starting from the beginning\n", checkpoint_file.c_str());
   }
   o.validate(cutter.value);
+  const double speed_number = cutting_speed_number(o.speed, dem);
+  if (speed_number > kQuasiStaticSpeedNumber)
+    std::fprintf(stderr,
+                 "tbm cut: warning: the cutter speed %.3g m/s is %.2f v* (v* = sigma_b/sqrt(rho E_c) = %.3g m/s for %s); "
+                 "above %.2f v* the forces grow with the speed (docs/cut-shortcuts.md), so they overstate the "
+                 "quasi-static forces.\n",
+                 o.speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(), kQuasiStaticSpeedNumber);
 
   // The CSM model for the same case (the zero-cost cross-check).
   models::CuttingGeometry geometry;
@@ -196,7 +206,11 @@ int run_cut(const std::vector<std::string>& args) {
   j["spacing_to_penetration"] = spacing_mm / penetration_mm;
   j["preset"] = preset.name;
   j["speed_m_s"] = o.speed;
+  j["strength_wave_speed_m_s"] = bond_strength_wave_speed(dem);  // v* = σ_b/√(ρ E_c)
+  j["cutting_speed_number"] = speed_number;                       // v/v*
+  j["quasi_static"] = speed_number <= kQuasiStaticSpeedNumber;
   j["sleeping"] = o.sleeping;
+  j["gravity"] = o.gravity;
   j["awake_fraction"] = r.awake_fraction;
   j["broken_bonds"] = r.broken_bonds.size();
   j["bonds"] = r.bonds;
@@ -241,7 +255,8 @@ int run_cut(const std::vector<std::string>& args) {
   out << "tbm cut: linear cutting test, " << material.law->name() << " material " << dem.name << " ("
       << table_number(dem.radius_mean * 1e3, 3) << " mm spheres, preset " << preset.name << "), S "
       << table_number(spacing_mm) << " mm, p " << table_number(penetration_mm) << " mm, v " << table_number(o.speed)
-      << " m/s\n  block " << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
+      << " m/s (" << table_number(speed_number, 3) << " v*, quasi-static up to "
+      << table_number(kQuasiStaticSpeedNumber, 3) << " v*)\n  block " << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
       << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, "
       << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n\n";
   out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sizing_json.hpp"
+#include "tbmdem/dem/cutting_speed.hpp"
 #include "tbmdem/design/evaluation_cache.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/units.hpp"
@@ -164,6 +165,10 @@ nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const Optimi
     std::fprintf(stderr, "tbm %s: local stage: %zu DEM points, %zu cuts run, the others read from the cache\n", command,
                  local.evaluated.size(), local.simulations);
     j["local"] = stage_json(local, problem.machine, true);
+    // How far from quasi-static the DEM cuts ran (cutting_speed.hpp): v/v* of the scene.
+    const double speed = dem.cutting_options(lo.start).speed;
+    j["local"]["cutter_speed_m_s"] = speed;
+    j["local"]["cutting_speed_number"] = dem::cutting_speed_number(speed, setup.inputs.material);
     for (const auto& d : local.evaluated) {
       const Evaluation c = cfm_evaluation(setup.inputs, d.evaluation.at);
       pairs.emplace_back(d.evaluation, c);
@@ -203,6 +208,17 @@ nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const Optimi
   return j;
 }
 
+namespace {
+/// ", cutter at v m/s = n v*" of a local stage (empty for a file written before the number existed).
+std::string local_speed_text(const nlohmann::ordered_json& local) {
+  if (!local.contains("cutting_speed_number")) return "";
+  const double number = local.at("cutting_speed_number").get<double>();
+  return ", cutter at " + table_number(local.at("cutter_speed_m_s").get<double>(), 3) + " m/s = " +
+         table_number(number, 3) + " v*" +
+         (number > dem::kQuasiStaticSpeedNumber ? " (not quasi-static: the DEM forces are overstated)" : "");
+}
+}  // namespace
+
 void print_optimum(std::ostream& out, const nlohmann::ordered_json& j, const char* command) {
   const auto& o = j.at("optimum");
   const auto& s = o.at("sizing");
@@ -215,7 +231,7 @@ void print_optimum(std::ostream& out, const nlohmann::ordered_json& j, const cha
     out << "  local stage   " << j.at("local").at("algorithm").get<std::string>() << " on "
         << j.at("local").at("fidelity").get<std::string>() << ", " << j.at("local").at("distinct_points").get<std::size_t>()
         << " points, " << j.at("local").at("simulations").get<std::size_t>() << " cuts run ("
-        << j.at("local").at("stop_reason").get<std::string>() << ")\n";
+        << j.at("local").at("stop_reason").get<std::string>() << ")" << local_speed_text(j.at("local")) << "\n";
   out << "  optimum from  the " << j.at("optimum_stage").get<std::string>() << " stage (" << o.at("fidelity").get<std::string>()
       << " forces)\n\n";
   auto num = [&](const char* name, double v, const std::string& unit) { print_row(out, name, table_number(v), unit); };

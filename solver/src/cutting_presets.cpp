@@ -1,14 +1,18 @@
 #include "tbmdem/dem/cutting_presets.hpp"
 
+#include "tbmdem/dem/cutting_speed.hpp"
+
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
 
 const std::vector<CuttingPreset>& cutting_presets() {
   static const std::vector<CuttingPreset> presets = {
-      {"coarse", 4.0e-3, 5.0, 0.03, "quick look and tests: 4 mm spheres, about a minute on two cores"},
-      {"paper", 0.0, 5.0, 0.12, "the paper's resolution (the material's radius, 2.7 mm for granite)"},
-      {"fine", 2.0e-3, 2.0, 0.12, "reference for error estimates: 2 mm spheres"},
+      {"coarse", 4.0e-3, 5.0, 0.0, 0.03,
+       "quick look and tests: 4 mm spheres, 5 m/s (not quasi-static: forces high), about a minute on two cores"},
+      {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.12,
+       "the paper's resolution (the material's radius, 2.7 mm for granite) at the quasi-static cutter speed"},
+      {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, "reference for error estimates: 2 mm spheres, quasi-static"},
   };
   return presets;
 }
@@ -19,6 +23,10 @@ const CuttingPreset& cutting_preset(const std::string& name) {
   std::string known;
   for (const auto& p : cutting_presets()) known += (known.empty() ? "" : ", ") + p.name;
   throw InputError("preset '" + name + "' is unknown: it must be one of " + known + ".");
+}
+
+double preset_cutter_speed(const CuttingPreset& preset, const models::DemMaterial& material) {
+  return preset.speed_number > 0.0 ? preset.speed_number * bond_strength_wave_speed(material) : preset.speed;
 }
 
 }  // namespace tbmdem::dem

@@ -52,6 +52,15 @@ inline nlohmann::json parse_json(const ProgramRun& r) {
   return nlohmann::json::parse(r.out);  // throws (fails the test) unless stdout is exactly one JSON value
 }
 
+/// As parse_json, for a run that may warn: every line on stderr must be a warning.
+inline nlohmann::json parse_json_allowing_warnings(const ProgramRun& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.err);
+  for (std::string line; std::getline(lines, line);)
+    EXPECT_NE(line.find(": warning: "), std::string::npos) << "not a warning: " << line;
+  return nlohmann::json::parse(r.out);
+}
+
 inline void expect_finite_numbers(const nlohmann::json& j, const std::string& where = "") {
   if (j.is_object()) {
     for (const auto& [k, v] : j.items()) expect_finite_numbers(v, where + "." + k);

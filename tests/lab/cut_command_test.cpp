@@ -31,7 +31,8 @@ struct SmallCutScene {
 // The JSON keys of the issue, both passes, the CSM forces beside them, the files.
 TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   const SmallCutScene scene;
-  const nlohmann::json j = parse_json(tbm(scene.args("run")));
+  const ProgramRun run = tbm(scene.args("run"));
+  const nlohmann::json j = parse_json_allowing_warnings(run);
   expect_finite_numbers(j);
   for (const char* key : {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "rolling_peak_kN",
                           "specific_energy_kWh_m3", "pass1", "broken_bonds", "particles", "steps", "wall_seconds",
@@ -43,6 +44,13 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   EXPECT_GT(j["rolling_kN"].get<double>(), 0.0);
   EXPECT_GT(j["cfm"]["normal_kN"].get<double>(), 0.0);
   EXPECT_FALSE(j["resumed"].get<bool>());
+  // The cutting speed number v/v*, v* = σ_b/√(ρ E_c) of granite-initial (the default
+  // material): 10 m/s is far from quasi-static, and stderr says so.
+  const double v_star = 33e6 / std::sqrt(2650.0 * 76.5e9);
+  EXPECT_NEAR(j["strength_wave_speed_m_s"].get<double>(), v_star, 1e-9);
+  EXPECT_NEAR(j["cutting_speed_number"].get<double>(), 10.0 / v_star, 1e-9);
+  EXPECT_FALSE(j["quasi_static"].get<bool>());
+  EXPECT_NE(run.err.find("warning: the cutter speed 10 m/s is 4.31 v*"), std::string::npos) << run.err;
   const nlohmann::json summary = nlohmann::json::parse(slurp(scene.dir / "run" / "summary.json"));
   EXPECT_EQ(summary["state_hash"], j["state_hash"]);
   const std::string forces = slurp(scene.dir / "run" / "forces.csv");
@@ -54,7 +62,7 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
 // checkpoints written as it goes, to the same bits as a plain run.
 TEST(CutCommand, ResumeWithoutCheckpointStartsFreshAndCheckpointsChangeNothing) {
   const SmallCutScene scene;
-  const nlohmann::json plain = parse_json(tbm(scene.args("plain") + " --checkpoint-minutes 0"));
+  const nlohmann::json plain = parse_json_allowing_warnings(tbm(scene.args("plain") + " --checkpoint-minutes 0"));
   const ProgramRun r = tbm(scene.args("resumed") + " --resume --checkpoint-minutes 0.002");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("no checkpoint"), std::string::npos) << r.err;

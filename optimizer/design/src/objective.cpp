@@ -76,7 +76,7 @@ dem::LinearCuttingOptions Objective::cutting_options(const DesignCase& at) const
   dem::LinearCuttingOptions o;
   o.spacing = at.spacing;
   o.penetration = at.penetration;
-  o.speed = s.speed > 0.0 ? s.speed : preset.speed;
+  o.speed = s.speed > 0.0 ? s.speed : dem::preset_cutter_speed(preset, inputs_.material);
   o.paper_block = s.paper_block;
   o.margins.steady_length = s.steady_length > 0.0 ? s.steady_length : preset.steady_length;
   o.margins.side = s.side_margin;

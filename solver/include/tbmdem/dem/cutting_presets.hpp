@@ -4,24 +4,34 @@
 // are resolution-independent by construction, so a preset may re-size a material's
 // spheres; a calibration per resolution (issue 6) makes each preset match the rock.
 // The numbers are first choices, to be re-derived from `tbm study fidelity` (issue 8).
+// A preset's cutter speed is either fixed in m/s or a cutting speed number v/v* that
+// the material turns into m/s (cutting_speed.hpp): `paper` and `fine` cut at the
+// quasi-static bound for any rock; `coarse` is the quick look at a fixed 5 m/s, whose
+// speed error is measured (docs/cut-shortcuts.md, "Cutter speed").
 
 #include <string>
 #include <vector>
+
+#include "tbmdem/models/dem_material.hpp"
 
 namespace tbmdem::dem {
 
 struct CuttingPreset {
   std::string name;
   double radius;         ///< mean sphere radius, m (0: the material's own)
-  double speed;          ///< cutter speed, m/s
+  double speed;          ///< cutter speed, m/s, when speed_number is 0
+  double speed_number;   ///< cutter speed as v/v* of the material (0: `speed` in m/s)
   double steady_length;  ///< steady part of each pass, m
   std::string purpose;
 };
 
 /// coarse (4 mm spheres, 5 m/s, 30 mm steady: a minute on two cores), paper (the
-/// material's 2.7 mm, 5 m/s, 120 mm), fine (2 mm, 2 m/s, 120 mm).
+/// material's 2.7 mm, 0.27 v*, 120 mm), fine (2 mm, 0.27 v*, 120 mm).
 const std::vector<CuttingPreset>& cutting_presets();
 /// The preset of that name; InputError naming the known ones otherwise.
 const CuttingPreset& cutting_preset(const std::string& name);
+
+/// The preset's cutter speed for this material, m/s: speed_number·v* or the fixed speed.
+double preset_cutter_speed(const CuttingPreset& preset, const models::DemMaterial& material);
 
 }  // namespace tbmdem::dem

@@ -1,0 +1,66 @@
+// The cutting speed number v/v* (issue 5): closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "tbmdem/dem/cutting_presets.hpp"
+#include "tbmdem/dem/cutting_speed.hpp"
+#include "tbmdem/models/preset_files.hpp"
+#include "test_scenes.hpp"
+
+namespace tbmdem::dem {
+namespace {
+
+// v* = σ_b/√(ρ E_c) of the shipped granite-initial: 33 MPa / √(2650 · 76.5 GPa).
+TEST(CuttingSpeed, StrengthWaveSpeedOfGraniteInitialIsTheClosedForm) {
+  const models::DemMaterial m =
+      models::load_dem_material(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data/materials/granite-initial.toml");
+  const double expected = 33e6 / std::sqrt(2650.0 * 76.5e9);
+  EXPECT_NEAR(bond_strength_wave_speed(m), expected, 1e-12 * expected);
+  EXPECT_NEAR(expected, 2.317, 0.001);
+  EXPECT_NEAR(cutting_speed_number(5.0, m), 5.0 / expected, 1e-12);
+}
+
+// The number is the cutter's travel in one sphere's contact period over the bond's
+// breaking stretch, up to √(2/3), at any sphere radius: with the engine's bond
+// stiffness k_n = E_c·πr²/(2r) and the stretch that reaches R_n = σ_b·πr² (the break
+// of BondBreakage.TensionBreaksAtFirstStepWhereNormalForceReachesStrength).
+TEST(CuttingSpeed, NumberIsTravelPerContactPeriodOverBreakingStretchAtAnyRadius) {
+  models::DemMaterial m;
+  m.bond_youngs_modulus = 60e9;
+  m.bond_tensile_strength = 25e6;
+  m.density = 2700.0;
+  const double speed = 1.7;  // m/s
+  for (const double r : {1e-3, 2.7e-3, 4e-3, 10e-3}) {
+    const double area = kPi * r * r;
+    const double kn = test::normal_stiffness(m.bond_youngs_modulus, r, 2.0 * r);
+    const double mass = m.density * 4.0 / 3.0 * kPi * r * r * r;
+    const double contact_period = std::sqrt(mass / kn);                // s
+    const double breaking_stretch = m.bond_tensile_strength * area / kn;  // m
+    EXPECT_NEAR(speed * contact_period / breaking_stretch / cutting_speed_number(speed, m), std::sqrt(2.0 / 3.0), 1e-12)
+        << "r = " << r;
+  }
+}
+
+// `paper` and `fine` cut at the quasi-static bound of any material (v = 0.27 v*, so
+// 0.626 m/s for granite-initial and faster for a stronger rock); `coarse` keeps its fixed
+// 5 m/s, which is 2.16 v* for granite-initial and reported as not quasi-static.
+TEST(CuttingSpeed, PaperAndFinePresetsCutAtTheQuasiStaticBoundOfEachMaterial) {
+  models::DemMaterial m =
+      models::load_dem_material(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data/materials/granite-initial.toml");
+  const double v_star = bond_strength_wave_speed(m);
+  for (const char* name : {"paper", "fine"}) {
+    const double v = preset_cutter_speed(cutting_preset(name), m);
+    EXPECT_NEAR(v, kQuasiStaticSpeedNumber * v_star, 1e-12) << name;
+    EXPECT_NEAR(v, 0.626, 0.001) << name;
+    EXPECT_LE(cutting_speed_number(v, m), kQuasiStaticSpeedNumber * (1 + 1e-12)) << name;
+  }
+  EXPECT_EQ(preset_cutter_speed(cutting_preset("coarse"), m), 5.0);
+  EXPECT_GT(cutting_speed_number(5.0, m), kQuasiStaticSpeedNumber);
+  m.bond_tensile_strength *= 2.0;  // twice the strength: twice v*, twice the preset's speed
+  EXPECT_NEAR(preset_cutter_speed(cutting_preset("paper"), m), 2.0 * kQuasiStaticSpeedNumber * v_star, 1e-12);
+}
+
+}  // namespace
+}  // namespace tbmdem::dem
