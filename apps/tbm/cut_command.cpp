@@ -57,6 +57,9 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
   j["rolling_se_kN"] = error_json(r.rolling);
   j["side_se_kN"] = error_json(r.side);
   j["error_batches"] = r.normal.batches;
+  // The rolling force with the prescribed spin's share of the work (F_R − T_y/R).
+  j["rolling_equivalent_kN"] = r.rolling_equivalent.mean / 1e3;
+  j["rolling_equivalent_se_kN"] = error_json(r.rolling_equivalent);
   j["normal_peak_kN"] = r.normal.maximum / 1e3;
   j["rolling_peak_kN"] = r.rolling.maximum / 1e3;
   j["normal_p95_kN"] = r.normal.percentile95 / 1e3;
@@ -270,6 +273,8 @@ int run_cut(const std::vector<std::string>& args) {
   line("rolling force F_R (mean)", r.pass1.rolling.mean / 1e3, r.pass2.rolling.mean / 1e3, cfm.rolling / 1e3, "kN");
   line("side force F_S (mean)", r.pass1.side.mean / 1e3, r.pass2.side.mean / 1e3, none, "kN");
   auto error = [&](const ForceStatistics& f) { return f.has_standard_error() ? f.standard_error / 1e3 : none; };
+  line("F_R + spin share (F_R - T/R)", r.pass1.rolling_equivalent.mean / 1e3, r.pass2.rolling_equivalent.mean / 1e3,
+       none, "kN");
   line("F_N standard error of mean", error(r.pass1.normal), error(r.pass2.normal), none, "kN");
   line("F_R standard error of mean", error(r.pass1.rolling), error(r.pass2.rolling), none, "kN");
   line("F_N peak (max / 95 %)", r.pass1.normal.maximum / 1e3, r.pass2.normal.maximum / 1e3, none, "kN");

@@ -55,7 +55,7 @@ struct CuttingState {
 };
 
 constexpr char kCutCheckpointMagic[8] = {'T', 'B', 'M', 'C', 'U', 'T', 'C', 'K'};
-constexpr std::uint32_t kCutCheckpointVersion = 1;
+constexpr std::uint32_t kCutCheckpointVersion = 2;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -399,10 +399,11 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       std::size_t since_progress = 0;
       while (tool.lowest_point().x() < x_end) {
         Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-        double weight = 0.0;
+        double weight = 0.0, spin_torque = 0.0;
         std::size_t contacts = 0;
         sim.run(o.sample_every, [&](const Simulation& s) {
           force += tool.loads().force;
+          spin_torque += tool.loads().torque.y();
           contacts = tool.loads().contacts;
           // Where the cutter touches: contact points weighted by their force.
           const auto& bp = s.boundary_pairs();
@@ -415,11 +416,13 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
           }
         });
         force /= double(o.sample_every);
+        spin_torque /= double(o.sample_every);
         const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
         const BondCounts b = sim.bond_counts();
         state.history.push_back({pass, sim.time(),
                                  tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() * double(o.sample_every),
-                                 force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z()});
+                                 force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z(),
+                                 spin_torque});
         since_progress += o.sample_every;
         if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= state.next_frame) {
           o.frame(sim, tool, pass);
@@ -456,11 +459,12 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       const std::vector<ForceSample> samples(state.history.begin() + std::ptrdiff_t(state.first_sample),
                                              state.history.end());
       const auto [a, b] = find_steady_part(samples, chord, L);
-      std::vector<double> fn, fr, fs;
+      std::vector<double> fn, fr, fs, fe;
       for (std::size_t k = a; k < b; ++k) {
         fn.push_back(samples[k].normal);
         fr.push_back(samples[k].rolling);
         fs.push_back(samples[k].side);
+        fe.push_back(samples[k].rolling - samples[k].spin_torque / tool.radius());  // ω = v/R
       }
       // Samples per standard-error batch: a quarter chord of travel (samples are evenly spaced).
       std::size_t batch = 1;
@@ -472,6 +476,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       r.normal = force_statistics(fn, batch);
       r.rolling = force_statistics(fr, batch);
       r.side = force_statistics(fs, batch);
+      r.rolling_equivalent = force_statistics(fe, batch);
       r.steady_samples = b - a;
       if (b > a) {
         r.steady_from = samples[a].cutter_x;

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -99,6 +100,33 @@ TEST(LinearCutting, ForcesPointAsTheFrameSaysAndTheContactIsAheadOfTheLowestPoin
 }
 
 // Deeper cuts need more force (paper Figs. 17–18).
+// Energy balance of the cutter. Its spin is prescribed (ω = v/R about +y), so the power
+// it puts into the rock is F_R·v − T_y·ω = (F_R − T_y/R)·v at every step; each force
+// sample is the mean over its steps, which advance the cutter v·Δt each, so
+// Σ (F_R − T_y/R)·v·Δt·n over a pass's samples is the cutter's work of the pass, to
+// rounding. F_R alone misses the spin's share.
+TEST(LinearCutting, EquivalentRollingForceTimesTravelIsTheCuttersWork) {
+  const LinearCuttingOptions o = scene(0.004);
+  const auto r = cut(rock(true), o);
+  const double R = 0.5 * small_cutter().diameter;
+  const double travel_per_sample = o.speed * r.time_step * double(o.sample_every);
+  for (int pass : {1, 2}) {
+    double equivalent_work = 0.0, rolling_work = 0.0;
+    for (const auto& s : r.history)
+      if (s.pass == pass) {
+        equivalent_work += (s.rolling - s.spin_torque / R) * travel_per_sample;
+        rolling_work += s.rolling * travel_per_sample;
+      }
+    const PassResult& p = pass == 1 ? r.pass1 : r.pass2;
+    std::printf("pass %d: cutter work %.3f J, (F_R - T/R)·x %.3f J, F_R·x %.3f J; steady F_R %.3f kN, "
+                "F_R - T/R %.3f kN\n", pass, p.cutter_work, equivalent_work, rolling_work, p.rolling.mean / 1e3,
+                p.rolling_equivalent.mean / 1e3);
+    ASSERT_GT(p.cutter_work, 0.0);
+    EXPECT_NEAR(equivalent_work / p.cutter_work, 1.0, 1e-6) << pass;
+    EXPECT_GT(std::abs(rolling_work - p.cutter_work), 1e-3 * p.cutter_work) << "the spin does work too";
+  }
+}
+
 TEST(LinearCutting, MeanForcesRiseWithPenetration) {
   LinearCuttingOptions shallow = scene(0.002), deep = scene(0.005);
   shallow.second_pass = deep.second_pass = false;

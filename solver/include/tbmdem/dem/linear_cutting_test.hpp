@@ -102,10 +102,17 @@ struct ForceSample {
   std::size_t contacts; ///< spheres touching the cutter
   double contact_dx;    ///< force-weighted mean contact point, x relative to the lowest point, m
   double contact_z;     ///< its height, m (the rock's top is z = 0)
+  /// T_y, N·m: the rock's moment on the disc about its axle (mean over the sample's steps).
+  /// The spin is prescribed (ω = v/R), so this is what holds it there; a free disc has none.
+  double spin_torque;
 };
 
 struct PassResult {
   ForceStatistics normal, rolling, side;
+  /// F_R − T_y/R, N: the rolling force that alone would do the cutter's work, i.e. with the
+  /// prescribed spin's share (T_y·ω = T_y·v/R) added — what a free-rolling disc's load cell
+  /// would read if the rock responded alike. Its integral over a pass is the cutter's work.
+  ForceStatistics rolling_equivalent;
   double steady_from = 0.0, steady_to = 0.0;  ///< x of the cutter's lowest point, m
   std::size_t steady_samples = 0;
   double specific_energy = 0.0;        ///< SE = mean F_R/(p S), J/m³ (eq. 1)
