@@ -25,9 +25,9 @@ double cutting_speed_number(double speed, const models::DemMaterial& material);
 
 /// The largest speed number taken as quasi-static for a cut: the coarse paper case (three
 /// seeds at 5 … 0.625 m/s, two at 0.3125 m/s; docs/cut-shortcuts.md, "Cutter speed")
-/// lost 25 % of its pass work and 40 % of its relieved F_N from 2.16 to 1.08 v*, and from
-/// 0.27 to 0.135 v* only 4 % of its work and 5 % of F_N (F_R 15 %, within its noise less
-/// clearly). The virtual laboratory is stricter: UCS rises 5 % between 0.047 and 0.093 v*
+/// lost 25 % of its pass work and ~40 % of its relieved F_N from 2.16 to 1.08 v*, and from
+/// 0.27 to 0.135 v* only 4 % of its work and 5 % of F_N (seeds 1–2; F_R still lost 15 %
+/// and the unrelieved F_N 20 %, so the bound is provisional). The virtual laboratory is stricter: UCS rises 5 % between 0.047 and 0.093 v*
 /// of platen closing speed (docs/fidelity.md), where the whole specimen must equilibrate.
 inline constexpr double kQuasiStaticSpeedNumber = 0.27;
 
