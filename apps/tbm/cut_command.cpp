@@ -84,6 +84,7 @@ int run_cut(const std::vector<std::string>& args) {
   RockFlags rock_flags;
   CutterFlags cutter_flags;
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
+  double time_step_safety = LinearCuttingOptions{}.safety_factor;
   double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
@@ -118,6 +119,8 @@ int run_cut(const std::vector<std::string>& args) {
       ("vtk-every-mm", po::value(&vtk_every_mm),
        "with --out: ParaView frames (DIR/vtk/*.pvd: spheres with damage and displacement, cracks, the cutter) every\n"
        "X mm of cutter travel (0: the start and the end of each pass only)")
+      ("time-step-safety", po::value(&time_step_safety)->default_value(time_step_safety),
+       "time step as a fraction of the estimated critical step, in (0, 1] (a fidelity knob: measure it)")
       ("checkpoint-minutes", po::value(&checkpoint_minutes)->default_value(checkpoint_minutes),
        "with --out: write DIR/cut.checkpoint every M minutes of wall time (0: never); removed when the cut ends")
       ("resume", po::bool_switch(&resume), "with --out: continue from DIR/cut.checkpoint (bitwise the same result)")
@@ -148,6 +151,8 @@ int run_cut(const std::vector<std::string>& args) {
   if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(side_mm);
   if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
   o.sleeping = !no_sleep;
+  require_in_range("--time-step-safety", time_step_safety, 0.0, 1.0, false, true);
+  o.safety_factor = time_step_safety;
   o.gravity = !no_gravity;
   o.seed = seed;
   std::unique_ptr<VtkFrameSeries> frames;
@@ -226,6 +231,7 @@ int run_cut(const std::vector<std::string>& args) {
   j["cuts_y_mm"] = {r.first_cut_y * 1e3, r.second_cut_y * 1e3};
   j["steps"] = r.steps;
   j["time_step_s"] = r.time_step;
+  j["time_step_safety"] = o.safety_factor;
   j["threads"] = threads;
   j["seed"] = seed;
   j["packing_seconds"] = r.packing_seconds;

@@ -80,4 +80,8 @@ TEST(CutCommand, BadInputIsRefusedWithOneSentence) {
                  "tbm cut: --checkpoint-minutes = -1 is not allowed");
   expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --preset huge"), "tbm cut:");
   expect_refused(tbm("cut --spacing-mm 80"), "tbm cut:");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --time-step-safety 1.2"),
+                 "tbm cut: --time-step-safety = 1.2 is not allowed");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --time-step-safety 0"),
+                 "tbm cut: --time-step-safety = 0 is not allowed");
 }
