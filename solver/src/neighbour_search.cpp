@@ -232,6 +232,9 @@ void build_gather_slots(std::size_t n, PairList& pairs) {
     const std::uint32_t i = pairs.i[q];
     pairs.slot[std::size_t(i) * k_max + fill[i]++] = std::uint32_t(q) << 1;
   }
+  pairs.group_slots.assign((n + kGatherGroup - 1) / kGatherGroup, 0);
+  for (std::size_t k = 0; k < n; ++k)
+    pairs.group_slots[k / kGatherGroup] = std::max(pairs.group_slots[k / kGatherGroup], fill[k]);
 }
 
 void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairList& bp, double skin) {

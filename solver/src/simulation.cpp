@@ -388,6 +388,7 @@ void Simulation::gather() {
   const std::size_t n = p.size();
   const std::uint32_t K = pairs_.slots_per_particle;
   const std::uint32_t* __restrict slot = pairs_.slot.data();
+  const std::uint32_t* __restrict group_slots = pairs_.group_slots.data();
   const double* __restrict FX = pairs_.fx.data();
   const double* __restrict FY = pairs_.fy.data();
   const double* __restrict FZ = pairs_.fz.data();
@@ -415,12 +416,16 @@ void Simulation::gather() {
     // Sleeping, fixed and removed spheres are not integrated: their sums can wait
     // (a fixed sphere's reported reaction is then that of its last awake step).
     if (skip && dormant_particle_chunk_[begin / kSleepChunk]) continue;
-    // Vectorized across spheres: each lane sums its own slots in slot order.
+    // Vectorized across the spheres of a group: each lane sums its own slots in slot
+    // order, up to the most any sphere of the group uses (the rest are padding).
+    for (std::size_t g = begin; g < end; g += kGatherGroup) {
+    const std::size_t g_end = std::min(end, g + kGatherGroup);
+    const std::uint32_t used = group_slots[g / kGatherGroup];
 #pragma omp simd
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t i = g; i < g_end; ++i) {
       const std::uint32_t* s = slot + i * K;
       double fx = 0.0, fy = 0.0, fz = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
-      for (std::uint32_t k = 0; k < K; ++k) {
+      for (std::uint32_t k = 0; k < used; ++k) {
         const std::uint32_t e = s[k];
         const std::uint32_t q = e >> 1;
         const double sign = 1.0 - 2.0 * double(e & 1u);  // j receives −F
@@ -444,10 +449,10 @@ void Simulation::gather() {
     if (!moments) continue;
     // Bond moments: +M on i, −M on j, summed in the same slot order.
 #pragma omp simd
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t i = g; i < g_end; ++i) {
       const std::uint32_t* s = slot + i * K;
       double mx = 0.0, my = 0.0, mz = 0.0;
-      for (std::uint32_t k = 0; k < K; ++k) {
+      for (std::uint32_t k = 0; k < used; ++k) {
         const std::uint32_t e = s[k];
         const std::uint32_t q = e >> 1;
         const double sign = 1.0 - 2.0 * double(e & 1u);
@@ -458,6 +463,7 @@ void Simulation::gather() {
       ptx[i] += mx;
       pty[i] += my;
       ptz[i] += mz;
+    }
     }
    }
   });

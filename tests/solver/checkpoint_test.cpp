@@ -120,6 +120,7 @@ void expect_identical(const Simulation& a, const Simulation& b, const std::strin
   TBMDEM_SAME(r, t, sy);
   TBMDEM_SAME(r, t, sz);
   TBMDEM_SAME(r, t, slot);
+  TBMDEM_SAME(r, t, group_slots);
   EXPECT_EQ(r.slots_per_particle, t.slots_per_particle);
   EXPECT_EQ(r.rotational, t.rotational);
   TBMDEM_SAME(r, t, twist);

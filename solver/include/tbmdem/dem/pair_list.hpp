@@ -16,6 +16,9 @@ enum class BreakMode : std::uint8_t { None = 0, Tension = 1, Shear = 2 };
 /// depend on the thread count, which keeps results bitwise identical.
 inline constexpr std::size_t kPairBlock = 1024;
 
+/// Particles gathered together (one SIMD group of lanes) that share a slot count.
+inline constexpr std::size_t kGatherGroup = 8;
+
 /// Particle–particle pairs.
 struct PairList {
   std::vector<std::uint32_t> i, j;       ///< particle slots, i < j
@@ -41,6 +44,10 @@ struct PairList {
   // side = 1 when the particle is the pair's j. Unused slots point at the zero entry.
   std::uint32_t slots_per_particle = 0;
   std::vector<std::uint32_t> slot;
+  /// Per group of kGatherGroup consecutive particles, the most slots any of them
+  /// uses: the gather stops there, since the rest of the group's slots are padding
+  /// (adding their +0.0 changes no sum, so the result is the same bits).
+  std::vector<std::uint32_t> group_slots;
 
   std::size_t size() const { return i.size(); }
   std::size_t blocks() const { return (size() + kPairBlock - 1) / kPairBlock; }
