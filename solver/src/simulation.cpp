@@ -29,8 +29,12 @@ double seconds_since(Clock::time_point& t) {
   return s;
 }
 
-/// body(block, begin, end) over fixed blocks of [0, n), statically split over the
-/// threads (the same thread keeps the same particles from stage to stage).
+/// body(block, begin, end) over fixed blocks of [0, n), one block per task, taken by
+/// whichever thread is free. The blocks' bounds never depend on the threads, and every
+/// body writes only its own block's elements and sums (added up in block order
+/// afterwards), so which thread ran a block changes no bit. Dynamic, not a static split
+/// of the index range: with sleeping, the awake spheres and their pairs sit together
+/// near the cutter, and a static split handed them all to one thread.
 template <class Body>
 void for_blocks(std::size_t n, std::size_t block, Body&& body) {
   const std::size_t blocks = (n + block - 1) / block;
@@ -39,7 +43,7 @@ void for_blocks(std::size_t n, std::size_t block, Body&& body) {
       [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t b = r.begin(); b < r.end(); ++b) body(b, b * block, std::min(n, (b + 1) * block));
       },
-      tbb::static_partitioner());
+      tbb::simple_partitioner());
 }
 
 }  // namespace
