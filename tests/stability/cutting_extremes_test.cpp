@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "common/small_cutting_scene.hpp"
+#include "tbmdem/dem/cutting_speed.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -173,14 +174,21 @@ TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
   }
 }
 
-// A cutter 100 times slower than the scene's 10 m/s (the quasi-static limit) against
-// the default's packing-seed scatter (3 seeds): the means must agree within twice the
-// seeds' standard deviation. 100 times the steps: a benchmark, not a test — run by
-// tests/benchmarks/slow_cutter.sh (TBMDEM_SLOW_FACTOR=10 for a quicker look).
+// A cutter 100 times slower than the default against the default's packing-seed
+// scatter (3 seeds): the means must agree within twice the seeds' standard deviation.
+// The default is the presets' quasi-static speed, 0.27 v* (0.627 m/s for this rock,
+// cutting_speed.hpp); the scene's own 10 m/s (4.3 v*) is not quasi-static and fails
+// this check (docs/cut-shortcuts.md). 100 times the steps: a benchmark, not a test —
+// run by tests/benchmarks/slow_cutter.sh (TBMDEM_SLOW_FACTOR=10 for a quicker look,
+// TBMDEM_SLOW_BASE_M_S for another default speed).
 TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatter) {
   const char* env = std::getenv("TBMDEM_SLOW_FACTOR");
   const double factor = env ? std::atof(env) : 100.0;
+  const char* base = std::getenv("TBMDEM_SLOW_BASE_M_S");
+  constexpr double kBondStrength = 33e6, kBondModulus = 76.5e9;  // small_scene_rock(), Pa
+  const double v_star = kBondStrength / std::sqrt(rock().assembly.density * kBondModulus);
   LinearCuttingOptions o = scene(0.03, 0.004);
+  o.speed = base && *base ? std::atof(base) : kQuasiStaticSpeedNumber * v_star;
   o.second_pass = false;
   o.margins.steady_length = 0.02;
   double sum_n = 0.0, sum_r = 0.0, sq_n = 0.0, sq_r = 0.0, wall = 0.0;
