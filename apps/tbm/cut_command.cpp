@@ -84,7 +84,7 @@ int run_cut(const std::vector<std::string>& args) {
   RockFlags rock_flags;
   CutterFlags cutter_flags;
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
-  double time_step_safety = LinearCuttingOptions{}.safety_factor;
+  double time_step_safety = 0.0;
   double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
@@ -105,7 +105,8 @@ int run_cut(const std::vector<std::string>& args) {
       ("penetration-mm", po::value(&penetration_mm)->required(), "penetration p, mm (required)")
       ("preset", po::value(&preset_name)->default_value(preset_name),
        "fidelity: coarse (4 mm spheres, 5 m/s: a minute, forces overstated), paper (the material's radius at the "
-       "quasi-static 0.27 v*: an estimated 1-1.5 h at S 80, p 6 on two cores) or fine (2 mm spheres, 0.27 v*)")
+       "quasi-static 0.27 v*, dt 0.8 dt_crit: 29 min at S 80, p 6 with a 30 mm base on two cores, ~40 min with the "
+       "default 45 mm) or fine (2 mm spheres, 0.27 v*)")
       ("speed-m-s", po::value(&speed), "cutter speed, m/s (default: the preset's)")
       ("block", po::value(&block)->default_value(block), "auto (sized from the scene) or paper (0.4 x 0.2 x 0.05 m)")
       ("steady-mm", po::value(&steady_mm), "steady length of each pass, mm (auto block; default: the preset's)")
@@ -119,8 +120,9 @@ int run_cut(const std::vector<std::string>& args) {
       ("vtk-every-mm", po::value(&vtk_every_mm),
        "with --out: ParaView frames (DIR/vtk/*.pvd: spheres with damage and displacement, cracks, the cutter) every\n"
        "X mm of cutter travel (0: the start and the end of each pass only)")
-      ("time-step-safety", po::value(&time_step_safety)->default_value(time_step_safety),
-       "time step as a fraction of the estimated critical step, in (0, 1] (a fidelity knob: measure it)")
+      ("time-step-safety", po::value(&time_step_safety),
+       "time step as a fraction of the estimated critical step, in (0, 1] (default: the preset's, 0.5 coarse, "
+       "0.8 paper and fine; a fidelity knob: docs/cut-shortcuts.md)")
       ("checkpoint-minutes", po::value(&checkpoint_minutes)->default_value(checkpoint_minutes),
        "with --out: write DIR/cut.checkpoint every M minutes of wall time (0: never); removed when the cut ends")
       ("resume", po::bool_switch(&resume), "with --out: continue from DIR/cut.checkpoint (bitwise the same result)")
@@ -151,8 +153,8 @@ int run_cut(const std::vector<std::string>& args) {
   if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(side_mm);
   if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
   o.sleeping = !no_sleep;
-  require_in_range("--time-step-safety", time_step_safety, 0.0, 1.0, false, true);
-  o.safety_factor = time_step_safety;
+  if (vm.count("time-step-safety")) require_in_range("--time-step-safety", time_step_safety, 0.0, 1.0, false, true);
+  o.safety_factor = vm.count("time-step-safety") ? time_step_safety : preset.safety_factor;
   o.gravity = !no_gravity;
   o.seed = seed;
   std::unique_ptr<VtkFrameSeries> frames;

@@ -174,7 +174,7 @@ void report_run(const FidelityRun& r, std::size_t k, std::size_t n) {
 int run_fidelity(const std::vector<std::string>& args) {
   std::string material_file = kDefaultMaterial, preset_name = "coarse", case_text = "80,6", out_dir;
   std::string calibrated = "granite-coarse,granite-paper,granite-fine", knobs_text = "all";
-  std::string radii_text, safety_text = "0.25,0.8", speeds_text, dampings_text = "0.5,0.85",
+  std::string radii_text, safety_text, speeds_text, dampings_text = "0.5,0.85",
               margins_text = "0.5,1.5", steady_text;
   std::size_t seeds = 3;
   double steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
@@ -199,7 +199,7 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("knobs", po::value(&knobs_text)->default_value(knobs_text),
        "all, or some of radius,safety,speed,damping,margins,sleeping,steady")
       ("radii-mm", po::value(&radii_text), "other sphere radii, mm (default: the reference's x 1.25, 0.8, 0.675)")
-      ("safety-factors", po::value(&safety_text)->default_value(safety_text), "other Δt/Δt_crit")
+      ("safety-factors", po::value(&safety_text), "other Δt/Δt_crit (default: the reference's x 0.5 and x 1.6, at most 0.95)")
       ("speeds-m-s", po::value(&speeds_text), "other cutter speeds, m/s (default: the reference's x 0.5, 2)")
       ("dampings", po::value(&dampings_text)->default_value(dampings_text), "other local damping α")
       ("margin-factors", po::value(&margins_text)->default_value(margins_text), "side and below margins x these")
@@ -249,6 +249,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   ref.spacing = models::units::from_mm(sp[0]);
   ref.penetration = models::units::from_mm(sp[1]);
   ref.speed = preset_cutter_speed(preset, base);
+  ref.safety_factor = preset.safety_factor;
   ref.margins.steady_length = vm.count("reference-steady-mm") ? models::units::from_mm(steady_mm) : preset.steady_length;
   if (vm.count("reference-side-margin-mm")) ref.margins.side = models::units::from_mm(side_mm);
   if (vm.count("reference-depth-margin-mm")) ref.margins.below = models::units::from_mm(below_mm);
@@ -273,7 +274,9 @@ int run_fidelity(const std::vector<std::string>& args) {
     if (!radii_text.empty())
       for (double& r : o.radii) r = models::units::from_mm(r);
   }
-  if (wants("safety")) o.safety_factors = number_list(safety_text, "--safety-factors");
+  if (wants("safety"))
+    o.safety_factors = safety_text.empty() ? std::vector<double>{0.5 * ref.safety_factor, std::min(0.95, 1.6 * ref.safety_factor)}
+                                           : number_list(safety_text, "--safety-factors");
   if (wants("speed")) o.speeds = speeds_text.empty() ? scaled(ref.speed, {0.5, 2.0}) : number_list(speeds_text, "--speeds-m-s");
   if (wants("damping")) o.dampings = number_list(dampings_text, "--dampings");
   if (wants("margins")) o.margin_factors = number_list(margins_text, "--margin-factors");

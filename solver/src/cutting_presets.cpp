@@ -7,12 +7,19 @@
 namespace tbmdem::dem {
 
 const std::vector<CuttingPreset>& cutting_presets() {
+  // Δt: 0.8 Δt_crit against 0.5 at the quasi-static speed, for 1.6× fewer steps: the
+  // paper case's pass work −1.6 % and its mean forces within one standard error; three
+  // seeds of the coarse paper case within their scatter (pass work +1.4 %; mean F_N
+  // +8 %, F_R +15 % against seed sds of 6 % and 35 %) — docs/cut-shortcuts.md. coarse
+  // keeps 0.5, the figures its users and tests have compared since session 1 (at 5 m/s
+  // its speed error dwarfs Δt's).
   static const std::vector<CuttingPreset> presets = {
-      {"coarse", 4.0e-3, 5.0, 0.0, 0.03,
+      {"coarse", 4.0e-3, 5.0, 0.0, 0.03, 0.5,
        "quick look and tests: 4 mm spheres, 5 m/s (not quasi-static: forces high), about a minute on two cores"},
-      {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.12,
+      {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.12, 0.8,
        "the paper's resolution (the material's radius, 2.7 mm for granite) at the quasi-static cutter speed"},
-      {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, "reference for error estimates: 2 mm spheres, quasi-static"},
+      {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, 0.8,
+       "reference for error estimates: 2 mm spheres, quasi-static"},
   };
   return presets;
 }

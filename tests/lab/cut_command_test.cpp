@@ -51,6 +51,8 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   EXPECT_NEAR(j["cutting_speed_number"].get<double>(), 10.0 / v_star, 1e-9);
   EXPECT_FALSE(j["quasi_static"].get<bool>());
   EXPECT_NE(run.err.find("warning: the cutter speed 10 m/s is 4.31 v*"), std::string::npos) << run.err;
+  // Δt: the coarse preset's 0.5 Δt_crit without --time-step-safety.
+  EXPECT_EQ(j["time_step_safety"].get<double>(), 0.5);
   const nlohmann::json summary = nlohmann::json::parse(slurp(scene.dir / "run" / "summary.json"));
   EXPECT_EQ(summary["state_hash"], j["state_hash"]);
   const std::string forces = slurp(scene.dir / "run" / "forces.csv");

@@ -62,5 +62,18 @@ TEST(CuttingSpeed, PaperAndFinePresetsCutAtTheQuasiStaticBoundOfEachMaterial) {
   EXPECT_NEAR(preset_cutter_speed(cutting_preset("paper"), m), 2.0 * kQuasiStaticSpeedNumber * v_star, 1e-12);
 }
 
+// The presets' time steps (docs/cut-shortcuts.md, "The quasi-static paper case"): 0.8
+// Δt_crit where the cut is quasi-static, 0.5 for the quick look; all below the 0.95 at
+// which a bonded block is shown to stay bounded (TimeStepLimit tests).
+TEST(CuttingSpeed, QuasiStaticPresetsStepAtEightTenthsOfTheCriticalStep) {
+  EXPECT_EQ(cutting_preset("coarse").safety_factor, 0.5);
+  EXPECT_EQ(cutting_preset("paper").safety_factor, 0.8);
+  EXPECT_EQ(cutting_preset("fine").safety_factor, 0.8);
+  for (const auto& p : cutting_presets()) {
+    EXPECT_GT(p.safety_factor, 0.0) << p.name;
+    EXPECT_LE(p.safety_factor, 0.95) << p.name;
+  }
+}
+
 }  // namespace
 }  // namespace tbmdem::dem

@@ -77,6 +77,7 @@ dem::LinearCuttingOptions Objective::cutting_options(const DesignCase& at) const
   o.spacing = at.spacing;
   o.penetration = at.penetration;
   o.speed = s.speed > 0.0 ? s.speed : dem::preset_cutter_speed(preset, inputs_.material);
+  o.safety_factor = preset.safety_factor;
   o.paper_block = s.paper_block;
   o.margins.steady_length = s.steady_length > 0.0 ? s.steady_length : preset.steady_length;
   o.margins.side = s.side_margin;

@@ -22,11 +22,13 @@ struct CuttingPreset {
   double speed;          ///< cutter speed, m/s, when speed_number is 0
   double speed_number;   ///< cutter speed as v/v* of the material (0: `speed` in m/s)
   double steady_length;  ///< steady part of each pass, m
+  double safety_factor;  ///< Δt / Δt_crit (docs/cut-shortcuts.md, "The quasi-static paper case")
   std::string purpose;
 };
 
-/// coarse (4 mm spheres, 5 m/s, 30 mm steady: a minute on two cores), paper (the
-/// material's 2.7 mm, 0.27 v*, 120 mm), fine (2 mm, 0.27 v*, 120 mm).
+/// coarse (4 mm spheres, 5 m/s, 30 mm steady, Δt 0.5 Δt_crit: a minute on two cores),
+/// paper (the material's 2.7 mm, 0.27 v*, 120 mm, Δt 0.8 Δt_crit), fine (2 mm, 0.27 v*,
+/// 120 mm, 0.8).
 const std::vector<CuttingPreset>& cutting_presets();
 /// The preset of that name; InputError naming the known ones otherwise.
 const CuttingPreset& cutting_preset(const std::string& name);
