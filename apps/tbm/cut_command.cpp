@@ -145,16 +145,19 @@ int run_cut(const std::vector<std::string>& args) {
   const LabMaterial material = make_lab_material(dem);
 
   LinearCuttingOptions o;
+  apply_cutting_preset(preset, dem, o);
   o.spacing = models::units::from_mm(spacing_mm);
   o.penetration = models::units::from_mm(penetration_mm);
-  o.speed = vm.count("speed-m-s") ? speed : preset_cutter_speed(preset, dem);
+  if (vm.count("speed-m-s")) o.speed = speed;
   o.paper_block = block == "paper";
-  o.margins.steady_length = vm.count("steady-mm") ? models::units::from_mm(steady_mm) : preset.steady_length;
+  if (vm.count("steady-mm")) o.margins.steady_length = models::units::from_mm(steady_mm);
   if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(side_mm);
   if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
   o.sleeping = !no_sleep;
-  if (vm.count("time-step-safety")) require_in_range("--time-step-safety", time_step_safety, 0.0, 1.0, false, true);
-  o.safety_factor = vm.count("time-step-safety") ? time_step_safety : preset.safety_factor;
+  if (vm.count("time-step-safety")) {
+    require_in_range("--time-step-safety", time_step_safety, 0.0, 1.0, false, true);
+    o.safety_factor = time_step_safety;
+  }
   o.gravity = !no_gravity;
   o.seed = seed;
   std::unique_ptr<VtkFrameSeries> frames;

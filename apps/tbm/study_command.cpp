@@ -248,9 +248,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   LinearCuttingOptions& ref = o.reference;
   ref.spacing = models::units::from_mm(sp[0]);
   ref.penetration = models::units::from_mm(sp[1]);
-  ref.speed = preset_cutter_speed(preset, base);
-  ref.safety_factor = preset.safety_factor;
-  ref.margins.steady_length = vm.count("reference-steady-mm") ? models::units::from_mm(steady_mm) : preset.steady_length;
+  apply_cutting_preset(preset, base, ref);
+  if (vm.count("reference-steady-mm")) ref.margins.steady_length = models::units::from_mm(steady_mm);
   if (vm.count("reference-side-margin-mm")) ref.margins.side = models::units::from_mm(side_mm);
   if (vm.count("reference-depth-margin-mm")) ref.margins.below = models::units::from_mm(below_mm);
   ref.second_pass = !single_pass;

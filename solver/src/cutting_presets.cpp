@@ -1,6 +1,7 @@
 #include "tbmdem/dem/cutting_presets.hpp"
 
 #include "tbmdem/dem/cutting_speed.hpp"
+#include "tbmdem/dem/linear_cutting_test.hpp"
 
 #include "tbmdem/models/validation.hpp"
 
@@ -34,6 +35,13 @@ const CuttingPreset& cutting_preset(const std::string& name) {
 
 double preset_cutter_speed(const CuttingPreset& preset, const models::DemMaterial& material) {
   return preset.speed_number > 0.0 ? preset.speed_number * bond_strength_wave_speed(material) : preset.speed;
+}
+
+void apply_cutting_preset(const CuttingPreset& preset, const models::DemMaterial& material,
+                          LinearCuttingOptions& options) {
+  options.speed = preset_cutter_speed(preset, material);
+  options.margins.steady_length = preset.steady_length;
+  options.safety_factor = preset.safety_factor;
 }
 
 }  // namespace tbmdem::dem

@@ -414,62 +414,60 @@ void Simulation::gather() {
   const double* __restrict MY = pairs_.my.data();
   const double* __restrict MZ = pairs_.mz.data();
   const bool skip = options_.sleep.enabled && !dormant_particle_chunk_.empty();
+  static_assert(kSleepChunk % kGatherGroup == 0, "a gather group lies in one sleep chunk");
   for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t block_begin, std::size_t block_end) {
-   for (std::size_t begin = block_begin; begin < block_end; begin += kSleepChunk) {
-    const std::size_t end = std::min(block_end, begin + kSleepChunk);
-    // Sleeping, fixed and removed spheres are not integrated: their sums can wait
-    // (a fixed sphere's reported reaction is then that of its last awake step).
-    if (skip && dormant_particle_chunk_[begin / kSleepChunk]) continue;
-    // Vectorized across the spheres of a group: each lane sums its own slots in slot
-    // order, up to the most any sphere of the group uses (the rest are padding).
-    for (std::size_t g = begin; g < end; g += kGatherGroup) {
-    const std::size_t g_end = std::min(end, g + kGatherGroup);
-    const std::uint32_t used = group_slots[g / kGatherGroup];
+    for (std::size_t g = block_begin; g < block_end; g += kGatherGroup) {
+      // Sleeping, fixed and removed spheres are not integrated: their sums can wait
+      // (a fixed sphere's reported reaction is then that of its last awake step).
+      if (skip && dormant_particle_chunk_[g / kSleepChunk]) continue;
+      const std::size_t g_end = std::min(block_end, g + kGatherGroup);
+      // Vectorized across the spheres of a group: each lane sums its own slots in slot
+      // order, up to the most any sphere of the group uses (the rest are padding).
+      const std::uint32_t used = group_slots[g / kGatherGroup];
 #pragma omp simd
-    for (std::size_t i = g; i < g_end; ++i) {
-      const std::uint32_t* s = slot + i * K;
-      double fx = 0.0, fy = 0.0, fz = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
-      for (std::uint32_t k = 0; k < used; ++k) {
-        const std::uint32_t e = s[k];
-        const std::uint32_t q = e >> 1;
-        const double sign = 1.0 - 2.0 * double(e & 1u);  // j receives −F
-        fx += sign * FX[q];
-        fy += sign * FY[q];
-        fz += sign * FZ[q];
-        sx += SX[q];
-        sy += SY[q];
-        sz += SZ[q];
+      for (std::size_t i = g; i < g_end; ++i) {
+        const std::uint32_t* s = slot + i * K;
+        double fx = 0.0, fy = 0.0, fz = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
+        for (std::uint32_t k = 0; k < used; ++k) {
+          const std::uint32_t e = s[k];
+          const std::uint32_t q = e >> 1;
+          const double sign = 1.0 - 2.0 * double(e & 1u);  // j receives −F
+          fx += sign * FX[q];
+          fy += sign * FY[q];
+          fz += sign * FZ[q];
+          sx += SX[q];
+          sy += SY[q];
+          sz += SZ[q];
+        }
+        const bool free = motion[i] == std::uint8_t(Motion::Free);
+        const double m = free ? mass[i] : 0.0;  // gravity acts on free spheres only
+        pfx[i] = fx + m * gx;
+        pfy[i] = fy + m * gy;
+        pfz[i] = fz + m * gz;
+        const double r = radius[i];
+        ptx[i] = r * sx;
+        pty[i] = r * sy;
+        ptz[i] = r * sz;
       }
-      const bool free = motion[i] == std::uint8_t(Motion::Free);
-      const double m = free ? mass[i] : 0.0;  // gravity acts on free spheres only
-      pfx[i] = fx + m * gx;
-      pfy[i] = fy + m * gy;
-      pfz[i] = fz + m * gz;
-      const double r = radius[i];
-      ptx[i] = r * sx;
-      pty[i] = r * sy;
-      ptz[i] = r * sz;
-    }
-    if (!moments) continue;
-    // Bond moments: +M on i, −M on j, summed in the same slot order.
+      if (!moments) continue;
+      // Bond moments: +M on i, −M on j, summed in the same slot order.
 #pragma omp simd
-    for (std::size_t i = g; i < g_end; ++i) {
-      const std::uint32_t* s = slot + i * K;
-      double mx = 0.0, my = 0.0, mz = 0.0;
-      for (std::uint32_t k = 0; k < used; ++k) {
-        const std::uint32_t e = s[k];
-        const std::uint32_t q = e >> 1;
-        const double sign = 1.0 - 2.0 * double(e & 1u);
-        mx += sign * MX[q];
-        my += sign * MY[q];
-        mz += sign * MZ[q];
+      for (std::size_t i = g; i < g_end; ++i) {
+        const std::uint32_t* s = slot + i * K;
+        double mx = 0.0, my = 0.0, mz = 0.0;
+        for (std::uint32_t k = 0; k < used; ++k) {
+          const std::uint32_t e = s[k];
+          const std::uint32_t q = e >> 1;
+          const double sign = 1.0 - 2.0 * double(e & 1u);
+          mx += sign * MX[q];
+          my += sign * MY[q];
+          mz += sign * MZ[q];
+        }
+        ptx[i] += mx;
+        pty[i] += my;
+        ptz[i] += mz;
       }
-      ptx[i] += mx;
-      pty[i] += my;
-      ptz[i] += mz;
     }
-    }
-   }
   });
   // Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
   const auto& bp = boundary_pairs_;

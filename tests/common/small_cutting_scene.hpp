@@ -22,13 +22,18 @@ inline models::DiscCutter small_cutter() {
   return c;
 }
 
+/// granite-initial's bond modulus E_c and tensile strength σ_b, Pa.
+inline constexpr double kSmallSceneBondModulus = 76.5e9, kSmallSceneBondStrength = 33e6;
+
 /// granite-initial on 3 mm spheres; without bonds (sand) when `bonded` is false.
 inline dem::LabMaterial small_scene_rock(bool bonded = true) {
   dem::LabMaterial m;
+  constexpr double E = kSmallSceneBondModulus;
   if (bonded)
-    m.law = dem::make_elastic_brittle_law({76.5e9, 0.19, 33e6, 66e6}, {76.5e9, 0.19, 0.879}, {0.05});
+    m.law = dem::make_elastic_brittle_law({E, 0.19, kSmallSceneBondStrength, 2.0 * kSmallSceneBondStrength},
+                                          {E, 0.19, 0.879}, {0.05});
   else
-    m.law = dem::make_frictional_contact_law({76.5e9, 0.19, 0.879}, {0.05});
+    m.law = dem::make_frictional_contact_law({E, 0.19, 0.879}, {0.05});
   m.assembly.radii = {3e-3, 0.1};
   m.local_damping = 0.7;
   return m;

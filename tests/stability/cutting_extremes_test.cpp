@@ -185,8 +185,8 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
   const char* env = std::getenv("TBMDEM_SLOW_FACTOR");
   const double factor = env ? std::atof(env) : 100.0;
   const char* base = std::getenv("TBMDEM_SLOW_BASE_M_S");
-  constexpr double kBondStrength = 33e6, kBondModulus = 76.5e9;  // small_scene_rock(), Pa
-  const double v_star = kBondStrength / std::sqrt(rock().assembly.density * kBondModulus);
+  using tbmdem::test::kSmallSceneBondModulus, tbmdem::test::kSmallSceneBondStrength;
+  const double v_star = kSmallSceneBondStrength / std::sqrt(rock().assembly.density * kSmallSceneBondModulus);
   LinearCuttingOptions o = scene(0.03, 0.004);
   o.speed = base && *base ? std::atof(base) : kQuasiStaticSpeedNumber * v_star;
   o.second_pass = false;

@@ -74,12 +74,12 @@ dem::LinearCuttingOptions Objective::cutting_options(const DesignCase& at) const
   const dem::CuttingPreset& preset = dem::cutting_preset(fidelity_.is_dem() ? fidelity_.preset : "coarse");
   const DemScene& s = inputs_.scene;
   dem::LinearCuttingOptions o;
+  dem::apply_cutting_preset(preset, inputs_.material, o);
   o.spacing = at.spacing;
   o.penetration = at.penetration;
-  o.speed = s.speed > 0.0 ? s.speed : dem::preset_cutter_speed(preset, inputs_.material);
-  o.safety_factor = preset.safety_factor;
+  if (s.speed > 0.0) o.speed = s.speed;
   o.paper_block = s.paper_block;
-  o.margins.steady_length = s.steady_length > 0.0 ? s.steady_length : preset.steady_length;
+  if (s.steady_length > 0.0) o.margins.steady_length = s.steady_length;
   o.margins.side = s.side_margin;
   o.margins.below = s.below_margin;
   o.sleeping = s.sleeping;

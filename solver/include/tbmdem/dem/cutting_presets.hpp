@@ -36,4 +36,11 @@ const CuttingPreset& cutting_preset(const std::string& name);
 /// The preset's cutter speed for this material, m/s: speed_number·v* or the fixed speed.
 double preset_cutter_speed(const CuttingPreset& preset, const models::DemMaterial& material);
 
+struct LinearCuttingOptions;
+/// Puts the preset's cut settings into `options`: its cutter speed for this material,
+/// its steady length and its time step. (Its radius re-sizes the material, which the
+/// caller does.) Callers override these with their own flags afterwards.
+void apply_cutting_preset(const CuttingPreset& preset, const models::DemMaterial& material,
+                          LinearCuttingOptions& options);
+
 }  // namespace tbmdem::dem
