@@ -44,6 +44,8 @@ if(TBMDEM_SANITIZE)
   target_link_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(cmake/PrecompiledHeaders.cmake)
+
 add_subdirectory(models)
 add_subdirectory(solver)
 add_subdirectory(optimizer)

@@ -37,6 +37,7 @@ target_include_directories(tbmdem_solver PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tbmdem_solver PUBLIC tbmdem::models TBB::tbb Eigen3::Eigen
                       PRIVATE $<BUILD_INTERFACE:tbmdem_build_flags>)
+tbmdem_precompile(tbmdem_solver)
 
 include(GNUInstallDirs)
 install(TARGETS tbmdem_solver EXPORT tbmdemTargets

@@ -21,6 +21,14 @@ function(tbmdem_add_test_executable name)
     target_compile_definitions(${name} PRIVATE TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")
     add_dependencies(${name} tbm)
   endif()
+  # One precompiled header for every suite: the first suite builds it, the rest reuse it.
+  get_property(pch_owner GLOBAL PROPERTY TBMDEM_TEST_PCH_OWNER)
+  if(pch_owner)
+    tbmdem_precompile(${name} REUSE_FROM ${pch_owner})
+  else()
+    tbmdem_precompile(${name} JSON GTEST)
+    set_property(GLOBAL PROPERTY TBMDEM_TEST_PCH_OWNER ${name})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   # Labels are set by a script ctest reads after the discovered tests: CMake 3.25's
   # gtest_discover_tests flattens a list in PROPERTIES, so "lab;no-sanitizer" became

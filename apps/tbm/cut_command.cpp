@@ -241,6 +241,13 @@ int run_cut(const std::vector<std::string>& args) {
   j["seed"] = seed;
   j["packing_seconds"] = r.packing_seconds;
   j["wall_seconds"] = r.wall_seconds;
+  {
+    const StageSeconds& e = r.engine_seconds;  // where the engine's time went (the rest: packing, sampling, files)
+    j["engine_seconds"] = {{"neighbour", e.neighbour},     {"pair_forces", e.pair_forces},
+                           {"boundary_forces", e.boundary_forces}, {"gather", e.gather},
+                           {"breakage", e.breakage},       {"integrate_and_sleep", e.integrate},
+                           {"total", e.total()}};
+  }
   j["resumed"] = r.resumed;
   j["checkpoints_written"] = r.checkpoints_written;
   {

@@ -504,6 +504,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     const auto& st = sim.statistics();
     result.awake_fraction = st.free_sphere_steps > 0.0 ? st.awake_sphere_steps / st.free_sphere_steps : 1.0;
     result.ejected = st.ejected;
+    result.engine_seconds = st.seconds;
     result.time_step = sim.time_step();
   };
   if (arena)

@@ -46,6 +46,33 @@ void for_blocks(std::size_t n, std::size_t block, Body&& body) {
       tbb::simple_partitioner());
 }
 
+/// body(chunk) for every chunk index in `chunks`, split into one contiguous run of
+/// chunks per thread (TBB's static partitioner; `grain` chunks at least per task). With
+/// sleeping the passes list only the chunks that have work: the awake part of a cut
+/// sits in one or two of for_blocks' fixed blocks, and the thread that drew them did
+/// nearly all of it. A static split of the list keeps each thread on the same spheres
+/// and pairs from step to step (measured on the coarse cut, 2 threads: 43.8 s, against
+/// 47.4 s with chunks taken by any free thread and 46.3 s with TBB's affinity
+/// partitioner; 51.6 s with for_blocks). Every body writes only its own chunk's
+/// elements and sums, summed in chunk order afterwards, so which thread ran a chunk
+/// changes no bit.
+template <class Body>
+void for_chunks(const std::vector<std::uint32_t>& chunks, std::size_t grain, Body&& body) {
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, chunks.size(), grain),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k < r.end(); ++k) body(std::size_t(chunks[k]));
+      },
+      tbb::static_partitioner());
+}
+
+// Chunks per task at the least: about 5 µs of work (a pair chunk ~3 µs, a sphere
+// chunk's gather or integration ~1–2 µs on one core), well above TBB's cost per task.
+constexpr std::size_t kPairChunksPerTask = 2;
+constexpr std::size_t kParticleChunksPerTask = 4;
+static_assert(kPairBlock % kSleepChunk == 0 && kParticleBlock % kSleepChunk == 0,
+              "a sleep chunk lies in one block");
+
 }  // namespace
 
 void SleepOptions::validate() const {
@@ -295,25 +322,34 @@ PassSums Simulation::pair_forces(const StepContext& context) {
   const std::size_t np = pairs_.size();
   block_sums_.assign(pairs_.blocks(), PassSums{});
   const bool skip = options_.sleep.enabled && !dormant_pair_chunk_.empty();
-  for_blocks(np, kPairBlock, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    if (!skip) {
+  if (!skip) {
+    for_blocks(np, kPairBlock, [&](std::size_t b, std::size_t begin, std::size_t end) {
       block_sums_[b] = law_->particle_pairs(particles_, pairs_, begin, end, context);
-      return;
-    }
+    });
+  } else {
     // Pairs whose spheres are all at rest keep last step's forces: nothing moved.
     // When the energy is measured their stored energy counts too (read from their
     // state, not recomputed, so where run() calls end never changes a trajectory).
-    PassSums sums;
-    for (std::size_t c = begin; c < end; c += kSleepChunk) {
-      const std::size_t c_end = std::min(end, c + kSleepChunk);
-      if (!dormant_pair_chunk_[c / kSleepChunk]) {
-        sums += law_->particle_pairs(particles_, pairs_, c, c_end, context);
-      } else if (context.measure_energy) {
-        sums.elastic_energy += law_->stored_energy(particles_, pairs_, c, c_end);
-      }
+    chunk_sums_.resize(dormant_pair_chunk_.size());
+    auto chunk_end = [np](std::size_t c) { return std::min(np, (c + 1) * kSleepChunk); };
+    for_chunks(awake_pair_chunks_, kPairChunksPerTask, [&](std::size_t c) {
+      chunk_sums_[c] = law_->particle_pairs(particles_, pairs_, c * kSleepChunk, chunk_end(c), context);
+    });
+    if (context.measure_energy)
+      for_chunks(resting_pair_chunks_, kPairChunksPerTask, [&](std::size_t c) {
+        chunk_sums_[c] = PassSums{};
+        chunk_sums_[c].elastic_energy = law_->stored_energy(particles_, pairs_, c * kSleepChunk, chunk_end(c));
+      });
+    // Each block's sums over its chunks in chunk order: the same bits as one thread
+    // walking the block.
+    for (std::size_t c = 0; c < chunk_sums_.size(); ++c) {
+      PassSums& sums = block_sums_[c * kSleepChunk / kPairBlock];
+      if (!dormant_pair_chunk_[c])
+        sums += chunk_sums_[c];
+      else if (context.measure_energy)
+        sums.elastic_energy += chunk_sums_[c].elastic_energy;
     }
-    block_sums_[b] = sums;
-  });
+  }
   PassSums total;
   for (const auto& s : block_sums_) total += s;  // fixed order
   return total;
@@ -415,12 +451,9 @@ void Simulation::gather() {
   const double* __restrict MZ = pairs_.mz.data();
   const bool skip = options_.sleep.enabled && !dormant_particle_chunk_.empty();
   static_assert(kSleepChunk % kGatherGroup == 0, "a gather group lies in one sleep chunk");
-  for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t block_begin, std::size_t block_end) {
-    for (std::size_t g = block_begin; g < block_end; g += kGatherGroup) {
-      // Sleeping, fixed and removed spheres are not integrated: their sums can wait
-      // (a fixed sphere's reported reaction is then that of its last awake step).
-      if (skip && dormant_particle_chunk_[g / kSleepChunk]) continue;
-      const std::size_t g_end = std::min(block_end, g + kGatherGroup);
+  auto gather_range = [&](std::size_t range_begin, std::size_t range_end) {
+    for (std::size_t g = range_begin; g < range_end; g += kGatherGroup) {
+      const std::size_t g_end = std::min(range_end, g + kGatherGroup);
       // Vectorized across the spheres of a group: each lane sums its own slots in slot
       // order, up to the most any sphere of the group uses (the rest are padding).
       const std::uint32_t used = group_slots[g / kGatherGroup];
@@ -468,7 +501,16 @@ void Simulation::gather() {
         ptz[i] += mz;
       }
     }
-  });
+  };
+  if (!skip) {
+    for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t b, std::size_t e) { gather_range(b, e); });
+  } else {
+    // Sleeping, fixed and removed spheres are not integrated: their sums can wait (a
+    // fixed sphere's reported reaction is then that of its last awake step).
+    for_chunks(awake_particle_chunks_, kParticleChunksPerTask, [&](std::size_t c) {
+      gather_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk));
+    });
+  }
   // Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
   const auto& bp = boundary_pairs_;
   for (std::size_t q = 0; q < bp.size(); ++q) {
@@ -534,10 +576,9 @@ void Simulation::integrate(bool measure_energy) {
   };
   const bool limited = options_.has_domain();
   const Eigen::Vector3d lo = options_.domain_lower, hi = options_.domain_upper;
-  std::vector<Sums> sums(blocks);
   const double dt = dt_, alpha = options_.local_damping;
   const Eigen::Vector3d g = options_.gravity;
-  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+  auto integrate_range = [&](std::size_t begin, std::size_t end) {
     Sums s;
     for (std::size_t i = begin; i < end; ++i) {
       const auto motion = Motion(p.motion[i]);
@@ -599,8 +640,21 @@ void Simulation::integrate(bool measure_energy) {
       const double dx = p.x[i] - p.x_ref[i], dy = p.y[i] - p.y_ref[i], dz = p.z[i] - p.z_ref[i];
       s.max_disp2 = std::max(s.max_disp2, dx * dx + dy * dy + dz * dz);
     }
-    sums[blk] = s;
-  });
+    return s;
+  };
+  // With sleeping only the chunks with a moving sphere: a resting chunk's spheres are
+  // asleep (skipped below too), fixed or removed (they do not move, so their
+  // displacement since the last rebuild stays what it was, below the rebuild
+  // threshold). Its sums, summed per chunk, then in chunk order.
+  const bool skip = options_.sleep.enabled && !dormant_particle_chunk_.empty();
+  std::vector<Sums> sums(skip ? dormant_particle_chunk_.size() : blocks);
+  if (!skip) {
+    for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t b, std::size_t e) { sums[blk] = integrate_range(b, e); });
+  } else {
+    for_chunks(awake_particle_chunks_, kParticleChunksPerTask, [&](std::size_t c) {
+      sums[c] = integrate_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk));
+    });
+  }
   Sums total;
   for (const auto& s : sums) {
     total.kinetic += s.kinetic;
@@ -731,6 +785,17 @@ void Simulation::update_sleep(bool decide) {
   dormant_pair_chunk_.assign((np + kSleepChunk - 1) / kSleepChunk, 1);
   for (std::size_t q = 0; q < np; ++q)
     if (!at_rest(pairs_.i[q]) || !at_rest(pairs_.j[q])) dormant_pair_chunk_[q / kSleepChunk] = 0;
+  list_sleep_chunks();
+}
+
+void Simulation::list_sleep_chunks() {
+  awake_particle_chunks_.clear();
+  for (std::size_t c = 0; c < dormant_particle_chunk_.size(); ++c)
+    if (!dormant_particle_chunk_[c]) awake_particle_chunks_.push_back(std::uint32_t(c));
+  awake_pair_chunks_.clear();
+  resting_pair_chunks_.clear();
+  for (std::size_t c = 0; c < dormant_pair_chunk_.size(); ++c)
+    (dormant_pair_chunk_[c] ? resting_pair_chunks_ : awake_pair_chunks_).push_back(std::uint32_t(c));
 }
 
 std::uint32_t Simulation::slot(std::size_t sphere) const {
@@ -778,7 +843,11 @@ void Simulation::set_spin(std::size_t s, const Eigen::Vector3d& w) {
   particles_.wy[k] = w.y();
   particles_.wz[k] = w.z();
 }
-void Simulation::set_motion(std::size_t s, Motion m) { particles_.motion[slot(s)] = std::uint8_t(m); }
+void Simulation::set_motion(std::size_t s, Motion m) {
+  particles_.motion[slot(s)] = std::uint8_t(m);
+  // A sphere set moving must not sit in a resting chunk: the flags follow at once.
+  if (!dormant_particle_chunk_.empty()) update_sleep(false);
+}
 
 BondCounts Simulation::bond_counts() const { return bonds_; }
 

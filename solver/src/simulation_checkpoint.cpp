@@ -333,7 +333,8 @@ struct SimulationCheckpoint {
     }
 
     // Sleeping: which chunks of spheres and pairs are at rest, as the last update_sleep
-    // left them (stored, not derived: a set_motion since then is not in them yet).
+    // left them (stored, not derived: a change since then, such as a sphere ejected in
+    // the last step, is not in them until the next update).
     ar.list(s.dormant_pair_chunk_);
     ar.list(s.dormant_particle_chunk_);
     ar(s.free_spheres_);
@@ -475,6 +476,7 @@ struct SimulationCheckpoint {
                        std::to_string(s.dormant_pair_chunk_.size()));
     s.dormant_pair_chunk_.swap(pairs);
     s.dormant_particle_chunk_.swap(particles);
+    s.list_sleep_chunks();
   }
 
   /// Radius and mass by the user's sphere index: what makes two scenes of the same

@@ -576,6 +576,81 @@ TEST(Checkpoint, SleepingSceneResumedBetweenDecisionsEqualsTheStraightRun) {
               split->state_hash() == r.straight->state_hash() ? "does not change" : "changes");
 }
 
+// (3c) Sleeping shares only the chunks with moving spheres among the threads (the
+// rest are skipped): the sleeping scene on 1, 2 and 4 threads gives the same bits,
+// energies included (each chunk's sums are added in chunk order).
+TEST(Checkpoint, SleepingSceneGivesTheSameBitsOnOneTwoAndFourThreads) {
+  std::unique_ptr<Simulation> runs[3];
+  const int threads[3] = {1, 2, 4};
+  for (int k = 0; k < 3; ++k) {
+    tbb::task_arena arena(threads[k]);
+    arena.execute([&] {
+      runs[k] = sleeping_scene();
+      for (std::size_t done = 0; done < 1400; done += 100) drive_sleeping(*runs[k], 100);
+    });
+  }
+  std::size_t asleep = 0;
+  for (auto a : runs[0]->particles().asleep) asleep += a;
+  ASSERT_GT(asleep, 0u) << "spheres must sleep for the test to mean anything";
+  ASSERT_LT(asleep, runs[0]->size()) << "and others must move";
+  for (int k = 1; k < 3; ++k) {
+    expect_identical(*runs[0], *runs[k], std::to_string(threads[k]) + " threads against 1");
+    const EnergyBudget &a = runs[0]->energy(), &b = runs[k]->energy();
+    for (auto field : {&EnergyBudget::kinetic, &EnergyBudget::elastic, &EnergyBudget::damping_dissipated,
+                       &EnergyBudget::local_damping_dissipated, &EnergyBudget::friction_dissipated,
+                       &EnergyBudget::boundary_work})
+      EXPECT_TRUE(same_bits(a.*field, b.*field)) << threads[k] << " threads: an energy differs";
+  }
+}
+
+// (3d) A sphere set moving (Prescribed) in a chunk whose spheres all sleep moves at
+// the next step: set_motion updates the resting chunks at once, so the skipped
+// chunks never hold a moving sphere.
+TEST(Checkpoint, SphereSetMovingInARestingChunkMovesAtTheNextStep) {
+  // The sleeping scene with the cutter and the press still: the cube settles and sleeps.
+  SleepOptions sleep;
+  sleep.enabled = true;
+  sleep.check_every = 20;
+  sleep.calm_checks = 3;
+  sleep.sleep_speed = 0.2;
+  sleep.wake_speed = 3.0;
+  sleep.wake_distance = 0.5e-3;
+  auto sim = boundary_scene_with(sleep, 0.0, Eigen::Vector3d::Zero(), 0.02e-3);
+  sim->boundary(1).set_wakes_sleepers(false);
+  const ParticleArrays& p = sim->particles();
+  constexpr std::size_t kChunk = 128;  // the engine's sleep chunk
+  // The first free sphere of a chunk whose spheres all rest, p.size() if none.
+  auto resting_chunk_sphere = [&] {
+    for (std::size_t c = 0; c * kChunk < p.size(); ++c) {
+      const std::size_t end = std::min(p.size(), (c + 1) * kChunk);
+      bool resting = true;
+      for (std::size_t i = c * kChunk; i < end; ++i)
+        resting = resting && (p.motion[i] == std::uint8_t(Motion::Free)
+                                  ? p.asleep[i] != 0
+                                  : p.motion[i] != std::uint8_t(Motion::Prescribed));
+      if (resting)
+        for (std::size_t i = c * kChunk; i < end; ++i)
+          if (p.motion[i] == std::uint8_t(Motion::Free)) return i;
+    }
+    return p.size();
+  };
+  std::size_t chosen = p.size();
+  for (std::size_t done = 0; done < 4000 && chosen == p.size(); done += 20) {
+    sim->run(20);
+    chosen = resting_chunk_sphere();
+  }
+  ASSERT_LT(chosen, p.size()) << "the scene must come to have a chunk of sleeping spheres";
+  std::printf("a chunk rests at step %llu\n", static_cast<unsigned long long>(sim->step()));
+  const std::uint32_t user = p.id[chosen];
+  const Eigen::Vector3d before = sim->position(user);
+  const Eigen::Vector3d v(0.0, 0.0, 0.5);  // m/s
+  sim->set_motion(user, Motion::Prescribed);
+  sim->set_velocity(user, v);
+  sim->run(1);
+  EXPECT_DOUBLE_EQ(sim->position(user).z(), before.z() + sim->time_step() * v.z());
+  EXPECT_DOUBLE_EQ(sim->position(user).x(), before.x());
+}
+
 // (4) Saved on one thread, resumed on two (and the other way round): the same bits
 // as the straight run on one thread.
 TEST(Checkpoint, ResumeOnAnotherThreadCountGivesTheSameBits) {

@@ -141,6 +141,7 @@ struct LinearCuttingResult {
   double first_cut_y = 0.0, second_cut_y = 0.0;                        ///< m
   double time_step = 0.0, wall_seconds = 0.0, packing_seconds = 0.0;
   double awake_fraction = 1.0;  ///< mean share of free spheres integrated per step (sleeping)
+  StageSeconds engine_seconds;  ///< the engine's wall time per stage, s (the rest of wall_seconds: packing, sampling, output)
   std::uint64_t ejected = 0;    ///< spheres flung out of the domain (chips), then removed
   std::uint64_t state_hash = 0; ///< the engine's state hash at the end
   bool resumed = false;         ///< continued from a checkpoint

@@ -205,6 +205,7 @@ class Simulation {
   void rebuild_lists(bool allow_resort);
   void update_pair_constants();
   void update_sleep(bool decide);
+  void list_sleep_chunks();  ///< the chunk lists below, from the dormant flags
   std::uint32_t slot(std::size_t sphere) const;
   std::size_t bond_pairs_filtered(double range_factor, const std::function<bool(std::uint32_t, std::uint32_t)>& accept);
 
@@ -227,6 +228,9 @@ class Simulation {
   std::vector<PassSums> block_sums_;
   std::vector<std::uint8_t> dormant_pair_chunk_;      ///< per kSleepChunk pairs: all spheres at rest
   std::vector<std::uint8_t> dormant_particle_chunk_;  ///< per kSleepChunk spheres: all asleep, fixed or removed
+  // Derived from the flags above (list_sleep_chunks): the chunks each pass works on.
+  std::vector<std::uint32_t> awake_particle_chunks_, awake_pair_chunks_, resting_pair_chunks_;
+  std::vector<PassSums> chunk_sums_;  ///< per pair chunk, scratch of the pair pass
   std::size_t free_spheres_ = 0;
 
   double skin_ = 0.0;
