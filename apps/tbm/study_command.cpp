@@ -12,8 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "command.hpp"
@@ -25,6 +28,7 @@
 #include "tbmdem/dem/cutting_presets.hpp"
 #include "tbmdem/dem/lab_fidelity_study.hpp"
 #include "tbmdem/dem/material.hpp"
+#include "tbmdem/design/objective.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
@@ -164,11 +168,93 @@ FidelityRunMapper rank_mapper() {
   };
 }
 
-void report_run(const FidelityRun& r, std::size_t k, std::size_t n) {
-  std::fprintf(stderr, "tbm study: run %zu of %zu: %s %s (seed %llu): %zu spheres, %zu steps, %.1f s;", k + 1, n,
+void print_run(const FidelityRun& r, std::size_t k, std::size_t n, const char* how) {
+  std::fprintf(stderr, "tbm study: run %zu of %zu%s: %s %s (seed %llu): %zu spheres, %zu steps, %.1f s;", k + 1, n, how,
                r.knob.c_str(), r.setting.c_str(), (unsigned long long)r.seed, r.particles, r.steps, r.wall_seconds);
   for (double v : r.values) std::fprintf(stderr, " %.4g", v);
   std::fprintf(stderr, "\n");
+}
+void report_run(const FidelityRun& r, std::size_t k, std::size_t n) { print_run(r, k, n, ""); }
+using RunProgress = std::function<void(const FidelityRun&, std::size_t, std::size_t)>;
+
+/// A study's finished runs, one file each in DIR/runs/NAME-K.json, with the key of the
+/// inputs that made them: a study killed part-way and started again with --resume
+/// reads the runs it finished instead of running them again (a run made with other
+/// inputs is run again and its file replaced).
+struct SavedRuns {
+  std::filesystem::path dir;  ///< DIR/runs
+  std::string name;           ///< "fidelity" or "lab"
+  std::string key;            ///< the inputs, as text
+  bool resume = false;
+
+  std::filesystem::path file(std::size_t k) const { return dir / (name + "-" + std::to_string(k) + ".json"); }
+
+  /// Run k: read from its file when resuming and the file holds it, else run and saved.
+  FidelityRun get(std::size_t k, std::size_t count, const std::function<FidelityRun(std::size_t)>& run) const {
+    const auto path = file(k);
+    if (resume && std::filesystem::exists(path)) {
+      std::ifstream in(path);
+      const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+      if (!j.is_discarded() && j.value("key", std::string()) == key && j.value("index", count) == k &&
+          j.contains("run")) {
+        const FidelityRun r = measured_run(j.at("run"));
+        print_run(r, k, count, " (done before: read from its file)");
+        return r;
+      }
+      std::fprintf(stderr, "tbm study: %s was made with other inputs or is damaged: run %zu is run again.\n",
+                   path.string().c_str(), k + 1);
+    }
+    const FidelityRun r = run(k);
+    nlohmann::ordered_json j;
+    j["key"] = key;
+    j["index"] = k;
+    nlohmann::ordered_json m = measured_json(r);
+    m["note"] = r.note;
+    j["run"] = m;
+    std::filesystem::create_directories(dir);
+    write_file_atomically(path, j.dump(2) + "\n");
+    report_run(r, k, count);
+    return r;
+  }
+};
+
+/// The runs go through `saved` (when set) and then, under mpirun, round the ranks.
+/// Progress: after each run.
+FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved) {
+  if (!saved) return rank_mapper();
+  const FidelityRunMapper ranks = rank_mapper();
+  return [saved, ranks](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
+    const auto one = [&](std::size_t k) { return saved->get(k, count, run); };
+    if (ranks) return ranks(count, one);
+    std::vector<FidelityRun> runs;
+    for (std::size_t k = 0; k < count; ++k) runs.push_back(one(k));
+    return runs;
+  };
+}
+
+/// The key of a study's inputs: the code version, the study, its flags (those that do
+/// not change a result left out) and the contents of the files it reads.
+std::string study_key(const std::string& study, const std::vector<std::string>& args,
+                      const std::vector<std::filesystem::path>& files) {
+  static const std::set<std::string> ignored = {"--threads", "--json", "--out", "--resume"};
+  std::ostringstream key;
+  key << design::code_version() << "\nstudy " << study << "\n";
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string flag = args[k].substr(0, args[k].find('='));
+    if (ignored.count(flag)) {
+      const bool takes_value = flag != "--json" && flag != "--resume" && args[k].find('=') == std::string::npos;
+      if (takes_value) ++k;  // and its value
+      continue;
+    }
+    key << args[k] << "\n";
+  }
+  for (const auto& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream content;
+    content << in.rdbuf();
+    key << "file " << f.filename().string() << " " << std::hash<std::string>{}(content.str()) << "\n";
+  }
+  return key.str();
 }
 
 int run_fidelity(const std::vector<std::string>& args) {
@@ -179,7 +265,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   std::size_t seeds = 3;
   double steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   int threads = tbb::info::default_concurrency();
-  bool json = false, single_pass = false;
+  bool json = false, single_pass = false, resume = false;
   CutterFlags cutter_flags;
   po::options_description options(
       "tbm study fidelity: one linear cut repeated while one knob at a time moves from the reference (a preset):\n"
@@ -210,13 +296,19 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45))")
       ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
-      ("out", po::value(&out_dir), "write fidelity.csv/.json/.md and the plot fidelity.svg into DIR")
+      ("out", po::value(&out_dir),
+       "write fidelity.csv/.json/.md and the plot fidelity.svg into DIR; each finished run is kept in DIR/runs, and "
+       "the running cut checkpoints there every 5 minutes")
+      ("resume", po::bool_switch(&resume),
+       "with --out: read the runs DIR/runs holds for the same inputs, continue a cut from its checkpoint")
       ("json", po::bool_switch(&json), "print one JSON object on stdout")
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
+  if (resume && out_dir.empty())
+    throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
   const std::vector<double> sp = number_list(case_text, "--case");
   if (sp.size() != 2) throw InputError("--case = " + case_text + " is not allowed: it must be S,p in mm (e.g. 80,6).");
   const CuttingPreset& preset = cutting_preset(preset_name);
@@ -291,8 +383,27 @@ int run_fidelity(const std::vector<std::string>& args) {
   const ResolutionMaterial reference_material = material_for(o.reference_radius);
   if (!reference_material.note.empty()) std::fprintf(stderr, "tbm study: warning: %s\n", reference_material.note.c_str());
 
+  std::optional<SavedRuns> saved;
+  if (!out_dir.empty()) {
+    std::vector<std::filesystem::path> files = {base_path};
+    for (const auto& name : word_list(calibrated)) {
+      try {
+        files.push_back(models::resolve_preset_file(name, models::PresetKind::Material));
+      } catch (const InputError&) {
+      }
+    }
+    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "fidelity", study_key("fidelity", args, files), resume};
+    // Checkpoints in a folder of their inputs' own: a study started with other flags never
+    // meets (and refuses) a cut checkpoint of these.
+    char folder[40];
+    std::snprintf(folder, sizeof folder, "checkpoints-%016zx", std::hash<std::string>{}(saved->key));
+    o.checkpoint_dir = saved->dir / folder;
+    o.resume_checkpoints = resume;
+  }
   tbb::task_arena arena(threads_per_rank(threads));
-  const FidelityTable table = run_cutting_fidelity_study(material_for, cutter.value, o, &arena, report_run, rank_mapper());
+  const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
+  const FidelityTable table =
+      run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved));
 
   std::ostringstream title;
   title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
@@ -317,7 +428,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   std::string material_file = kDefaultMaterial, out_dir, resolutions_text = "6,8,14", rates_text = "0.25,1,2";
   LabFidelityOptions o;
   int threads = tbb::info::default_concurrency();
-  bool json = false;
+  bool json = false, resume = false;
   po::options_description options(
       "tbm study lab: UCS, BTS, E and ν of a material against the specimens' resolution (particles across) and\n"
       "the strain rate, one at a time from a reference, with packing seeds at the reference for the scatter.\n\n"
@@ -331,20 +442,27 @@ int run_lab_study(const std::vector<std::string>& args) {
       ("strain-rates", po::value(&rates_text)->default_value(rates_text), "other strain rates, 1/s")
       ("seeds", po::value(&o.seeds)->default_value(o.seeds), "packings at the reference (>= 3 for a scatter)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
-      ("out", po::value(&out_dir), "write lab.csv/.json/.md and the plot lab.svg into DIR")
+      ("out", po::value(&out_dir), "write lab.csv/.json/.md and the plot lab.svg into DIR; each finished run is kept in DIR/runs")
+      ("resume", po::bool_switch(&resume), "with --out: read the runs DIR/runs holds for the same inputs")
       ("json", po::bool_switch(&json), "print one JSON object on stdout")
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
+  if (resume && out_dir.empty())
+    throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
   o.resolutions = number_list(resolutions_text, "--resolutions");
   o.strain_rates = number_list(rates_text, "--strain-rates");
   o.validate();
   const auto path = models::resolve_preset_file(material_file, models::PresetKind::Material);
   const models::DemMaterial dem = models::load_dem_material(path);
+  std::optional<SavedRuns> saved;
+  if (!out_dir.empty())
+    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "lab", study_key("lab", args, {path}), resume};
   tbb::task_arena arena(threads_per_rank(threads));
-  const FidelityTable table = run_lab_fidelity_study(make_lab_material(dem), o, &arena, report_run, rank_mapper());
+  const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
+  const FidelityTable table = run_lab_fidelity_study(make_lab_material(dem), o, &arena, progress, study_mapper(saved));
   std::ostringstream title;
   title << "Fidelity of the virtual laboratory: " << dem.name << ", reference " << o.particles_across
         << " particles across at " << o.strain_rate << " 1/s, " << threads << " thread(s)";

@@ -36,6 +36,7 @@ void CuttingFidelityOptions::validate(const models::DiscCutter& cutter) const {
   for (double f : margin_factors) require_in_range("study margin factor", f, 0.1, 10.0);
   for (double l : steady_lengths) require_in_range("study steady length (m)", l, 0.005, 10.0);
   require_in_range("study seeds", double(seeds), 1.0, 100.0);
+  if (!checkpoint_dir.empty()) require_positive("study checkpoint interval (s)", checkpoint_every_seconds);
   if (reference.paper_block && !margin_factors.empty())
     throw InputError("the block margins were varied on the paper's fixed block: margins apply to a scene-sized block.");
 }
@@ -96,7 +97,18 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
   auto run_one = [&](std::size_t k) {
     const Setting& s = settings[k];
     const ResolutionMaterial m = material_for(s.radius);
-    const LinearCuttingResult r = run_linear_cutting_test(m.material, cutter, s.options, arena);
+    LinearCuttingOptions options = s.options;
+    if (!o.checkpoint_dir.empty()) {
+      std::filesystem::create_directories(o.checkpoint_dir);
+      options.checkpoint.file = o.checkpoint_dir / ("run-" + std::to_string(k) + ".checkpoint");
+      options.checkpoint.every_seconds = o.checkpoint_every_seconds;
+      options.checkpoint.resume = o.resume_checkpoints;
+    }
+    const LinearCuttingResult r = run_linear_cutting_test(m.material, cutter, options, arena);
+    if (r.interrupted)  // the reference's stop_after_step (tests): the checkpoint stays for a resume
+      throw SimulationError("the fidelity run " + s.knob + " " + s.label + " stopped at its checkpoint at step " +
+                            std::to_string(options.checkpoint.stop_after_step) + ": resume the study to finish it.");
+    if (!options.checkpoint.file.empty()) std::filesystem::remove(options.checkpoint.file);  // the cut is done
     const PassResult& pass = s.options.second_pass ? r.pass2 : r.pass1;
     FidelityRun run;
     run.knob = s.knob;

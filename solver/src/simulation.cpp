@@ -46,16 +46,15 @@ void for_blocks(std::size_t n, std::size_t block, Body&& body) {
       tbb::simple_partitioner());
 }
 
-/// body(chunk) for every chunk index in `chunks`, split into one contiguous run of
-/// chunks per thread (TBB's static partitioner; `grain` chunks at least per task). With
-/// sleeping the passes list only the chunks that have work: the awake part of a cut
-/// sits in one or two of for_blocks' fixed blocks, and the thread that drew them did
-/// nearly all of it. A static split of the list keeps each thread on the same spheres
-/// and pairs from step to step (measured on the coarse cut, 2 threads: 43.8 s, against
-/// 47.4 s with chunks taken by any free thread and 46.3 s with TBB's affinity
-/// partitioner; 51.6 s with for_blocks). Every body writes only its own chunk's
-/// elements and sums, summed in chunk order afterwards, so which thread ran a chunk
-/// changes no bit.
+/// body(chunk) for every chunk index in `chunks`, `grain` of them per task at the least.
+/// With sleeping the passes list only the chunks that have a moving sphere, so the
+/// threads share the work there is (for_blocks' fixed blocks hold the awake part of a
+/// cut in one or two of them) and resting chunks cost nothing. TBB's auto partitioner
+/// first gives each thread a contiguous part of the list (the same spheres from step to
+/// step) and splits further only when a thread runs dry (it steals; a static split
+/// instead waited for a thread the host had paused). Every body writes only its own
+/// chunk's elements and sums, summed in chunk order afterwards, so which thread ran a
+/// chunk changes no bit.
 template <class Body>
 void for_chunks(const std::vector<std::uint32_t>& chunks, std::size_t grain, Body&& body) {
   tbb::parallel_for(
@@ -63,7 +62,7 @@ void for_chunks(const std::vector<std::uint32_t>& chunks, std::size_t grain, Bod
       [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t k = r.begin(); k < r.end(); ++k) body(std::size_t(chunks[k]));
       },
-      tbb::static_partitioner());
+      tbb::auto_partitioner());
 }
 
 // Chunks per task at the least: about 5 µs of work (a pair chunk ~3 µs, a sphere

@@ -280,7 +280,7 @@ constexpr char kBoundaryTag[] = "cube 700 spheres, floor, press, cutter";
 /// every 20 steps, asleep after 3 calm checks, so most of the cube sleeps at once and
 /// the cutter's waves wake part of it. The floor does not wake sleepers; the press
 /// does until drive_sleeping switches that off.
-std::unique_ptr<Simulation> sleeping_scene() {
+SleepOptions scene_sleep_options() {
   SleepOptions sleep;
   sleep.enabled = true;
   sleep.check_every = 20;
@@ -288,7 +288,11 @@ std::unique_ptr<Simulation> sleeping_scene() {
   sleep.sleep_speed = 0.2;
   sleep.wake_speed = 3.0;
   sleep.wake_distance = 0.5e-3;
-  return boundary_scene_with(sleep, 0.0, Eigen::Vector3d(3.0, 0, -3.0), 0.02e-3);
+  return sleep;
+}
+
+std::unique_ptr<Simulation> sleeping_scene() {
+  return boundary_scene_with(scene_sleep_options(), 0.0, Eigen::Vector3d(3.0, 0, -3.0), 0.02e-3);
 }
 
 constexpr char kSleepingTag[] = "cube 700 spheres, floor, press, cutter, sleeping";
@@ -608,14 +612,7 @@ TEST(Checkpoint, SleepingSceneGivesTheSameBitsOnOneTwoAndFourThreads) {
 // chunks never hold a moving sphere.
 TEST(Checkpoint, SphereSetMovingInARestingChunkMovesAtTheNextStep) {
   // The sleeping scene with the cutter and the press still: the cube settles and sleeps.
-  SleepOptions sleep;
-  sleep.enabled = true;
-  sleep.check_every = 20;
-  sleep.calm_checks = 3;
-  sleep.sleep_speed = 0.2;
-  sleep.wake_speed = 3.0;
-  sleep.wake_distance = 0.5e-3;
-  auto sim = boundary_scene_with(sleep, 0.0, Eigen::Vector3d::Zero(), 0.02e-3);
+  auto sim = boundary_scene_with(scene_sleep_options(), 0.0, Eigen::Vector3d::Zero(), 0.02e-3);
   sim->boundary(1).set_wakes_sleepers(false);
   const ParticleArrays& p = sim->particles();
   constexpr std::size_t kChunk = 128;  // the engine's sleep chunk

@@ -7,4 +7,5 @@ tbmdem_add_test_executable(stability_tests
                                    fidelity_table_test.cpp
                            LIBS tbmdem::solver LABELS "stability")
 tbmdem_add_test_executable(stability_cut_tests SOURCES cutting_extremes_test.cpp study_command_test.cpp
+                                   fidelity_resume_test.cpp
                            LIBS tbmdem::solver nlohmann_json::nlohmann_json LABELS "stability;no-sanitizer")

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "common/tbm_program.hpp"
 
@@ -32,7 +33,50 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
   fs::remove_all(dir);
 }
 
+// A study keeps each finished run in DIR/runs; started again with --resume it reads
+// them instead of running them, runs again what is missing or was made with other
+// inputs, and gives the same table.
+TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
+  const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_resume_" + std::to_string(::getpid()));
+  const std::string study = "study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 --seeds 3 "
+                            "--json --out '" + dir.string() + "'";
+  const auto first = tbm(study + " --threads 2");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  for (int k = 0; k < 4; ++k) EXPECT_TRUE(fs::exists(dir / "runs" / ("lab-" + std::to_string(k) + ".json"))) << k;
+  auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  // What a run measured (its wall time aside, which a run made again changes).
+  const auto runs_of = [](const std::string& out) {
+    nlohmann::json runs = nlohmann::json::parse(out)["runs"];
+    for (auto& run : runs) run.erase("wall_seconds"), run.erase("pareto");  // the front weighs wall times
+    return runs;
+  };
+
+  const auto all_read = tbm(study + " --threads 1 --resume");  // another thread count: the same results
+  ASSERT_EQ(all_read.exit_code, 0) << all_read.err;
+  EXPECT_EQ(count(all_read.err, "done before"), 4u) << all_read.err;
+  EXPECT_EQ(runs_of(all_read.out), runs_of(first.out));
+
+  {  // run 3 made with other inputs, run 4 missing: both run again
+    std::ifstream in(dir / "runs" / "lab-2.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["key"] = "another study";
+    std::ofstream(dir / "runs" / "lab-2.json") << j.dump();
+    fs::remove(dir / "runs" / "lab-3.json");
+  }
+  const auto some_read = tbm(study + " --threads 2 --resume");
+  ASSERT_EQ(some_read.exit_code, 0) << some_read.err;
+  EXPECT_EQ(count(some_read.err, "done before"), 2u) << some_read.err;
+  EXPECT_EQ(count(some_read.err, "made with other inputs"), 1u) << some_read.err;
+  EXPECT_EQ(runs_of(some_read.out), runs_of(first.out));
+  fs::remove_all(dir);
+}
+
 TEST(StudyCommand, BadInputIsRefusedWithASentence) {
+  expect_refused(tbm("study lab --resume"), "tbm study: --resume was given without --out");
   expect_refused(tbm("study"), "tbm study: tbm study needs the study as its first word");
   expect_refused(tbm("study fidelity --case 80"), "tbm study: --case = 80 is not allowed");
   expect_refused(tbm("study fidelity --knobs radius,colour"), "tbm study: --knobs = radius,colour is not allowed");

@@ -8,6 +8,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +37,12 @@ struct CuttingFidelityOptions {
   bool vary_sleeping = true;           ///< one run with sleeping toggled
   std::vector<double> steady_lengths;  ///< m
   std::size_t seeds = 3;               ///< packings at the reference, the reference's included (≥ 3 for a scatter)
+  /// Where each run's cut checkpoints (run-K.checkpoint, K the run's index; deleted when
+  /// the cut is done); empty: no checkpoints. With resume_checkpoints a run whose file
+  /// exists continues from it, to the bits of an uninterrupted run.
+  std::filesystem::path checkpoint_dir;
+  double checkpoint_every_seconds = 300.0;
+  bool resume_checkpoints = false;
   void validate(const models::DiscCutter& cutter) const;
 };
 
