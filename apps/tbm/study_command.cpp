@@ -404,6 +404,10 @@ int run_fidelity(const std::vector<std::string>& args) {
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const FidelityTable table =
       run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved));
+  if (!o.checkpoint_dir.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(o.checkpoint_dir, ignored);  // the folder, once its cuts are done (empty)
+  }
 
   std::ostringstream title;
   title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
