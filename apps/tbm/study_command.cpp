@@ -233,7 +233,8 @@ FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved) {
 }
 
 /// The key of a study's inputs: the code version, the study, its flags (those that do
-/// not change a result left out) and the contents of the files it reads.
+/// not change a result left out) and the contents of the files it reads (materials,
+/// cutter).
 std::string study_key(const std::string& study, const std::vector<std::string>& args,
                       const std::vector<std::filesystem::path>& files) {
   static const std::set<std::string> ignored = {"--threads", "--json", "--out", "--resume"};
@@ -386,6 +387,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   std::optional<SavedRuns> saved;
   if (!out_dir.empty()) {
     std::vector<std::filesystem::path> files = {base_path};
+    if (!cutter.file.empty()) files.push_back(cutter.file);
     for (const auto& name : word_list(calibrated)) {
       try {
         files.push_back(models::resolve_preset_file(name, models::PresetKind::Material));
