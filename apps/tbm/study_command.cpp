@@ -218,6 +218,11 @@ struct SavedRuns {
   }
 };
 
+void require_out_for_resume(bool resume, const std::string& out_dir) {
+  if (resume && out_dir.empty())
+    throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
+}
+
 /// The runs go through `saved` (when set) and then, under mpirun, round the ranks.
 /// Progress: after each run.
 FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved) {
@@ -308,8 +313,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  if (resume && out_dir.empty())
-    throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
+  require_out_for_resume(resume, out_dir);
   const std::vector<double> sp = number_list(case_text, "--case");
   if (sp.size() != 2) throw InputError("--case = " + case_text + " is not allowed: it must be S,p in mm (e.g. 80,6).");
   const CuttingPreset& preset = cutting_preset(preset_name);
@@ -318,10 +322,12 @@ int run_fidelity(const std::vector<std::string>& args) {
   const models::DemMaterial base = models::load_dem_material(base_path);
   std::vector<models::DemMaterial> calibrated_materials;
   std::vector<std::string> missing;  // warned about once the inputs are accepted
+  std::vector<std::filesystem::path> read_files = {base_path};  // what the results depend on (the resume key)
   for (const auto& name : word_list(calibrated)) {
     try {
-      calibrated_materials.push_back(
-          models::load_dem_material(models::resolve_preset_file(name, models::PresetKind::Material)));
+      const auto file = models::resolve_preset_file(name, models::PresetKind::Material);
+      calibrated_materials.push_back(models::load_dem_material(file));
+      read_files.push_back(file);
     } catch (const InputError&) {
       missing.push_back(name);
     }
@@ -386,15 +392,8 @@ int run_fidelity(const std::vector<std::string>& args) {
 
   std::optional<SavedRuns> saved;
   if (!out_dir.empty()) {
-    std::vector<std::filesystem::path> files = {base_path};
-    if (!cutter.file.empty()) files.push_back(cutter.file);
-    for (const auto& name : word_list(calibrated)) {
-      try {
-        files.push_back(models::resolve_preset_file(name, models::PresetKind::Material));
-      } catch (const InputError&) {
-      }
-    }
-    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "fidelity", study_key("fidelity", args, files), resume};
+    if (!cutter.file.empty()) read_files.push_back(cutter.file);
+    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "fidelity", study_key("fidelity", args, read_files), resume};
     // Checkpoints in a folder of their inputs' own: a study started with other flags never
     // meets (and refuses) a cut checkpoint of these.
     char folder[40];
@@ -456,8 +455,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  if (resume && out_dir.empty())
-    throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
+  require_out_for_resume(resume, out_dir);
   o.resolutions = number_list(resolutions_text, "--resolutions");
   o.strain_rates = number_list(rates_text, "--strain-rates");
   o.validate();
