@@ -26,6 +26,7 @@ add_library(tbmdem_solver
   src/linear_cutting_test.cpp
   src/cutting_presets.cpp
   src/cutting_speed.cpp
+  src/cpu_time.cpp
   src/fidelity_table.cpp
   src/cutting_fidelity_study.cpp
   src/lab_fidelity_study.cpp

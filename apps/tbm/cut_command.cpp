@@ -241,6 +241,7 @@ int run_cut(const std::vector<std::string>& args) {
   j["seed"] = seed;
   j["packing_seconds"] = r.packing_seconds;
   j["wall_seconds"] = r.wall_seconds;
+  j["cpu_seconds"] = r.cpu_seconds;  // all threads; a resumed run counts the time before its checkpoint
   {
     const StageSeconds& e = r.engine_seconds;  // where the engine's time went (the rest: packing, sampling, files)
     j["engine_seconds"] = {{"neighbour", e.neighbour},     {"pair_forces", e.pair_forces},

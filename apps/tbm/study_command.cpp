@@ -83,6 +83,7 @@ nlohmann::ordered_json measured_json(const FidelityRun& r) {
   j["particles"] = r.particles;
   j["steps"] = r.steps;
   j["wall_seconds"] = r.wall_seconds;
+  j["cpu_seconds"] = r.cpu_seconds;
   j["values"] = r.values;
   return j;
 }
@@ -96,6 +97,7 @@ FidelityRun measured_run(const nlohmann::json& j) {
   r.particles = j.at("particles").get<std::size_t>();
   r.steps = j.at("steps").get<std::size_t>();
   r.wall_seconds = j.at("wall_seconds").get<double>();
+  r.cpu_seconds = j.at("cpu_seconds").get<double>();
   r.values = j.at("values").get<std::vector<double>>();
   r.note = j.at("note").get<std::string>();
   return r;
@@ -169,8 +171,9 @@ FidelityRunMapper rank_mapper() {
 }
 
 void print_run(const FidelityRun& r, std::size_t k, std::size_t n, const char* how) {
-  std::fprintf(stderr, "tbm study: run %zu of %zu%s: %s %s (seed %llu): %zu spheres, %zu steps, %.1f s;", k + 1, n, how,
-               r.knob.c_str(), r.setting.c_str(), (unsigned long long)r.seed, r.particles, r.steps, r.wall_seconds);
+  std::fprintf(stderr, "tbm study: run %zu of %zu%s: %s %s (seed %llu): %zu spheres, %zu steps, %.1f s (CPU %.1f s);",
+               k + 1, n, how, r.knob.c_str(), r.setting.c_str(), (unsigned long long)r.seed, r.particles, r.steps,
+               r.wall_seconds, r.cpu_seconds);
   for (double v : r.values) std::fprintf(stderr, " %.4g", v);
   std::fprintf(stderr, "\n");
 }

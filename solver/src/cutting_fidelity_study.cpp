@@ -117,6 +117,7 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
     run.particles = r.particles;
     run.steps = r.steps;
     run.wall_seconds = r.wall_seconds;
+    run.cpu_seconds = r.cpu_seconds;
     run.values = {pass.normal.mean / 1e3, pass.rolling.mean / 1e3, pass.specific_energy / kJoulesPerKwh};
     run.note = m.note;
     for (double v : run.values)

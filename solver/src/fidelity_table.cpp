@@ -76,7 +76,7 @@ void FidelityTable::finish() {
       r.max_error = std::max(r.max_error, std::abs(r.errors[k]));
     }
   }
-  // Pareto front over wall time and max error (the seed runs are not settings).
+  // Pareto front over CPU time and max error (the seed runs are not settings).
   front_.clear();
   for (std::size_t a = 0; a < runs_.size(); ++a) {
     if (runs_[a].knob == "seed") continue;
@@ -84,26 +84,27 @@ void FidelityTable::finish() {
     for (std::size_t b = 0; b < runs_.size() && !beaten; ++b) {
       if (b == a || runs_[b].knob == "seed") continue;
       const auto &x = runs_[a], &y = runs_[b];
-      beaten = y.wall_seconds <= x.wall_seconds && y.max_error <= x.max_error &&
-               (y.wall_seconds < x.wall_seconds || y.max_error < x.max_error);
+      beaten = y.cpu_seconds <= x.cpu_seconds && y.max_error <= x.max_error &&
+               (y.cpu_seconds < x.cpu_seconds || y.max_error < x.max_error);
     }
     if (!beaten) front_.push_back(a);
   }
   std::sort(front_.begin(), front_.end(),
-            [&](std::size_t a, std::size_t b) { return runs_[a].wall_seconds < runs_[b].wall_seconds; });
+            [&](std::size_t a, std::size_t b) { return runs_[a].cpu_seconds < runs_[b].cpu_seconds; });
   finished_ = true;
 }
 
 std::string FidelityTable::csv() const {
   std::ostringstream out;
-  out << std::setprecision(8) << "knob,setting,seed,particles,steps,wall_s";
+  out << std::setprecision(8) << "knob,setting,seed,particles,steps,wall_s,cpu_s";
   for (std::size_t k = 0; k < metrics_.size(); ++k) out << ',' << metrics_[k] << '_' << units_[k];
   for (const auto& name : metrics_) out << ',' << name << "_error";
   for (const auto& name : metrics_) out << ',' << name << "_within_scatter";
   out << ",max_error,pareto,note\n";
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
-    out << csv_field(r.knob) << ',' << csv_field(r.setting) << ',' << r.seed << ',' << r.particles << ',' << r.steps << ',' << r.wall_seconds;
+    out << csv_field(r.knob) << ',' << csv_field(r.setting) << ',' << r.seed << ',' << r.particles << ',' << r.steps << ',' << r.wall_seconds << ','
+        << r.cpu_seconds;
     for (double v : r.values) out << ',' << v;
     for (double e : r.errors) out << ',' << e;
     for (bool w : r.within_scatter) out << ',' << (w ? 1 : 0);
@@ -115,15 +116,15 @@ std::string FidelityTable::csv() const {
 
 std::string FidelityTable::markdown(const std::string& title) const {
   std::ostringstream out;
-  out << "## " << title << "\n\n| knob | setting | seed | spheres | steps | wall s |";
+  out << "## " << title << "\n\n| knob | setting | seed | spheres | steps | wall s | CPU s |";
   for (std::size_t k = 0; k < metrics_.size(); ++k) out << ' ' << metrics_[k] << " (" << units_[k] << ") | error |";
-  out << " Pareto |\n|---|---|---|---|---|---|";
+  out << " Pareto |\n|---|---|---|---|---|---|---|";
   for (std::size_t k = 0; k < metrics_.size(); ++k) out << "---|---|";
   out << "---|\n";
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
     out << "| " << r.knob << " | " << r.setting << " | " << r.seed << " | " << r.particles << " | " << r.steps << " | "
-        << fixed(r.wall_seconds, 1) << " |";
+        << fixed(r.wall_seconds, 1) << " | " << fixed(r.cpu_seconds, 1) << " |";
     for (std::size_t k = 0; k < metrics_.size(); ++k) {
       out << ' ' << fixed(r.values[k], 3) << " | ";
       if (r.knob == "reference")
@@ -150,18 +151,18 @@ std::string FidelityTable::markdown(const std::string& title) const {
 
 std::string FidelityTable::gnuplot_data() const {
   std::ostringstream out;
-  out << std::setprecision(8) << "# wall_s max_error_percent pareto label\n";
+  out << std::setprecision(8) << "# cpu_s max_error_percent pareto label\n";
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
     if (r.knob == "seed" || r.knob == "reference") continue;  // the reference: a vertical line (log scale)
     const bool front = std::find(front_.begin(), front_.end(), i) != front_.end();
     std::string label = r.knob == "reference" ? "reference" : r.knob + " " + r.setting;
     std::replace(label.begin(), label.end(), '"', '\'');
-    out << r.wall_seconds << ' ' << 100.0 * r.max_error << ' ' << (front ? 1 : 0) << " \"" << label << "\"\n";
+    out << r.cpu_seconds << ' ' << 100.0 * r.max_error << ' ' << (front ? 1 : 0) << " \"" << label << "\"\n";
   }
-  out << "\n\n# Pareto front, by wall time\n";
+  out << "\n\n# Pareto front, by CPU time\n";
   for (std::size_t i : front_)
-    if (runs_[i].max_error > 0.0) out << runs_[i].wall_seconds << ' ' << 100.0 * runs_[i].max_error << '\n';
+    if (runs_[i].max_error > 0.0) out << runs_[i].cpu_seconds << ' ' << 100.0 * runs_[i].max_error << '\n';
   return out.str();
 }
 
@@ -174,11 +175,11 @@ std::string FidelityTable::gnuplot_script(const std::string& data_file, const st
   g << "set terminal svg size 900,600 dynamic enhanced font 'sans,11'\n"
     << "set output '" << svg_file << "'\n"
     << "set title '" << title << "' noenhanced font ',9'\n"
-    << "set xlabel 'wall time per cut, s'\nset ylabel 'largest |error| against the reference, %'\n"
+    << "set xlabel 'CPU time per run (all threads), s'\nset ylabel 'largest |error| against the reference, %'\n"
     << "set logscale xy\nset grid\nset key top right\n"
-    << "set arrow from " << reference().wall_seconds << ", graph 0 to " << reference().wall_seconds
+    << "set arrow from " << reference().cpu_seconds << ", graph 0 to " << reference().cpu_seconds
     << ", graph 1 nohead lw 2 lc rgb '#2ca02c'\n"
-    << "set label 'reference' at " << reference().wall_seconds << ", graph 0.95 offset 0.5,0 tc rgb '#2ca02c'\n";
+    << "set label 'reference' at " << reference().cpu_seconds << ", graph 0.95 offset 0.5,0 tc rgb '#2ca02c'\n";
   if (scatter > 0.0)
     g << "set arrow from graph 0, first " << 100.0 * kScatterMultiple * scatter << " to graph 1, first "
       << 100.0 * kScatterMultiple * scatter << " nohead dt 2 lc rgb '#888888'\n"

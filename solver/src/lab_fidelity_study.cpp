@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "tbmdem/dem/cpu_time.hpp"
 #include "tbmdem/dem/lab_properties.hpp"
 #include "tbmdem/dem/specimen.hpp"
 #include "tbmdem/models/validation.hpp"
@@ -60,6 +61,7 @@ FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidel
   }
   FidelityTable table = make_lab_fidelity_table();
   auto run_one = [&](std::size_t k) {
+    const double cpu0 = process_cpu_seconds();
     const LabProperties p = measure_lab_properties(material, settings[k].options, arena);
     FidelityRun run;
     run.knob = settings[k].knob;
@@ -68,6 +70,7 @@ FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidel
     run.particles = p.ucs_particles + p.brazilian_particles;
     run.steps = p.steps;
     run.wall_seconds = p.wall_seconds;
+    run.cpu_seconds = process_cpu_seconds() - cpu0;
     run.values = {p.ucs / 1e6, p.bts / 1e6, p.youngs_modulus / 1e9, p.poisson_ratio};
     return run;
   };

@@ -1,5 +1,7 @@
 #include "tbmdem/dem/linear_cutting_test.hpp"
 
+#include "tbmdem/dem/cpu_time.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <type_traits>
 
 #include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/dem/cpu_time.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/dem/disc_cutter_tool.hpp"
 #include "tbmdem/models/validation.hpp"
@@ -50,12 +53,13 @@ struct CuttingState {
   std::size_t first_sample = 0;
   double next_frame = 0.0;
   double pass_wall = 0.0, wall = 0.0;  // wall time spent in the pass and in the run before the checkpoint
+  double cpu = 0.0;                    // process CPU seconds spent in the run before the checkpoint
   PassResult pass1{};
   std::vector<ForceSample> history;
 };
 
 constexpr char kCutCheckpointMagic[8] = {'T', 'B', 'M', 'C', 'U', 'T', 'C', 'K'};
-constexpr std::uint32_t kCutCheckpointVersion = 2;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent
+constexpr std::uint32_t kCutCheckpointVersion = 3;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent; 3: CPU time
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -101,6 +105,7 @@ void for_each_scalar_field(State& st, Visit&& visit) {
   visit(st.next_frame);
   visit(st.pass_wall);
   visit(st.wall);
+  visit(st.cpu);
   visit(st.pass1);
 }
 
@@ -267,8 +272,9 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
   cutter.validate("cutter");
   o.validate(cutter);
   const auto t0 = Clock::now();
+  const double cpu0 = process_cpu_seconds();
   LinearCuttingResult result;
-  double resumed_wall = 0.0;  // wall time spent before the checkpoint a run resumed from
+  double resumed_wall = 0.0, resumed_cpu = 0.0;  // wall and CPU time spent before the checkpoint a run resumed from
   auto body = [&] {
     const DiscCutterProfile profile = DiscCutterTool::profile_from(cutter);
     const double R = profile.max_radius(), p = o.penetration, S = o.spacing;
@@ -378,6 +384,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       read_cutting_checkpoint(o.checkpoint.file, tag, sim, state);
       result.resumed = true;
       resumed_wall = state.wall;
+      resumed_cpu = state.cpu;
     }
     auto last_checkpoint = Clock::now();
 
@@ -443,6 +450,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
           CuttingState saved = state;
           saved.pass_wall += seconds_since(pass_clock);
           saved.wall += seconds_since(t0);
+          saved.cpu += process_cpu_seconds() - cpu0;
           write_cutting_checkpoint(o.checkpoint.file, tag, sim, saved);
           last_checkpoint = Clock::now();
           ++result.checkpoints_written;
@@ -512,6 +520,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
   else
     body();
   result.wall_seconds = resumed_wall + seconds_since(t0);  // a resumed run counts the time before the kill too
+  result.cpu_seconds = resumed_cpu + (process_cpu_seconds() - cpu0);
   return result;
 }
 

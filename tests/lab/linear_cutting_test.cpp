@@ -191,6 +191,11 @@ TEST(LinearCutting, ResumedRunEqualsUninterruptedBitwise) {
               (unsigned long long)last.state_hash);
   EXPECT_EQ(last.state_hash, whole.state_hash);
   EXPECT_EQ(last.steps, whole.steps);
+  // The CPU time travels in the checkpoint: each resumed run counts what ran before it
+  // (the last one alone ran half a pass, the second a whole one).
+  EXPECT_GT(first.cpu_seconds, 0.0);
+  EXPECT_GT(second.cpu_seconds, first.cpu_seconds);
+  EXPECT_GT(last.cpu_seconds, second.cpu_seconds);
   ASSERT_EQ(last.broken_bonds.size(), whole.broken_bonds.size());
   for (std::size_t i = 0; i < whole.broken_bonds.size(); ++i) {
     EXPECT_EQ(last.broken_bonds[i].step, whole.broken_bonds[i].step) << "broken bond " << i;

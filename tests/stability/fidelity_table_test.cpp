@@ -1,6 +1,6 @@
 // The fidelity table's arithmetic against hand-computed values: errors against the
 // reference, the seeds' relative scatter, the "within scatter" label, the Pareto
-// front of wall time against error, and its refusals.
+// front of CPU time against error, and its refusals.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,11 +11,14 @@
 using namespace tbmdem::dem;
 
 namespace {
-FidelityRun run(const std::string& knob, const std::string& setting, double wall, std::vector<double> values) {
+// The wall times run the other way round from the CPU times (a run beside other jobs):
+// the front must follow the CPU times.
+FidelityRun run(const std::string& knob, const std::string& setting, double cpu, std::vector<double> values) {
   FidelityRun r;
   r.knob = knob;
   r.setting = setting;
-  r.wall_seconds = wall;
+  r.cpu_seconds = cpu;
+  r.wall_seconds = 100.0 - cpu;
   r.values = std::move(values);
   return r;
 }
@@ -44,9 +47,9 @@ TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
   EXPECT_FALSE(r[4].within_scatter[0]);  // 30 % > 20 %
   EXPECT_NEAR(r[5].max_error, 0.3, 1e-12);
   EXPECT_EQ(r[0].max_error, 0.0);
-  // Front by wall time: speed (2 s, 30 %), radius 5 mm (5 s, 5 %), reference (10 s, 0).
+  // Front by CPU time: speed (2 s, 30 %), radius 5 mm (5 s, 5 %), reference (10 s, 0).
   EXPECT_EQ(t.pareto_front(), (std::vector<std::size_t>{5, 3, 0}));
-  EXPECT_NE(t.csv().find("radius,5 mm,1,0,0,5,10.5,21,0.05,0.05,1,0,0.05,1,"), std::string::npos) << t.csv();
+  EXPECT_NE(t.csv().find("radius,5 mm,1,0,0,95,5,10.5,21,0.05,0.05,1,0,0.05,1,"), std::string::npos) << t.csv();
   EXPECT_NE(t.csv().find("\nspeed,10 m/s; fast,1,"), std::string::npos) << t.csv();  // one field, still
   EXPECT_NE(t.markdown("t").find("+5.0 % (in scatter)"), std::string::npos) << t.markdown("t");
   EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("Pareto front"), std::string::npos);

@@ -48,10 +48,10 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
     for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
     return n;
   };
-  // What a run measured (its wall time aside, which a run made again changes).
+  // What a run measured (its wall and CPU times aside, which a run made again changes).
   const auto runs_of = [](const std::string& out) {
     nlohmann::json runs = nlohmann::json::parse(out)["runs"];
-    for (auto& run : runs) run.erase("wall_seconds"), run.erase("pareto");  // the front weighs wall times
+    for (auto& run : runs) run.erase("wall_seconds"), run.erase("cpu_seconds"), run.erase("pareto");  // the front weighs CPU times
     return runs;
   };
 

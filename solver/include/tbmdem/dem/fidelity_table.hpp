@@ -1,9 +1,9 @@
 #pragma once
 // The table of a fidelity study (issue 8): runs that vary one knob at a time from a
-// reference, each with its cost (spheres, steps, wall time) and its results; their
+// reference, each with its cost (spheres, steps, wall and CPU time) and its results; their
 // errors against the reference run; the packing-seed scatter measured at the
 // reference, so that an error smaller than the scatter is called what it is; and the
-// Pareto front of wall time against error.
+// Pareto front of CPU time against error.
 
 #include <cstdint>
 #include <functional>
@@ -18,6 +18,7 @@ struct FidelityRun {
   std::uint64_t seed = 1;  ///< packing seed
   std::size_t particles = 0, steps = 0;
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;  ///< process CPU time of the run, all threads: its cost on a shared machine
   std::vector<double> values;  ///< one per metric
   std::string note;            ///< e.g. which material a resolution used
   // Filled by FidelityTable::finish():
@@ -54,7 +55,9 @@ class FidelityTable {
   std::size_t seeds() const;                                  ///< runs in the scatter (reference + seeds)
   const std::vector<double>& seed_mean() const { return mean_; }
   const std::vector<double>& seed_scatter() const { return scatter_; }  ///< relative sample SD per metric
-  /// Indices of the runs no other run beats on both wall time and max error.
+  /// Indices of the runs no other run beats on both CPU time and max error. CPU time,
+  /// not wall time: a long study shares its machine, and the wall time of a run carries
+  /// whatever else ran beside it; the CPU time is the run's own work.
   const std::vector<std::size_t>& pareto_front() const { return front_; }
 
   std::string csv() const;

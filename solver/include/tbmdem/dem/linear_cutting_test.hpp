@@ -140,6 +140,9 @@ struct LinearCuttingResult {
   double block_length = 0.0, block_width = 0.0, block_depth = 0.0;  ///< m
   double first_cut_y = 0.0, second_cut_y = 0.0;                        ///< m
   double time_step = 0.0, wall_seconds = 0.0, packing_seconds = 0.0;
+  /// Process CPU seconds of the run, all threads (cpu_time.hpp); a resumed run counts the
+  /// time before its checkpoint too. Meaningful when nothing else runs in the process.
+  double cpu_seconds = 0.0;
   double awake_fraction = 1.0;  ///< mean share of free spheres integrated per step (sleeping)
   StageSeconds engine_seconds;  ///< the engine's wall time per stage, s (the rest of wall_seconds: packing, sampling, output)
   std::uint64_t ejected = 0;    ///< spheres flung out of the domain (chips), then removed
