@@ -181,7 +181,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   base.provenance.clear();
   base.friction = rock.friction_coefficient;  // μ from the rock unless freed
   base.density = rock.density;
-  if (preset.radius > 0.0) base.radius_mean = preset.radius;
+  base.radius_mean = dem::preset_calibration_radius(preset);  // `paper`: 2.7 mm whatever the start's radius
   if (f.bond_range != 0.0) base.bond_range = f.bond_range;
   if (f.shear_to_tensile != 0.0) {
     require_in_range("--shear-to-tensile", f.shear_to_tensile, 0.25, 20.0);

@@ -33,6 +33,10 @@ const CuttingPreset& cutting_preset(const std::string& name) {
   throw InputError("preset '" + name + "' is unknown: it must be one of " + known + ".");
 }
 
+double preset_calibration_radius(const CuttingPreset& preset) {
+  return preset.radius > 0.0 ? preset.radius : kPaperSphereRadius;
+}
+
 double preset_cutter_speed(const CuttingPreset& preset, const models::DemMaterial& material) {
   return preset.speed_number > 0.0 ? preset.speed_number * bond_strength_wave_speed(material) : preset.speed;
 }

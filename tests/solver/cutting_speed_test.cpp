@@ -62,6 +62,14 @@ TEST(CuttingSpeed, PaperAndFinePresetsCutAtTheQuasiStaticBoundOfEachMaterial) {
   EXPECT_NEAR(preset_cutter_speed(cutting_preset("paper"), m), 2.0 * kQuasiStaticSpeedNumber * v_star, 1e-12);
 }
 
+// tbm calibrate --preset P calibrates at this radius: `paper` is the paper's 2.7 mm even
+// from a start material of another radius (a 4 mm start once gave a "paper" file at 4 mm).
+TEST(CuttingPresets, CalibrationRadiusIsThePresetsOrThePapersTwoPointSevenMillimetres) {
+  EXPECT_EQ(preset_calibration_radius(cutting_preset("coarse")), 4.0e-3);
+  EXPECT_EQ(preset_calibration_radius(cutting_preset("paper")), 2.7e-3);
+  EXPECT_EQ(preset_calibration_radius(cutting_preset("fine")), 2.0e-3);
+}
+
 // The presets' time steps (docs/cut-shortcuts.md, "The quasi-static paper case"): 0.8
 // Δt_crit where the cut is quasi-static, 0.5 for the quick look; all below the 0.95 at
 // which a bonded block is shown to stay bounded (TimeStepLimit tests).
