@@ -1,7 +1,7 @@
 // tbm study: speed against accuracy, measured (issue 8). `tbm study fidelity` repeats
 // one linear cut while one knob at a time moves from a reference preset; `tbm study
 // lab` does the same for the virtual laboratory (resolution, strain rate). Each writes
-// a table (CSV, JSON, markdown) and a plot of wall time against error with its Pareto
+// a table (CSV, JSON, markdown) and a plot of CPU time against error with its Pareto
 // front.
 
 #include <tbb/info.h>
@@ -200,9 +200,12 @@ struct SavedRuns {
       const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
       if (!j.is_discarded() && j.value("key", std::string()) == key && j.value("index", count) == k &&
           j.contains("run")) {
-        const FidelityRun r = measured_run(j.at("run"));
-        print_run(r, k, count, " (done before: read from its file)");
-        return r;
+        try {  // a field missing (e.g. cpu_seconds, from an older program) or of the wrong type: run again
+          const FidelityRun r = measured_run(j.at("run"));
+          print_run(r, k, count, " (done before: read from its file)");
+          return r;
+        } catch (const nlohmann::json::exception&) {
+        }
       }
       std::fprintf(stderr, "tbm study: %s was made with other inputs or is damaged: run %zu is run again.\n",
                    path.string().c_str(), k + 1);
@@ -280,8 +283,8 @@ int run_fidelity(const std::vector<std::string>& args) {
       "tbm study fidelity: one linear cut repeated while one knob at a time moves from the reference (a preset):\n"
       "sphere radius (each with its calibrated material when there is one), Δt safety factor, cutter speed, local\n"
       "damping, block margins, sleeping, steady length; plus packing seeds at the reference for the scatter. For each\n"
-      "run: spheres, steps, wall time, mean F_N, F_R and SE of the relieved pass, their errors against the\n"
-      "reference, marked when within the seed scatter; the Pareto front of wall time against error.\n\noptions");
+      "run: spheres, steps, wall and CPU time, mean F_N, F_R and SE of the relieved pass, their errors against\n"
+      "the reference, marked when within the seed scatter; the Pareto front of CPU time against error.\n\noptions");
   add_cutter_options(options, cutter_flags);
   // clang-format off
   options.add_options()

@@ -1,6 +1,7 @@
 #include "tbmdem/dem/cutting_fidelity_study.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "tbmdem/models/validation.hpp"
@@ -104,7 +105,18 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
       options.checkpoint.every_seconds = o.checkpoint_every_seconds;
       options.checkpoint.resume = o.resume_checkpoints;
     }
-    const LinearCuttingResult r = run_linear_cutting_test(m.material, cutter, options, arena);
+    auto cut = [&] { return run_linear_cutting_test(m.material, cutter, options, arena); };
+    LinearCuttingResult r;
+    try {
+      r = cut();
+    } catch (const InputError&) {
+      // A checkpoint this program cannot resume (written by another version, or damaged)
+      // holds no result, only time: the run starts again from nothing. A cut that is
+      // refused for another reason is refused again, without it.
+      if (!options.checkpoint.resume || !std::filesystem::exists(options.checkpoint.file)) throw;
+      std::filesystem::remove(options.checkpoint.file);
+      r = cut();
+    }
     if (r.interrupted)  // the reference's stop_after_step (tests): the checkpoint stays for a resume
       throw SimulationError("the fidelity run " + s.knob + " " + s.label + " stopped at its checkpoint at step " +
                             std::to_string(options.checkpoint.stop_after_step) + ": resume the study to finish it.");

@@ -1,7 +1,5 @@
 #include "tbmdem/dem/linear_cutting_test.hpp"
 
-#include "tbmdem/dem/cpu_time.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -137,7 +135,8 @@ void read_cutting_checkpoint(const std::filesystem::path& file, const std::strin
   get(bytes, at, version, name);
   if (version != kCutCheckpointVersion)
     throw InputError("cut checkpoint " + name + " has format version " + std::to_string(version) +
-                     ": this program reads version " + std::to_string(kCutCheckpointVersion) + ".");
+                     ": this program reads version " + std::to_string(kCutCheckpointVersion) +
+                     ", so it cannot be resumed; delete it to start the cut again.");
   std::uint64_t engine_size = 0;
   get(bytes, at, engine_size, name);
   if (at + engine_size > bytes.size()) throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");

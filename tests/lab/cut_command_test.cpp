@@ -36,7 +36,7 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   expect_finite_numbers(j);
   for (const char* key : {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "rolling_peak_kN",
                           "specific_energy_kWh_m3", "pass1", "broken_bonds", "particles", "steps", "wall_seconds",
-                          "cfm", "state_hash", "resumed"})
+                          "cpu_seconds", "cfm", "state_hash", "resumed"})
     EXPECT_TRUE(j.contains(key)) << key;
   for (const char* key : {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "specific_energy_kWh_m3"})
     EXPECT_TRUE(j["pass1"].contains(key)) << key;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "common/tbm_program.hpp"
 
@@ -59,18 +60,32 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   ASSERT_EQ(all_read.exit_code, 0) << all_read.err;
   EXPECT_EQ(count(all_read.err, "done before"), 4u) << all_read.err;
   EXPECT_EQ(runs_of(all_read.out), runs_of(first.out));
+  {  // runs read from their files carry their times as they were measured
+    const auto a = nlohmann::json::parse(all_read.out)["runs"], b = nlohmann::json::parse(first.out)["runs"];
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k]["wall_seconds"], b[k]["wall_seconds"]) << k;
+      EXPECT_EQ(a[k]["cpu_seconds"], b[k]["cpu_seconds"]) << k;
+      EXPECT_GT(a[k]["cpu_seconds"].get<double>(), 0.0) << k;
+    }
+  }
 
-  {  // run 3 made with other inputs, run 4 missing: both run again
-    std::ifstream in(dir / "runs" / "lab-2.json");
-    nlohmann::json j = nlohmann::json::parse(in);
-    j["key"] = "another study";
-    std::ofstream(dir / "runs" / "lab-2.json") << j.dump();
+  {  // run 2 without its CPU time (an older program's file), run 3 made with other inputs,
+     // run 4 missing: all three run again
+    auto edit = [&](const char* name, const std::function<void(nlohmann::json&)>& change) {
+      std::ifstream in(dir / "runs" / name);
+      nlohmann::json j = nlohmann::json::parse(in);
+      change(j);
+      std::ofstream(dir / "runs" / name) << j.dump();
+    };
+    edit("lab-1.json", [](nlohmann::json& j) { j["run"].erase("cpu_seconds"); });
+    edit("lab-2.json", [](nlohmann::json& j) { j["key"] = "another study"; });
     fs::remove(dir / "runs" / "lab-3.json");
   }
   const auto some_read = tbm(study + " --threads 2 --resume");
   ASSERT_EQ(some_read.exit_code, 0) << some_read.err;
-  EXPECT_EQ(count(some_read.err, "done before"), 2u) << some_read.err;
-  EXPECT_EQ(count(some_read.err, "made with other inputs"), 1u) << some_read.err;
+  EXPECT_EQ(count(some_read.err, "done before"), 1u) << some_read.err;
+  EXPECT_EQ(count(some_read.err, "made with other inputs"), 2u) << some_read.err;
   EXPECT_EQ(runs_of(some_read.out), runs_of(first.out));
   fs::remove_all(dir);
 }

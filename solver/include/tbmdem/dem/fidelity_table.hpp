@@ -62,7 +62,7 @@ class FidelityTable {
 
   std::string csv() const;
   std::string markdown(const std::string& title) const;
-  /// A gnuplot script drawing max |error| (%) against wall time (s) into `svg_file`,
+  /// A gnuplot script drawing max |error| (%) against CPU time (s) into `svg_file`,
   /// with the Pareto front and the seed scatter; `data_file` is written by data().
   std::string gnuplot_script(const std::string& data_file, const std::string& svg_file, const std::string& title) const;
   std::string gnuplot_data() const;
