@@ -123,7 +123,7 @@ int run_calibrate(const std::vector<std::string>& args) {
       ("bond-radius-factor", po::value(&f.bond_radius_factor)->default_value(f.bond_radius_factor),
        "start λ (parallel-bond law: bond radius λ·r_min)")
       ("bond-moment-factor", po::value(&f.bond_moment_factor)->default_value(f.bond_moment_factor),
-       "start β (parallel-bond law: share of the bond moments in its strength, 0.5–1)")
+       "start β (parallel-bond law: share of the bond moments in its strength, 0.6–1)")
       ("free-friction", po::bool_switch(&f.free_friction), "fit μ too (otherwise the rock's friction_coefficient)")
       ("free-bond-range", po::bool_switch(&f.free_bond_range), "fit the bond range too")
       ("fix", po::value(&f.fix), "comma-separated unknowns held at their start values (e.g. shear_to_tensile_ratio)")

@@ -118,8 +118,8 @@ std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_fric
   if (law == "mohr-coulomb") u.push_back({Unknown::BondFriction, 0.05, 5.0});
   if (law == "parallel-bond") {
     u.push_back({Unknown::BondRadiusFactor, 0.1, 2.0});  // the material file's range
-    // β: below 0.5 every specimen tried was damage-dominated (ν > 0.5 at half the peak,
-    // docs/parallel-bond.md); 1 is PFC's parallel bond.
+    // β: below 0.6 the specimens turn damage-dominated (ν > 0.5 at half the peak,
+    // docs/parallel-bond.md) on some packings; 1 is PFC's parallel bond.
     u.push_back({Unknown::BondMomentFactor, kLowestBondMomentFactor, 1.0});
   }
   if (free_friction) u.push_back({Unknown::ContactFriction, 0.05, 5.0});
