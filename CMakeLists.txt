@@ -44,6 +44,20 @@ if(TBMDEM_SANITIZE)
   target_link_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The glue — the tbm program's commands and the test suites — drives the libraries: it
+# parses options, reads files, formats reports and checks results; the engine and the
+# optimizers it calls are compiled in the libraries, which keep the build type's -O3
+# (the glue's objects define no engine function: nm shows only std::function and
+# unique_ptr wrappers of engine types). Release compiles the glue at
+# TBMDEM_GLUE_OPTIMIZATION: a clean build's compile time 545 → 483 s summed (314 → 280 s
+# wall on 2 cores), the same run times and bits (interleaved lab suite and `tbm cut`).
+set(TBMDEM_GLUE_OPTIMIZATION "-O1" CACHE STRING
+    "Optimization flag of the tbm program's and the test suites' own sources in Release (empty: the build type's)")
+add_library(tbmdem_glue_flags INTERFACE)
+if(TBMDEM_GLUE_OPTIMIZATION)
+  target_compile_options(tbmdem_glue_flags INTERFACE $<$<CONFIG:Release>:${TBMDEM_GLUE_OPTIMIZATION}>)
+endif()
+
 include(cmake/PrecompiledHeaders.cmake)
 
 add_subdirectory(models)

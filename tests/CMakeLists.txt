@@ -14,7 +14,8 @@ function(tbmdem_add_test_executable name)
     return()
   endif()
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main tbmdem_build_flags)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main tbmdem_build_flags
+                        tbmdem_glue_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
   target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET tbm)  # not in the sanitizer tree
