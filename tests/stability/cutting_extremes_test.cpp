@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "common/small_cutting_scene.hpp"
@@ -180,7 +182,8 @@ TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
 // cutting_speed.hpp); the scene's own 10 m/s (4.3 v*) is not quasi-static and fails
 // this check (docs/cut-shortcuts.md). 100 times the steps: a benchmark, not a test —
 // run by tests/benchmarks/slow_cutter.sh (TBMDEM_SLOW_FACTOR=10 for a quicker look,
-// TBMDEM_SLOW_BASE_M_S for another default speed).
+// TBMDEM_SLOW_BASE_M_S for another default speed, TBMDEM_SLOW_SEEDS=1,2,3 for the
+// slow cut's mean over those packings instead of seed 1 alone).
 TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatter) {
   const char* env = std::getenv("TBMDEM_SLOW_FACTOR");
   const double factor = env ? std::atof(env) : 100.0;
@@ -203,14 +206,27 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
   }
   const double mean_n = sum_n / 3.0, mean_r = sum_r / 3.0;
   const double sd_n = std::sqrt((sq_n - 3.0 * mean_n * mean_n) / 2.0), sd_r = std::sqrt((sq_r - 3.0 * mean_r * mean_r) / 2.0);
-  o.seed = 1;
+  std::vector<std::uint64_t> slow_seeds;
+  {
+    const char* list = std::getenv("TBMDEM_SLOW_SEEDS");
+    std::stringstream in(list && *list ? list : "1");
+    for (std::string item; std::getline(in, item, ',');) slow_seeds.push_back(std::stoull(item));
+  }
   o.speed /= factor;
-  const auto slow = cut(rock(), o);
-  std::printf("default 3 seeds: F_N %.3f ± %.3f kN, F_R %.3f ± %.3f kN, %.1f s each; %.3g m/s (x1/%g): F_N %.3f kN, "
-              "F_R %.3f kN, %zu steps, %.1f s\n",
-              mean_n / 1e3, sd_n / 1e3, mean_r / 1e3, sd_r / 1e3, wall, o.speed, factor, slow.pass1.normal.mean / 1e3,
-              slow.pass1.rolling.mean / 1e3, slow.steps, slow.wall_seconds);
-  EXPECT_TRUE(finite_and_positive(slow.pass1));
-  EXPECT_LT(std::abs(slow.pass1.normal.mean - mean_n), 2.0 * sd_n);
-  EXPECT_LT(std::abs(slow.pass1.rolling.mean - mean_r), 2.0 * sd_r);
+  double slow_n = 0.0, slow_r = 0.0;
+  for (std::uint64_t seed : slow_seeds) {
+    o.seed = seed;
+    const auto slow = cut(rock(), o);
+    std::printf("%.3g m/s (x1/%g), seed %llu: F_N %.3f kN, F_R %.3f kN, %zu steps, %.1f s\n", o.speed, factor,
+                (unsigned long long)seed, slow.pass1.normal.mean / 1e3, slow.pass1.rolling.mean / 1e3, slow.steps,
+                slow.wall_seconds);
+    EXPECT_TRUE(finite_and_positive(slow.pass1));
+    slow_n += slow.pass1.normal.mean / double(slow_seeds.size());
+    slow_r += slow.pass1.rolling.mean / double(slow_seeds.size());
+  }
+  std::printf("default 3 seeds: F_N %.3f ± %.3f kN, F_R %.3f ± %.3f kN, %.1f s each; slow, mean of %zu seed(s): "
+              "F_N %.3f kN, F_R %.3f kN\n",
+              mean_n / 1e3, sd_n / 1e3, mean_r / 1e3, sd_r / 1e3, wall, slow_seeds.size(), slow_n / 1e3, slow_r / 1e3);
+  EXPECT_LT(std::abs(slow_n - mean_n), 2.0 * sd_n);
+  EXPECT_LT(std::abs(slow_r - mean_r), 2.0 * sd_r);
 }
