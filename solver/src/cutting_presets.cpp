@@ -2,6 +2,7 @@
 
 #include "tbmdem/dem/cutting_speed.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/dem/packing.hpp"
 
 #include "tbmdem/models/validation.hpp"
 
@@ -34,7 +35,7 @@ const CuttingPreset& cutting_preset(const std::string& name) {
 }
 
 double preset_calibration_radius(const CuttingPreset& preset) {
-  return preset.radius > 0.0 ? preset.radius : kPaperSphereRadius;
+  return preset.radius > 0.0 ? preset.radius : RadiusDistribution{}.mean;  // packing.hpp: the paper's 2.7 mm
 }
 
 double preset_cutter_speed(const CuttingPreset& preset, const models::DemMaterial& material) {

@@ -103,8 +103,8 @@ std::string FidelityTable::csv() const {
   out << ",max_error,pareto,note\n";
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
-    out << csv_field(r.knob) << ',' << csv_field(r.setting) << ',' << r.seed << ',' << r.particles << ',' << r.steps << ',' << r.wall_seconds << ','
-        << r.cpu_seconds;
+    out << csv_field(r.knob) << ',' << csv_field(r.setting) << ',' << r.seed << ',' << r.particles << ',' << r.steps
+        << ',' << r.wall_seconds << ',' << r.cpu_seconds;
     for (double v : r.values) out << ',' << v;
     for (double e : r.errors) out << ',' << e;
     for (bool w : r.within_scatter) out << ',' << (w ? 1 : 0);

@@ -33,9 +33,6 @@ const std::vector<CuttingPreset>& cutting_presets();
 /// The preset of that name; InputError naming the known ones otherwise.
 const CuttingPreset& cutting_preset(const std::string& name);
 
-/// The paper's sphere radius, m (§3.5: the granite model's 2.7 mm).
-inline constexpr double kPaperSphereRadius = 2.7e-3;
-
 /// The sphere radius a material is calibrated at for this preset (tbm calibrate), m: the
 /// preset's radius, or the paper's 2.7 mm for `paper`, whose cuts take the radius of the
 /// material they are given (a material calibrated with `--preset paper` carries 2.7 mm).
