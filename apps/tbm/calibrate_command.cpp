@@ -99,7 +99,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   // clang-format off
   options.add_options()
       ("rock", po::value(&f.rock)->default_value(f.rock), "rock file or preset name: the targets")
-      ("preset", po::value(&f.preset)->default_value(f.preset), "resolution: coarse (4 mm spheres) or paper (2.7 mm)")
+      ("preset", po::value(&f.preset)->default_value(f.preset), "resolution: coarse (4 mm spheres), paper (2.7 mm) or fine (2 mm)")
       ("law", po::value(&f.law)->default_value(f.law), "bond law to calibrate: elastic-brittle, mohr-coulomb or parallel-bond")
       ("start", po::value(&f.start)->default_value(f.start), "start material (file or preset name)")
       ("out", po::value(&f.out), "write the calibrated material file here (atomically)")

@@ -36,25 +36,35 @@ double recorded(const toml::table& provenance, const std::string& key, std::size
 // Tolerances: one packing's strengths at 10 across are chaotic in the engine's last bits
 // (a build that rounds one multiply-add differently moves UCS by a few per cent; see
 // recovery_test.cpp), so UCS, BTS and E must agree within 3.5 % and ν within 0.01.
-TEST(ShippedMaterials, FirstHeldOutSeedReproducesItsRecordedProperties) {
-  for (const char* name : {"granite-coarse", "granite-paper", "granite-coarse-parallel-bond"}) {
-    SCOPED_TRACE(name);
-    const auto m = models::load_dem_material(std::string(TBMDEM_SOURCE_DIR) + "/data/materials/" + name + ".toml");
-    const toml::table provenance = toml::parse(m.provenance);
-    dem::LabPropertiesOptions lab;
-    lab.particles_across = provenance["particles_across"].value<double>().value();
-    lab.strain_rate = provenance["strain_rate_per_s"].value<double>().value();
-    lab.seed = std::uint64_t(recorded(provenance, "seeds", 1));
-    tbb::task_arena arena(2);
-    const dem::LabProperties p = dem::measure_lab_properties(dem::make_lab_material(m), lab, &arena);
-    std::printf("%s seed %llu: UCS %.2f (recorded %.2f) MPa, BTS %.3f (%.3f) MPa, E %.2f (%.2f) GPa, nu %.4f (%.4f), %.1f s\n",
-                name, (unsigned long long)lab.seed, p.ucs / 1e6, recorded(provenance, "achieved_ucs_MPa", 1),
-                p.bts / 1e6, recorded(provenance, "achieved_bts_MPa", 1), p.youngs_modulus / 1e9,
-                recorded(provenance, "achieved_youngs_modulus_GPa", 1), p.poisson_ratio,
-                recorded(provenance, "achieved_poisson_ratio", 1), p.wall_seconds);
-    EXPECT_NEAR(p.ucs / 1e6 / recorded(provenance, "achieved_ucs_MPa", 1), 1.0, 0.035);
-    EXPECT_NEAR(p.bts / 1e6 / recorded(provenance, "achieved_bts_MPa", 1), 1.0, 0.035);
-    EXPECT_NEAR(p.youngs_modulus / 1e9 / recorded(provenance, "achieved_youngs_modulus_GPa", 1), 1.0, 0.035);
-    EXPECT_NEAR(p.poisson_ratio, recorded(provenance, "achieved_poisson_ratio", 1), 0.01);
-  }
+class ShippedMaterial : public testing::TestWithParam<const char*> {};
+
+// One test per material, so that ctest runs them side by side and names the one that moved.
+TEST_P(ShippedMaterial, FirstHeldOutSeedReproducesItsRecordedProperties) {
+  const char* name = GetParam();
+  const auto m = models::load_dem_material(std::string(TBMDEM_SOURCE_DIR) + "/data/materials/" + name + ".toml");
+  const toml::table provenance = toml::parse(m.provenance);
+  dem::LabPropertiesOptions lab;
+  lab.particles_across = provenance["particles_across"].value<double>().value();
+  lab.strain_rate = provenance["strain_rate_per_s"].value<double>().value();
+  lab.seed = std::uint64_t(recorded(provenance, "seeds", 1));
+  tbb::task_arena arena(2);
+  const dem::LabProperties p = dem::measure_lab_properties(dem::make_lab_material(m), lab, &arena);
+  std::printf("%s seed %llu: UCS %.2f (recorded %.2f) MPa, BTS %.3f (%.3f) MPa, E %.2f (%.2f) GPa, nu %.4f (%.4f), %.1f s\n",
+              name, (unsigned long long)lab.seed, p.ucs / 1e6, recorded(provenance, "achieved_ucs_MPa", 1),
+              p.bts / 1e6, recorded(provenance, "achieved_bts_MPa", 1), p.youngs_modulus / 1e9,
+              recorded(provenance, "achieved_youngs_modulus_GPa", 1), p.poisson_ratio,
+              recorded(provenance, "achieved_poisson_ratio", 1), p.wall_seconds);
+  EXPECT_NEAR(p.ucs / 1e6 / recorded(provenance, "achieved_ucs_MPa", 1), 1.0, 0.035);
+  EXPECT_NEAR(p.bts / 1e6 / recorded(provenance, "achieved_bts_MPa", 1), 1.0, 0.035);
+  EXPECT_NEAR(p.youngs_modulus / 1e9 / recorded(provenance, "achieved_youngs_modulus_GPa", 1), 1.0, 0.035);
+  EXPECT_NEAR(p.poisson_ratio, recorded(provenance, "achieved_poisson_ratio", 1), 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(ShippedMaterials, ShippedMaterial,
+                         testing::Values("granite-coarse", "granite-paper", "granite-fine", "granite-coarse-parallel-bond"),
+                         [](const testing::TestParamInfo<const char*>& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });

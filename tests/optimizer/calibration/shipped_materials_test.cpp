@@ -9,6 +9,7 @@ using namespace tbmdem;
 
 TEST(ShippedMaterials, CalibratedGranitesLoadWithTheirProvenance) {
   for (const auto& [name, radius_mm] : {std::pair{"granite-coarse", 4.0}, std::pair{"granite-paper", 2.7},
+                                        std::pair{"granite-fine", 2.0},
                                         std::pair{"granite-coarse-parallel-bond", 4.0}}) {
     const auto m = models::load_dem_material(std::string(TBMDEM_SOURCE_DIR) + "/data/materials/" + name + ".toml");
     EXPECT_EQ(m.name, name);
