@@ -62,8 +62,8 @@ TEST_P(ShippedMaterial, FirstHeldOutSeedReproducesItsRecordedProperties) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedMaterials, ShippedMaterial,
                          testing::Values("granite-coarse", "granite-paper", "granite-fine", "granite-coarse-parallel-bond"),
-                         [](const testing::TestParamInfo<const char*>& info) {
-                           std::string name = info.param;
+                         [](const testing::TestParamInfo<const char*>& material) {
+                           std::string name = material.param;
                            for (char& c : name)
                              if (c == '-') c = '_';
                            return name;

@@ -11,7 +11,11 @@ TEST(ShippedMaterials, CalibratedGranitesLoadWithTheirProvenance) {
   for (const auto& [name, radius_mm] : {std::pair{"granite-coarse", 4.0}, std::pair{"granite-paper", 2.7},
                                         std::pair{"granite-fine", 2.0},
                                         std::pair{"granite-coarse-parallel-bond", 4.0}}) {
-    const auto m = models::load_dem_material(std::string(TBMDEM_SOURCE_DIR) + "/data/materials/" + name + ".toml");
+    std::string file = TBMDEM_SOURCE_DIR;  // appended, not a + chain: GCC 12 warns falsely (-Warray-bounds) on that
+    file += "/data/materials/";
+    file += name;
+    file += ".toml";
+    const auto m = models::load_dem_material(file);
     EXPECT_EQ(m.name, name);
     EXPECT_NEAR(m.radius_mean * 1e3, radius_mm, 1e-12) << name;
     EXPECT_EQ(m.local_damping, 0.7) << name;
