@@ -17,6 +17,7 @@
 #include <toml++/toml.h>
 #endif
 
+#include "common/shipped_materials.hpp"
 #include "tbmdem/dem/lab_properties.hpp"
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/models/preset_files.hpp"
@@ -36,12 +37,12 @@ double recorded(const toml::table& provenance, const std::string& key, std::size
 // Tolerances: one packing's strengths at 10 across are chaotic in the engine's last bits
 // (a build that rounds one multiply-add differently moves UCS by a few per cent; see
 // recovery_test.cpp), so UCS, BTS and E must agree within 3.5 % and ν within 0.01.
-class ShippedMaterial : public testing::TestWithParam<const char*> {};
+class ShippedMaterial : public testing::TestWithParam<test::ShippedMaterialFile> {};
 
 // One test per material, so that ctest runs them side by side and names the one that moved.
 TEST_P(ShippedMaterial, FirstHeldOutSeedReproducesItsRecordedProperties) {
-  const char* name = GetParam();
-  const auto m = models::load_dem_material(std::string(TBMDEM_SOURCE_DIR) + "/data/materials/" + name + ".toml");
+  const char* name = GetParam().name;
+  const auto m = models::load_dem_material(test::shipped_material_file(name));
   const toml::table provenance = toml::parse(m.provenance);
   dem::LabPropertiesOptions lab;
   lab.particles_across = provenance["particles_across"].value<double>().value();
@@ -61,9 +62,9 @@ TEST_P(ShippedMaterial, FirstHeldOutSeedReproducesItsRecordedProperties) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedMaterials, ShippedMaterial,
-                         testing::Values("granite-coarse", "granite-paper", "granite-fine", "granite-coarse-parallel-bond"),
-                         [](const testing::TestParamInfo<const char*>& material) {
-                           std::string name = material.param;
+                         testing::ValuesIn(test::kShippedMaterials),
+                         [](const testing::TestParamInfo<test::ShippedMaterialFile>& material) {
+                           std::string name = material.param.name;
                            for (char& c : name)
                              if (c == '-') c = '_';
                            return name;

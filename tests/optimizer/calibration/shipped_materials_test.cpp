@@ -3,19 +3,14 @@
 // the provenance of the run that made them.
 #include <gtest/gtest.h>
 
+#include "common/shipped_materials.hpp"
 #include "tbmdem/models/preset_files.hpp"
 
 using namespace tbmdem;
 
 TEST(ShippedMaterials, CalibratedGranitesLoadWithTheirProvenance) {
-  for (const auto& [name, radius_mm] : {std::pair{"granite-coarse", 4.0}, std::pair{"granite-paper", 2.7},
-                                        std::pair{"granite-fine", 2.0},
-                                        std::pair{"granite-coarse-parallel-bond", 4.0}}) {
-    std::string file = TBMDEM_SOURCE_DIR;  // appended, not a + chain: GCC 12 warns falsely (-Warray-bounds) on that
-    file += "/data/materials/";
-    file += name;
-    file += ".toml";
-    const auto m = models::load_dem_material(file);
+  for (const auto& [name, radius_mm] : test::kShippedMaterials) {
+    const auto m = models::load_dem_material(test::shipped_material_file(name));
     EXPECT_EQ(m.name, name);
     EXPECT_NEAR(m.radius_mean * 1e3, radius_mm, 1e-12) << name;
     EXPECT_EQ(m.local_damping, 0.7) << name;
