@@ -189,6 +189,22 @@ struct SavedRuns {
   std::string name;           ///< "fidelity" or "lab"
   std::string key;            ///< the inputs, as text
   bool resume = false;
+  std::vector<std::size_t> only;  ///< --runs: the runs to make (0-based); empty: all
+
+  /// Run k as its file holds it, when the file was made with these inputs.
+  std::optional<FidelityRun> read(std::size_t k, std::size_t count) const {
+    const auto path = file(k);
+    if (!std::filesystem::exists(path)) return std::nullopt;
+    std::ifstream in(path);
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || j.value("key", std::string()) != key || j.value("index", count) != k || !j.contains("run"))
+      return std::nullopt;
+    try {  // a field missing (e.g. cpu_seconds, from an older program) or of the wrong type: not this run
+      return measured_run(j.at("run"));
+    } catch (const nlohmann::json::exception&) {
+      return std::nullopt;
+    }
+  }
 
   std::filesystem::path file(std::size_t k) const { return dir / (name + "-" + std::to_string(k) + ".json"); }
 
@@ -196,16 +212,9 @@ struct SavedRuns {
   FidelityRun get(std::size_t k, std::size_t count, const std::function<FidelityRun(std::size_t)>& run) const {
     const auto path = file(k);
     if (resume && std::filesystem::exists(path)) {
-      std::ifstream in(path);
-      const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-      if (!j.is_discarded() && j.value("key", std::string()) == key && j.value("index", count) == k &&
-          j.contains("run")) {
-        try {  // a field missing (e.g. cpu_seconds, from an older program) or of the wrong type: run again
-          const FidelityRun r = measured_run(j.at("run"));
-          print_run(r, k, count, " (done before: read from its file)");
-          return r;
-        } catch (const nlohmann::json::exception&) {
-        }
+      if (const auto r = read(k, count)) {
+        print_run(*r, k, count, " (done before: read from its file)");
+        return *r;
       }
       std::fprintf(stderr, "tbm study: %s was made with other inputs or is damaged: run %zu is run again.\n",
                    path.string().c_str(), k + 1);
@@ -224,23 +233,124 @@ struct SavedRuns {
   }
 };
 
-void require_out_for_resume(bool resume, const std::string& out_dir) {
+void require_out_for_resume(bool resume, const std::string& runs, const std::string& out_dir) {
   if (resume && out_dir.empty())
     throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
+  if (!runs.empty() && out_dir.empty())
+    throw InputError("--runs = " + runs + " was given without --out: the runs it makes are kept in the --out folder.");
+}
+
+constexpr const char* kRunsHelp =
+    "with --out: make only these runs (numbered as the progress lines number them: 1-3,7), e.g. a share of the "
+    "study on one machine or in one sitting; the others are read from DIR/runs, and the table is written once "
+    "every run is there";
+
+/// A study made in part (--runs): the runs it made are kept in DIR/runs, the table waits
+/// for the others.
+struct StudyIncomplete {
+  std::vector<std::size_t> missing;  ///< 0-based
+  std::size_t count = 0;
+  std::filesystem::path dir;
+};
+
+/// "1-3,5" → {0, 1, 2, 4} (the numbers the progress lines give, 1-based), each checked
+/// against the study's `count` runs.
+std::vector<std::size_t> run_numbers(const std::string& text, std::size_t count) {
+  const auto refuse = [&](const std::string& why) {
+    throw InputError("--runs = " + text + " is not allowed: " + why);
+  };
+  std::set<std::size_t> out;
+  for (const auto& item : word_list(text)) {
+    const auto dash = item.find('-');
+    const std::string first = item.substr(0, dash), last = dash == std::string::npos ? first : item.substr(dash + 1);
+    const auto number = [&](const std::string& t) {
+      std::size_t used = 0;
+      unsigned long v = 0;
+      try {
+        v = std::stoul(t, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != t.size() || v < 1 || v > count)
+        refuse("it must be run numbers from 1 to " + std::to_string(count) + " (this study has " +
+               std::to_string(count) + " runs), comma-separated, ranges as 3-5.");
+      return std::size_t(v);
+    };
+    const std::size_t a = number(first), b = number(last);
+    if (b < a) refuse("the range " + item + " runs backwards.");
+    for (std::size_t k = a; k <= b; ++k) out.insert(k - 1);
+  }
+  if (out.empty()) refuse("it names no run.");
+  return {out.begin(), out.end()};
+}
+
+/// "1, 3-5, 9" from 0-based run indices.
+std::string run_ranges(const std::vector<std::size_t>& runs) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < runs.size();) {
+    std::size_t j = i;
+    while (j + 1 < runs.size() && runs[j + 1] == runs[j] + 1) ++j;
+    s << (i ? ", " : "") << runs[i] + 1;
+    if (j > i) s << "-" << runs[j] + 1;
+    i = j + 1;
+  }
+  return s.str();
 }
 
 /// The runs go through `saved` (when set) and then, under mpirun, round the ranks.
-/// Progress: after each run.
-FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved) {
+/// With --runs, only those are made (round the ranks); the others are read from their
+/// files, and when some are not there yet the study stops with StudyIncomplete instead
+/// of a table. Progress: after each run.
+FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved, const std::string& runs_text = "") {
   if (!saved) return rank_mapper();
   const FidelityRunMapper ranks = rank_mapper();
-  return [saved, ranks](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
-    const auto one = [&](std::size_t k) { return saved->get(k, count, run); };
-    if (ranks) return ranks(count, one);
+  return [saved, ranks, runs_text](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
+    std::vector<std::size_t> make(count);
+    for (std::size_t k = 0; k < count; ++k) make[k] = k;
+    if (!runs_text.empty()) make = run_numbers(runs_text, count);
+    const auto one = [&](std::size_t i) { return saved->get(make[i], count, run); };
+    std::vector<FidelityRun> made;
+    if (ranks)
+      made = ranks(make.size(), one);
+    else
+      for (std::size_t i = 0; i < make.size(); ++i) made.push_back(one(i));
+    if (make.size() == count) return made;
+    std::vector<std::optional<FidelityRun>> all(count);
+    for (std::size_t i = 0; i < make.size(); ++i) all[make[i]] = made[i];
+    StudyIncomplete incomplete{{}, count, saved->dir};
+    for (std::size_t k = 0; k < count; ++k)
+      if (!all[k] && !(all[k] = saved->read(k, count))) incomplete.missing.push_back(k);
+    if (!incomplete.missing.empty()) throw incomplete;
     std::vector<FidelityRun> runs;
-    for (std::size_t k = 0; k < count; ++k) runs.push_back(one(k));
+    for (auto& r : all) runs.push_back(std::move(*r));
     return runs;
   };
+}
+
+/// A study's table from `make`, or (--runs left some runs to make) a sentence on what is
+/// still to make, on stderr, and as JSON with --json: exit 0 either way, for the runs
+/// asked for were made.
+std::optional<FidelityTable> table_or_progress(const std::function<FidelityTable()>& make, bool json) {
+  try {
+    return make();
+  } catch (const StudyIncomplete& s) {
+    if (job_ranks().is_root()) {
+      std::fprintf(stderr,
+                   "tbm study: %zu of %zu runs are in %s; runs %s are still to make (--runs, or --resume for all "
+                   "of them); the table is written once every run is there.\n",
+                   s.count - s.missing.size(), s.count, s.dir.string().c_str(), run_ranges(s.missing).c_str());
+      if (json) {
+        nlohmann::ordered_json j;
+        j["complete"] = false;
+        j["runs"] = s.count;
+        std::vector<std::size_t> missing;
+        for (std::size_t k : s.missing) missing.push_back(k + 1);
+        j["runs_missing"] = missing;
+        std::cout << j.dump(2) << "\n";
+      }
+    }
+    return std::nullopt;
+  }
 }
 
 /// The key of a study's inputs: the code version, the study, its flags (those that do
@@ -248,7 +358,7 @@ FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved) {
 /// cutter).
 std::string study_key(const std::string& study, const std::vector<std::string>& args,
                       const std::vector<std::filesystem::path>& files) {
-  static const std::set<std::string> ignored = {"--threads", "--json", "--out", "--resume"};
+  static const std::set<std::string> ignored = {"--threads", "--json", "--out", "--resume", "--runs"};
   std::ostringstream key;
   key << design::code_version() << "\nstudy " << study << "\n";
   for (std::size_t k = 0; k < args.size(); ++k) {
@@ -277,6 +387,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   std::size_t seeds = 3;
   double steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   int threads = tbb::info::default_concurrency();
+  std::string runs_text;
   bool json = false, single_pass = false, resume = false;
   CutterFlags cutter_flags;
   po::options_description options(
@@ -313,13 +424,14 @@ int run_fidelity(const std::vector<std::string>& args) {
        "the running cut checkpoints there every 5 minutes")
       ("resume", po::bool_switch(&resume),
        "with --out: read the runs DIR/runs holds for the same inputs, continue a cut from its checkpoint")
+      ("runs", po::value(&runs_text), kRunsHelp)
       ("json", po::bool_switch(&json), "print one JSON object on stdout")
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  require_out_for_resume(resume, out_dir);
+  require_out_for_resume(resume, runs_text, out_dir);
   const std::vector<double> sp = number_list(case_text, "--case");
   if (sp.size() != 2) throw InputError("--case = " + case_text + " is not allowed: it must be S,p in mm (e.g. 80,6).");
   const CuttingPreset& preset = cutting_preset(preset_name);
@@ -409,12 +521,15 @@ int run_fidelity(const std::vector<std::string>& args) {
   }
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
-  const FidelityTable table =
-      run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved));
+  const auto made = table_or_progress(
+      [&] { return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved, runs_text)); },
+      json);
   if (!o.checkpoint_dir.empty()) {
     std::error_code ignored;
     std::filesystem::remove(o.checkpoint_dir, ignored);  // the folder, once its cuts are done (empty)
   }
+  if (!made) return kExitOk;
+  const FidelityTable& table = *made;
 
   std::ostringstream title;
   title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
@@ -439,6 +554,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   std::string material_file = kDefaultMaterial, out_dir, resolutions_text = "6,8,14", rates_text = "0.25,1,2";
   LabFidelityOptions o;
   int threads = tbb::info::default_concurrency();
+  std::string runs_text;
   bool json = false, resume = false;
   po::options_description options(
       "tbm study lab: UCS, BTS, E and ν of a material against the specimens' resolution (particles across) and\n"
@@ -455,13 +571,14 @@ int run_lab_study(const std::vector<std::string>& args) {
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir), "write lab.csv/.json/.md and the plot lab.svg into DIR; each finished run is kept in DIR/runs")
       ("resume", po::bool_switch(&resume), "with --out: read the runs DIR/runs holds for the same inputs")
+      ("runs", po::value(&runs_text), kRunsHelp)
       ("json", po::bool_switch(&json), "print one JSON object on stdout")
       ("help,h", "show this help");
   // clang-format on
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  require_out_for_resume(resume, out_dir);
+  require_out_for_resume(resume, runs_text, out_dir);
   o.resolutions = number_list(resolutions_text, "--resolutions");
   o.strain_rates = number_list(rates_text, "--strain-rates");
   o.validate();
@@ -472,7 +589,11 @@ int run_lab_study(const std::vector<std::string>& args) {
     saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "lab", study_key("lab", args, {path}), resume};
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
-  const FidelityTable table = run_lab_fidelity_study(make_lab_material(dem), o, &arena, progress, study_mapper(saved));
+  const auto made = table_or_progress(
+      [&] { return run_lab_fidelity_study(make_lab_material(dem), o, &arena, progress, study_mapper(saved, runs_text)); },
+      json);
+  if (!made) return kExitOk;
+  const FidelityTable& table = *made;
   std::ostringstream title;
   title << "Fidelity of the virtual laboratory: " << dem.name << ", reference " << o.particles_across
         << " particles across at " << o.strain_rate << " 1/s, " << threads << " thread(s)";

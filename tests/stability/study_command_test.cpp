@@ -87,11 +87,41 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   EXPECT_EQ(count(some_read.err, "done before"), 1u) << some_read.err;
   EXPECT_EQ(count(some_read.err, "made with other inputs"), 2u) << some_read.err;
   EXPECT_EQ(runs_of(some_read.out), runs_of(first.out));
+
+  // The same study made in two shares (--runs), as on two machines or in two sittings
+  // into one folder: the first share makes its runs and says what is left, writing no
+  // table; the second makes the rest, reads the first's, and gives the same table.
+  const fs::path shares = dir / "shares";
+  const std::string shared = "study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 "
+                             "--seeds 3 --json --out '" + shares.string() + "'";
+  const auto share1 = tbm(shared + " --threads 1 --runs 1,3");
+  ASSERT_EQ(share1.exit_code, 0) << share1.err;
+  EXPECT_NE(share1.err.find("2 of 4 runs are in"), std::string::npos) << share1.err;
+  EXPECT_NE(share1.err.find("runs 2, 4 are still to make"), std::string::npos) << share1.err;
+  const auto progress = nlohmann::json::parse(share1.out);
+  EXPECT_EQ(progress["complete"], false);
+  EXPECT_EQ(progress["runs_missing"], nlohmann::json::array({2, 4}));
+  EXPECT_TRUE(fs::exists(shares / "runs" / "lab-0.json"));
+  EXPECT_TRUE(fs::exists(shares / "runs" / "lab-2.json"));
+  EXPECT_FALSE(fs::exists(shares / "runs" / "lab-1.json"));
+  EXPECT_FALSE(fs::exists(shares / "lab.json"));  // no table from a part of the study
+  const auto share2 = tbm(shared + " --threads 2 --runs 2-4 --resume");  // run 3 is there: read, not made again
+  ASSERT_EQ(share2.exit_code, 0) << share2.err;
+  EXPECT_EQ(count(share2.err, "done before"), 1u) << share2.err;
+  EXPECT_EQ(runs_of(share2.out), runs_of(first.out));
+  EXPECT_TRUE(fs::exists(shares / "lab.json"));
   fs::remove_all(dir);
 }
 
 TEST(StudyCommand, BadInputIsRefusedWithASentence) {
   expect_refused(tbm("study lab --resume"), "tbm study: --resume was given without --out");
+  expect_refused(tbm("study lab --runs 2"), "tbm study: --runs = 2 was given without --out");
+  const std::string out = " --out '" + (fs::temp_directory_path() / "tbmdem_study_never_made").string() + "'";
+  expect_refused(tbm("study lab --resolutions '' --strain-rates 4 --runs 5" + out),
+                 "tbm study: --runs = 5 is not allowed: it must be run numbers from 1 to 4");
+  expect_refused(tbm("study lab --runs 0" + out), "tbm study: --runs = 0 is not allowed");
+  expect_refused(tbm("study lab --runs 3-2" + out), "tbm study: --runs = 3-2 is not allowed: the range 3-2 runs backwards.");
+  expect_refused(tbm("study lab --runs x" + out), "tbm study: --runs = x is not allowed");
   expect_refused(tbm("study"), "tbm study: tbm study needs the study as its first word");
   expect_refused(tbm("study fidelity --case 80"), "tbm study: --case = 80 is not allowed");
   expect_refused(tbm("study fidelity --knobs radius,colour"), "tbm study: --knobs = radius,colour is not allowed");
