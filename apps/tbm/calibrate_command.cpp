@@ -268,8 +268,8 @@ int run_calibrate(const std::vector<std::string>& args) {
                                      : "; then E_c and sigma_b rescaled to the mean over the calibration seed and "
                                        "the scale seeds"))
     << "\n";
-  p << "start = " << quoted(start_file.string()) << "\n";
-  p << "rock = " << quoted(rock_file.string()) << "\n";
+  p << "start = " << quoted(models::data_relative_name(start_file)) << "\n";
+  p << "rock = " << quoted(models::data_relative_name(rock_file)) << "\n";
   p << "law = " << quoted(f.law) << "\n";
   p << "preset = " << quoted(preset.name) << "\n";
   p << "radius_mm = " << format_number(base.radius_mean * 1e3) << "\n";
@@ -325,7 +325,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   if (!f.out.empty() && job_ranks().is_root()) write_file_atomically(f.out, text);  // rank 0 writes
 
   nlohmann::ordered_json j;
-  j["rock"] = rock_file.string();
+  j["rock"] = models::data_relative_name(rock_file);
   j["law"] = f.law;
   j["preset"] = preset.name;
   j["radius_mm"] = base.radius_mean * 1e3;

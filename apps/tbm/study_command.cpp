@@ -189,7 +189,6 @@ struct SavedRuns {
   std::string name;           ///< "fidelity" or "lab"
   std::string key;            ///< the inputs, as text
   bool resume = false;
-  std::vector<std::size_t> only;  ///< --runs: the runs to make (0-based); empty: all
 
   /// Run k as its file holds it, when the file was made with these inputs.
   std::optional<FidelityRun> read(std::size_t k, std::size_t count) const {

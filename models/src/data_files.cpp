@@ -116,4 +116,15 @@ fs::path resolve_preset_file(std::string_view request, PresetKind kind) {
                    looked + ".");
 }
 
+std::string data_relative_name(const fs::path& file) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(file, ec);
+  if (ec) return file.string();
+  for (const auto& dir : data_directories()) {
+    const fs::path relative = canonical.lexically_relative(dir);
+    if (!relative.empty() && *relative.begin() != "..") return (fs::path("data") / relative).generic_string();
+  }
+  return file.string();
+}
+
 }  // namespace tbmdem::models

@@ -219,6 +219,23 @@ TEST(DataFiles, EnvironmentDirectoryComesBeforeTheSourceTree) {
   fs::remove_all(dir);
 }
 
+// What the program writes names a shipped file the same on every machine.
+TEST(DataFiles, AFileInADataDirectoryIsNamedRelativeToIt) {
+  EXPECT_EQ(data_relative_name(resolve_preset_file("granite", PresetKind::Rock)), "data/rocks/granite.toml");
+  EXPECT_EQ(data_relative_name(fs::weakly_canonical(kData / "materials" / "granite-paper.toml")),
+            "data/materials/granite-paper.toml");
+  const TempFile outside(kGraniteText);  // not in a data directory: its path as given
+  EXPECT_EQ(data_relative_name(outside.path()), outside.path().string());
+  const fs::path dir = fs::temp_directory_path() / ("tbmdem_data_name_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "rocks");
+  std::ofstream(dir / "rocks" / "basalt.toml") << kGraniteText;
+  ::setenv("TBMDEM_DATA_DIR", dir.c_str(), 1);  // a data directory of the user's
+  EXPECT_EQ(data_relative_name(dir / "rocks" / "basalt.toml"), "data/rocks/basalt.toml");
+  ::unsetenv("TBMDEM_DATA_DIR");
+  EXPECT_EQ(data_relative_name(dir / "rocks" / "basalt.toml"), (dir / "rocks" / "basalt.toml").string());
+  fs::remove_all(dir);
+}
+
 TEST(DataFiles, NotFoundSaysWhereItLooked) {
   const std::string m = input_error([&] { resolve_preset_file("basalt", PresetKind::Rock); });
   EXPECT_EQ(m.rfind("rock file 'basalt' was not found: looked for basalt, ", 0), 0u) << m;

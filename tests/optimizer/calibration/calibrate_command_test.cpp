@@ -3,6 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#if __has_include(<toml++/toml.hpp>)
+#include <toml++/toml.hpp>
+#else
+#include <toml++/toml.h>
+#endif
 
 #include "common/tbm_program.hpp"
 #include "tbmdem/models/preset_files.hpp"
@@ -63,5 +68,10 @@ TEST(CalibrateCommand, TinyCalibrationWritesALoadableFileAndReports) {
   EXPECT_DOUBLE_EQ(m.bond_youngs_modulus / 1e9, j["micro_parameters"]["bond_youngs_modulus_GPa"].get<double>());
   EXPECT_NE(m.provenance.find("achieved_ucs_MPa"), std::string::npos);
   EXPECT_NE(m.provenance.find("held_out_mean_bts_MPa"), std::string::npos);
+  // the shipped files it started from, named as on every machine (not this one's paths)
+  const toml::table provenance = toml::parse(m.provenance);
+  EXPECT_EQ(provenance["rock"].value<std::string>(), "data/rocks/granite.toml") << m.provenance;
+  EXPECT_EQ(provenance["start"].value<std::string>(), "data/materials/granite-initial.toml") << m.provenance;
+  EXPECT_EQ(j["rock"], "data/rocks/granite.toml");
   fs::remove(out);
 }

@@ -10,6 +10,7 @@
 //   ".toml" appended; a leading "data/" in the request is dropped there.
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -26,5 +27,10 @@ std::vector<std::filesystem::path> data_directories();
 /// The file a request names; InputError ("rock file 'x' was not found: looked
 /// for ...") when none of the candidates exists.
 std::filesystem::path resolve_preset_file(std::string_view request, PresetKind kind);
+
+/// How a file is named in what the program writes (provenance, reports): a file in a
+/// data directory as "data/<folder>/<name>", wherever that directory is on this
+/// machine; any other file as its path, unchanged.
+std::string data_relative_name(const std::filesystem::path& file);
 
 }  // namespace tbmdem::models
