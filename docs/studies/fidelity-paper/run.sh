@@ -1,0 +1,86 @@
+#!/bin/bash
+# The paper-case fidelity study (issue 8), made over several sittings on machines that
+# are not kept: its finished runs are committed beside this script (runs/fidelity-K.json),
+# and each sitting makes some of the others.
+#
+#   bash docs/studies/fidelity-paper/run.sh start [WORKERS]   make the missing runs in the background
+#   bash docs/studies/fidelity-paper/run.sh status            what is done, running, left
+#   bash docs/studies/fidelity-paper/run.sh harvest           copy finished runs (and, once all are
+#                                                               in, the table and plot) here, to commit
+#   bash docs/studies/fidelity-paper/run.sh plan              the runs left, in the order they are made
+#
+# Needs build/bin/tbm (bash scripts/main.sh or scripts/test.sh builds it). The work
+# folder is $TBMDEM_STUDY_DIR (default build/studies/fidelity-paper): a frozen copy of
+# the program and of data/ as of DATA_COMMIT, because a run file is accepted only by
+# the inputs that made it (the key: code version, flags, the contents of the material
+# files) and a data file changed since would make every run start again. Each worker is
+# one single-threaded `tbm study fidelity --runs K` at the lowest priority; a cut
+# checkpoints every 5 minutes, so a sitting stopped mid-run loses at most that much if
+# the machine is kept, and the run if it is not.
+set -euo pipefail
+
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+REPO="$(cd "$HERE/../../.." && pwd)"
+WORK="${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}"
+DATA_COMMIT=9dc5bfc  # data/ as the committed runs read it (granite-fine added)
+RUNS=16
+# The run numbers (as `tbm study` numbers them) in the order they are made: the reference
+# and its seeds and the resolutions first, then the cheaper knobs before the dearer.
+ORDER="1 2 3 4 5 7 9 15 6 8 16 10 11 12 13 14"
+STUDY=(study fidelity --preset paper --case 80,6 --single-pass --threads 1 --material granite-paper
+       --radii-mm 4,2 --out out --resume --json)
+
+done_runs() { for k in $(seq 1 $RUNS); do [ -f "$WORK/out/runs/fidelity-$((k - 1)).json" ] && echo "$k"; done; true; }
+is_done() { [ -f "$WORK/out/runs/fidelity-$(($1 - 1)).json" ] || [ -f "$HERE/runs/fidelity-$(($1 - 1)).json" ]; }
+left() { for k in $ORDER; do is_done "$k" || echo "$k"; done; }
+
+prepare() {
+  [ -x "$REPO/build/bin/tbm" ] || { echo "run.sh: build/bin/tbm is missing: run bash scripts/main.sh (or scripts/test.sh) first." >&2; exit 2; }
+  mkdir -p "$WORK/out/runs"
+  if [ ! -d "$WORK/data" ]; then
+    git -C "$REPO" archive "$DATA_COMMIT" data | tar -x -C "$WORK"
+  fi
+  [ -x "$WORK/tbm" ] || cp "$REPO/build/bin/tbm" "$WORK/tbm"
+  for f in "$HERE"/runs/fidelity-*.json; do  # the committed runs, where the work folder has none
+    [ -f "$f" ] && [ ! -f "$WORK/out/runs/$(basename "$f")" ] && cp "$f" "$WORK/out/runs/"
+  done
+  true
+}
+
+worker() {  # takes run numbers from queue.txt until it is empty
+  cd "$WORK"
+  export TBMDEM_DATA_DIR="$WORK/data"
+  echo 19 > /proc/self/autogroup 2>/dev/null || true
+  while true; do
+    k=$(flock queue.lock bash -c 'k=$(head -n1 queue.txt); [ -n "$k" ] && sed -i 1d queue.txt; echo $k')
+    [ -z "$k" ] && break
+    echo "=== run $k start $(date -u +%FT%TZ)" >> "worker-$1.log"
+    rc=0
+    nice -n 19 ./tbm "${STUDY[@]}" --runs "$k" >> "worker-$1.log" 2>&1 || rc=$?
+    echo "=== run $k rc $rc end $(date -u +%FT%TZ)" >> "worker-$1.log"
+  done
+}
+
+case "${1:-status}" in
+  start)
+    prepare
+    left > "$WORK/queue.txt"
+    echo "run.sh: $(wc -l < "$WORK/queue.txt") runs to make ($(tr '\n' ' ' < "$WORK/queue.txt")) in $WORK"
+    for w in $(seq 1 "${2:-2}"); do
+      (setsid bash "$0" worker "$w" > /dev/null 2>&1 &)
+    done ;;
+  worker) worker "$2" ;;
+  plan) left | tr '\n' ' '; echo ;;
+  status)
+    echo "done: $(for k in $(seq 1 $RUNS); do is_done "$k" && echo -n "$k "; done; true)"
+    echo "left: $(left | tr '\n' ' ')"
+    pgrep -af "study fidelity --preset paper --case 80,6" || echo "no run is running" ;;
+  harvest)
+    mkdir -p "$HERE/runs"
+    for k in $(done_runs); do cp "$WORK/out/runs/fidelity-$((k - 1)).json" "$HERE/runs/"; done
+    for f in fidelity.md fidelity.csv fidelity.json fidelity.svg; do
+      [ -f "$WORK/out/$f" ] && cp "$WORK/out/$f" "$HERE/"
+    done
+    echo "run.sh: $(ls "$HERE"/runs/*.json 2>/dev/null | wc -l) of $RUNS runs in $HERE/runs" ;;
+  *) echo "usage: run.sh start [WORKERS] | status | harvest | plan" >&2; exit 2 ;;
+esac
