@@ -257,7 +257,7 @@ int run_cut(const std::vector<std::string>& args) {
     j["state_hash"] = hash;  // the engine's final state: equal hashes, equal runs
   }
   j["material"] = dem.name;
-  j["material_file"] = material_path.string();
+  j["material_file"] = models::data_relative_name(material_path);
   j["cutter"] = cutter_json(cutter);
   nlohmann::ordered_json c = csm_json(cfm, csm, cutter.value, geometry);
   c["rock"] = rock.value.name;

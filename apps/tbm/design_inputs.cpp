@@ -146,7 +146,7 @@ nlohmann::ordered_json inputs_json(const DesignSetup& s) {
   j["rock"] = rock_json(s.rock);
   j["cutter"] = cutter_json(s.cutter);
   nlohmann::ordered_json m;
-  m["file"] = s.machine.file.string();
+  m["file"] = models::data_relative_name(s.machine.file);
   m["name"] = s.machine.value.name;
   for (const auto& f : models::machine_fields()) m[std::string(f.key)] = f.in_key_unit(s.machine.value);
   j["machine"] = m;
@@ -155,7 +155,7 @@ nlohmann::ordered_json inputs_json(const DesignSetup& s) {
               {"coefficient_C", s.inputs.csm.coefficient}};
   if (!s.material_file.empty()) {
     nlohmann::ordered_json mat;
-    mat["file"] = s.material_file.string();
+    mat["file"] = models::data_relative_name(s.material_file);
     mat["name"] = s.inputs.material.name;
     mat["source"] = s.inputs.material.source;
     mat["law"] = s.inputs.material.law;

@@ -223,7 +223,7 @@ int run_lab(const std::vector<std::string>& args) {
   tbb::task_arena arena(f.threads);
   nlohmann::ordered_json j;
   j["material"] = dem.name;
-  j["material_file"] = file.string();
+  j["material_file"] = models::data_relative_name(file);
   j["particles_across"] = f.particles_across;
   j["seed"] = f.seed;
   j["threads"] = f.threads;

@@ -91,7 +91,7 @@ CsmOptions csm_options(const CsmFlags& flags) {
 
 nlohmann::ordered_json rock_json(const Loaded<Rock>& rock) {
   nlohmann::ordered_json j;
-  j["file"] = rock.file.string();
+  j["file"] = models::data_relative_name(rock.file);
   j["name"] = rock.value.name;
   for (const auto& f : rock_fields()) j[std::string(f.key)] = f.in_key_unit(rock.value);
   return j;
@@ -99,7 +99,7 @@ nlohmann::ordered_json rock_json(const Loaded<Rock>& rock) {
 
 nlohmann::ordered_json cutter_json(const Loaded<DiscCutter>& cutter) {
   nlohmann::ordered_json j;
-  j["file"] = cutter.file.string();
+  j["file"] = models::data_relative_name(cutter.file);
   j["name"] = cutter.value.name;
   for (const auto& f : disc_cutter_fields()) j[std::string(f.key)] = f.in_key_unit(cutter.value);
   return j;

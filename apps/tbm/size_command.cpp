@@ -146,7 +146,7 @@ int run_size(const std::vector<std::string>& args) {
                        {"axial_force_kN", units::to_kN(s.head_loads.axial_force)},
                        {"torque_kNm", units::to_kNm(s.head_loads.torque)}};
   nlohmann::ordered_json mj;
-  mj["file"] = machine.file.string();
+  mj["file"] = models::data_relative_name(machine.file);
   mj["name"] = m.name;
   for (const auto& f : machine_fields()) mj[std::string(f.key)] = f.in_key_unit(m);
   j["machine"] = mj;

@@ -232,93 +232,107 @@ struct SavedRuns {
   }
 };
 
-void require_out_for_resume(bool resume, const std::string& runs, const std::string& out_dir) {
+void require_out_for_resume(bool resume, const po::variables_map& vm, const std::string& runs,
+                            const std::string& out_dir) {
   if (resume && out_dir.empty())
     throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
-  if (!runs.empty() && out_dir.empty())
+  if (vm.count("runs") && out_dir.empty())
     throw InputError("--runs = " + runs + " was given without --out: the runs it makes are kept in the --out folder.");
 }
 
 constexpr const char* kRunsHelp =
-    "with --out: make only these runs (numbered as the progress lines number them: 1-3,7), e.g. a share of the "
-    "study on one machine or in one sitting; the others are read from DIR/runs, and the table is written once "
-    "every run is there";
+    "with --out: make only these runs (numbered as the progress lines number them: 1-3,7; a run whose file is "
+    "there is read with --resume, made again without), e.g. a share of the study on one machine or in one "
+    "sitting; the others are read from DIR/runs, and the table is written once every run is there. none: make "
+    "nothing, put the table together from DIR/runs or say which runs are missing";
 
 /// A study made in part (--runs): the runs it made are kept in DIR/runs, the table waits
 /// for the others.
-struct StudyIncomplete {
-  std::vector<std::size_t> missing;  ///< 0-based
+struct StudyIncomplete : std::exception {
+  std::vector<std::size_t> missing;       ///< 0-based: no file of these inputs yet
+  std::vector<std::size_t> other_inputs;  ///< 0-based, of `missing`: a file is there, made with other inputs
   std::size_t count = 0;
   std::filesystem::path dir;
+  const char* what() const noexcept override { return "the study is not complete"; }
 };
 
-/// "1-3,5" → {0, 1, 2, 4} (the numbers the progress lines give, 1-based), each checked
-/// against the study's `count` runs.
+/// The runs --runs names, 0-based: "1-3,5" → {0, 1, 2, 4} (the numbers the progress
+/// lines give, 1-based); "none" → none (make nothing: put the table together from the
+/// files, or say what is missing). Checked against the study's `count` runs.
 std::vector<std::size_t> run_numbers(const std::string& text, std::size_t count) {
-  const auto refuse = [&](const std::string& why) {
-    throw InputError("--runs = " + text + " is not allowed: " + why);
+  const auto refuse = [&] {
+    throw InputError("--runs = " + text + " is not allowed: it must be none or run numbers from 1 to " +
+                     std::to_string(count) + " (this study has " + std::to_string(count) +
+                     " runs), comma-separated, ranges low-high as 3-5.");
   };
+  if (text == "none") return {};
   std::set<std::size_t> out;
   for (const auto& item : word_list(text)) {
     const auto dash = item.find('-');
     const std::string first = item.substr(0, dash), last = dash == std::string::npos ? first : item.substr(dash + 1);
     const auto number = [&](const std::string& t) {
-      std::size_t used = 0;
-      unsigned long v = 0;
-      try {
-        v = std::stoul(t, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != t.size() || v < 1 || v > count)
-        refuse("it must be run numbers from 1 to " + std::to_string(count) + " (this study has " +
-               std::to_string(count) + " runs), comma-separated, ranges as 3-5.");
-      return std::size_t(v);
+      if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 9) refuse();
+      const std::size_t v = std::stoul(t);
+      if (v < 1 || v > count) refuse();
+      return v;
     };
     const std::size_t a = number(first), b = number(last);
-    if (b < a) refuse("the range " + item + " runs backwards.");
+    if (b < a) refuse();
     for (std::size_t k = a; k <= b; ++k) out.insert(k - 1);
   }
-  if (out.empty()) refuse("it names no run.");
+  if (out.empty()) refuse();
   return {out.begin(), out.end()};
 }
 
-/// "1, 3-5, 9" from 0-based run indices.
+/// "1,3-5,9" from 0-based run indices: a value --runs takes back.
 std::string run_ranges(const std::vector<std::size_t>& runs) {
   std::ostringstream s;
   for (std::size_t i = 0; i < runs.size();) {
     std::size_t j = i;
     while (j + 1 < runs.size() && runs[j + 1] == runs[j] + 1) ++j;
-    s << (i ? ", " : "") << runs[i] + 1;
+    s << (i ? "," : "") << runs[i] + 1;
     if (j > i) s << "-" << runs[j] + 1;
     i = j + 1;
   }
   return s.str();
 }
 
+/// --runs, checked against the study's run count before anything runs; nullopt: not given (all).
+std::optional<std::vector<std::size_t>> selected_runs(const po::variables_map& vm, const std::string& text,
+                                                      std::size_t count) {
+  if (!vm.count("runs")) return std::nullopt;
+  return run_numbers(text, count);
+}
+
 /// The runs go through `saved` (when set) and then, under mpirun, round the ranks.
-/// With --runs, only those are made (round the ranks); the others are read from their
-/// files, and when some are not there yet the study stops with StudyIncomplete instead
-/// of a table. Progress: after each run.
-FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved, const std::string& runs_text = "") {
+/// With --runs (`only`), only those are made (round the ranks); the others are read
+/// from their files, and when some are not there yet the study stops with
+/// StudyIncomplete instead of a table. Progress: after each run.
+FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved,
+                               const std::optional<std::vector<std::size_t>>& only = std::nullopt) {
   if (!saved) return rank_mapper();
   const FidelityRunMapper ranks = rank_mapper();
-  return [saved, ranks, runs_text](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
+  return [saved, ranks, only](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
     std::vector<std::size_t> make(count);
     for (std::size_t k = 0; k < count; ++k) make[k] = k;
-    if (!runs_text.empty()) make = run_numbers(runs_text, count);
+    if (only) make = *only;
     const auto one = [&](std::size_t i) { return saved->get(make[i], count, run); };
     std::vector<FidelityRun> made;
-    if (ranks)
+    if (ranks && !make.empty())
       made = ranks(make.size(), one);
     else
       for (std::size_t i = 0; i < make.size(); ++i) made.push_back(one(i));
     if (make.size() == count) return made;
     std::vector<std::optional<FidelityRun>> all(count);
     for (std::size_t i = 0; i < make.size(); ++i) all[make[i]] = made[i];
-    StudyIncomplete incomplete{{}, count, saved->dir};
-    for (std::size_t k = 0; k < count; ++k)
-      if (!all[k] && !(all[k] = saved->read(k, count))) incomplete.missing.push_back(k);
+    StudyIncomplete incomplete;
+    incomplete.count = count;
+    incomplete.dir = saved->dir;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (all[k] || (all[k] = saved->read(k, count))) continue;
+      incomplete.missing.push_back(k);
+      if (std::filesystem::exists(saved->file(k))) incomplete.other_inputs.push_back(k);
+    }
     if (!incomplete.missing.empty()) throw incomplete;
     std::vector<FidelityRun> runs;
     for (auto& r : all) runs.push_back(std::move(*r));
@@ -334,17 +348,25 @@ std::optional<FidelityTable> table_or_progress(const std::function<FidelityTable
     return make();
   } catch (const StudyIncomplete& s) {
     if (job_ranks().is_root()) {
+      std::string other;
+      if (!s.other_inputs.empty())
+        other = " (the files of runs " + run_ranges(s.other_inputs) + " were made with other inputs: they are made again)";
       std::fprintf(stderr,
-                   "tbm study: %zu of %zu runs are in %s; runs %s are still to make (--runs, or --resume for all "
-                   "of them); the table is written once every run is there.\n",
-                   s.count - s.missing.size(), s.count, s.dir.string().c_str(), run_ranges(s.missing).c_str());
+                   "tbm study: %zu of %zu runs are in %s; still to make: --runs %s%s; the table is written once "
+                   "every run is there.\n",
+                   s.count - s.missing.size(), s.count, s.dir.string().c_str(), run_ranges(s.missing).c_str(),
+                   other.c_str());
       if (json) {
+        const auto numbers = [](const std::vector<std::size_t>& runs) {
+          std::vector<std::size_t> out;
+          for (std::size_t k : runs) out.push_back(k + 1);
+          return out;
+        };
         nlohmann::ordered_json j;
         j["complete"] = false;
         j["runs"] = s.count;
-        std::vector<std::size_t> missing;
-        for (std::size_t k : s.missing) missing.push_back(k + 1);
-        j["runs_missing"] = missing;
+        j["runs_missing"] = numbers(s.missing);
+        j["runs_other_inputs"] = numbers(s.other_inputs);
         std::cout << j.dump(2) << "\n";
       }
     }
@@ -430,7 +452,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  require_out_for_resume(resume, runs_text, out_dir);
+  require_out_for_resume(resume, vm, runs_text, out_dir);
   const std::vector<double> sp = number_list(case_text, "--case");
   if (sp.size() != 2) throw InputError("--case = " + case_text + " is not allowed: it must be S,p in mm (e.g. 80,6).");
   const CuttingPreset& preset = cutting_preset(preset_name);
@@ -502,6 +524,7 @@ int run_fidelity(const std::vector<std::string>& args) {
       for (double& l : o.steady_lengths) l = models::units::from_mm(l);
   }
   o.validate(cutter.value);
+  const auto only = selected_runs(vm, runs_text, o.run_count());
   for (const auto& name : missing)
     std::fprintf(stderr, "tbm study: warning: calibrated material '%s' was not found; not used.\n", name.c_str());
   const ResolutionMaterial reference_material = material_for(o.reference_radius);
@@ -521,7 +544,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(
-      [&] { return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved, runs_text)); },
+      [&] { return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved, only)); },
       json);
   if (!o.checkpoint_dir.empty()) {
     std::error_code ignored;
@@ -577,10 +600,11 @@ int run_lab_study(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  require_out_for_resume(resume, runs_text, out_dir);
+  require_out_for_resume(resume, vm, runs_text, out_dir);
   o.resolutions = number_list(resolutions_text, "--resolutions");
   o.strain_rates = number_list(rates_text, "--strain-rates");
   o.validate();
+  const auto only = selected_runs(vm, runs_text, o.run_count());
   const auto path = models::resolve_preset_file(material_file, models::PresetKind::Material);
   const models::DemMaterial dem = models::load_dem_material(path);
   std::optional<SavedRuns> saved;
@@ -589,7 +613,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(
-      [&] { return run_lab_fidelity_study(make_lab_material(dem), o, &arena, progress, study_mapper(saved, runs_text)); },
+      [&] { return run_lab_fidelity_study(make_lab_material(dem), o, &arena, progress, study_mapper(saved, only)); },
       json);
   if (!made) return kExitOk;
   const FidelityTable& table = *made;
@@ -599,7 +623,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   nlohmann::ordered_json j = table_json(table);
   j["study"] = "lab";
   j["material"] = dem.name;
-  j["material_file"] = path.string();
+  j["material_file"] = models::data_relative_name(path);
   j["threads"] = threads;
   return finish_study(out_dir, "lab", table, j, title.str(), json);
 }

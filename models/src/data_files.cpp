@@ -118,13 +118,18 @@ fs::path resolve_preset_file(std::string_view request, PresetKind kind) {
 
 std::string data_relative_name(const fs::path& file) {
   std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(file, ec);
+  // The folder resolved, not the file: a file that is a link out of a data directory is
+  // still named by where it was found.
+  const fs::path folder = fs::weakly_canonical(fs::absolute(file).parent_path(), ec);
   if (ec) return file.string();
+  const fs::path found = folder / file.filename();
+  fs::path best;  // the deepest data directory holding the file (one may lie inside another)
   for (const auto& dir : data_directories()) {
-    const fs::path relative = canonical.lexically_relative(dir);
-    if (!relative.empty() && *relative.begin() != "..") return (fs::path("data") / relative).generic_string();
+    const fs::path relative = found.lexically_relative(dir);
+    if (relative.empty() || *relative.begin() == "..") continue;
+    if (best.empty() || relative.native().size() < best.native().size()) best = relative;
   }
-  return file.string();
+  return best.empty() ? file.string() : (fs::path("data") / best).generic_string();
 }
 
 }  // namespace tbmdem::models

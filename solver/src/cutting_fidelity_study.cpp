@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "tbmdem/models/validation.hpp"
 
@@ -95,6 +96,8 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
     settings.push_back(s);
   }
 
+  if (settings.size() != o.run_count())
+    throw std::logic_error("cutting fidelity study: run_count() disagrees with its runs");
   auto run_one = [&](std::size_t k) {
     const Setting& s = settings[k];
     const ResolutionMaterial m = material_for(s.radius);

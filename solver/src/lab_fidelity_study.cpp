@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "tbmdem/dem/cpu_time.hpp"
@@ -59,6 +60,7 @@ FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidel
     s.options.strain_rate = e;
     settings.push_back(s);
   }
+  if (settings.size() != o.run_count()) throw std::logic_error("lab fidelity study: run_count() disagrees with its runs");
   FidelityTable table = make_lab_fidelity_table();
   auto run_one = [&](std::size_t k) {
     const double cpu0 = process_cpu_seconds();

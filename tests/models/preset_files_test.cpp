@@ -236,6 +236,25 @@ TEST(DataFiles, AFileInADataDirectoryIsNamedRelativeToIt) {
   fs::remove_all(dir);
 }
 
+TEST(DataFiles, ADataFileIsNamedTheSameThroughALinkARelativePathOrANestedDirectory) {
+  const fs::path dir = fs::temp_directory_path() / ("tbmdem_data_link_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "real" / "rocks");
+  std::ofstream(dir / "real" / "rocks" / "basalt.toml") << kGraniteText;
+  fs::create_directory_symlink(dir / "real", dir / "link");
+  ::setenv("TBMDEM_DATA_DIR", (dir / "link").c_str(), 1);  // the data directory reached through a link
+  EXPECT_EQ(data_relative_name(dir / "link" / "rocks" / "basalt.toml"), "data/rocks/basalt.toml");
+  EXPECT_EQ(data_relative_name(dir / "real" / "rocks" / "basalt.toml"), "data/rocks/basalt.toml");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir / "real");
+  EXPECT_EQ(data_relative_name("rocks/basalt.toml"), "data/rocks/basalt.toml");  // relative to the working directory
+  fs::current_path(cwd);
+  // A data directory inside another (the source tree given as $TBMDEM_DATA_DIR): the deepest names the file.
+  ::setenv("TBMDEM_DATA_DIR", fs::weakly_canonical(kData).parent_path().c_str(), 1);
+  EXPECT_EQ(data_relative_name(kData / "rocks" / "granite.toml"), "data/rocks/granite.toml");
+  ::unsetenv("TBMDEM_DATA_DIR");
+  fs::remove_all(dir);
+}
+
 TEST(DataFiles, NotFoundSaysWhereItLooked) {
   const std::string m = input_error([&] { resolve_preset_file("basalt", PresetKind::Rock); });
   EXPECT_EQ(m.rfind("rock file 'basalt' was not found: looked for basalt, ", 0), 0u) << m;

@@ -90,14 +90,15 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
 
   // The same study made in two shares (--runs), as on two machines or in two sittings
   // into one folder: the first share makes its runs and says what is left, writing no
-  // table; the second makes the rest, reads the first's, and gives the same table.
+  // table; a run file of other inputs where a run is missing is not taken for it; the
+  // second share makes the rest, reads the first's, and gives the same table.
   const fs::path shares = dir / "shares";
   const std::string shared = "study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 "
                              "--seeds 3 --json --out '" + shares.string() + "'";
   const auto share1 = tbm(shared + " --threads 1 --runs 1,3");
   ASSERT_EQ(share1.exit_code, 0) << share1.err;
   EXPECT_NE(share1.err.find("2 of 4 runs are in"), std::string::npos) << share1.err;
-  EXPECT_NE(share1.err.find("runs 2, 4 are still to make"), std::string::npos) << share1.err;
+  EXPECT_NE(share1.err.find("still to make: --runs 2,4;"), std::string::npos) << share1.err;
   const auto progress = nlohmann::json::parse(share1.out);
   EXPECT_EQ(progress["complete"], false);
   EXPECT_EQ(progress["runs_missing"], nlohmann::json::array({2, 4}));
@@ -105,10 +106,29 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   EXPECT_TRUE(fs::exists(shares / "runs" / "lab-2.json"));
   EXPECT_FALSE(fs::exists(shares / "runs" / "lab-1.json"));
   EXPECT_FALSE(fs::exists(shares / "lab.json"));  // no table from a part of the study
+  {  // run 2's file from another study (another key) is no run 2 of this one
+    std::ifstream in(shares / "runs" / "lab-0.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["key"] = "another study";
+    j["index"] = 1;
+    std::ofstream(shares / "runs" / "lab-1.json") << j.dump();
+  }
+  const auto none = tbm(shared + " --runs none");  // makes nothing: says what is missing
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  EXPECT_EQ(count(none.err, "done before"), 0u) << none.err;
+  EXPECT_NE(none.err.find("still to make: --runs 2,4 (the files of runs 2 were made with other inputs"),
+            std::string::npos) << none.err;
+  EXPECT_EQ(nlohmann::json::parse(none.out)["runs_other_inputs"], nlohmann::json::array({2}));
   const auto share2 = tbm(shared + " --threads 2 --runs 2-4 --resume");  // run 3 is there: read, not made again
   ASSERT_EQ(share2.exit_code, 0) << share2.err;
   EXPECT_EQ(count(share2.err, "done before"), 1u) << share2.err;
+  EXPECT_EQ(count(share2.err, "made with other inputs"), 1u) << share2.err;
   EXPECT_EQ(runs_of(share2.out), runs_of(first.out));
+  EXPECT_TRUE(fs::exists(shares / "lab.json"));
+  fs::remove(shares / "lab.json");
+  const auto assembled = tbm(shared + " --runs none");  // every run there: the table, nothing made
+  ASSERT_EQ(assembled.exit_code, 0) << assembled.err;
+  EXPECT_EQ(runs_of(assembled.out), runs_of(first.out));
   EXPECT_TRUE(fs::exists(shares / "lab.json"));
   fs::remove_all(dir);
 }
@@ -116,12 +136,12 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
 TEST(StudyCommand, BadInputIsRefusedWithASentence) {
   expect_refused(tbm("study lab --resume"), "tbm study: --resume was given without --out");
   expect_refused(tbm("study lab --runs 2"), "tbm study: --runs = 2 was given without --out");
-  const std::string out = " --out '" + (fs::temp_directory_path() / "tbmdem_study_never_made").string() + "'";
-  expect_refused(tbm("study lab --resolutions '' --strain-rates 4 --runs 5" + out),
-                 "tbm study: --runs = 5 is not allowed: it must be run numbers from 1 to 4");
-  expect_refused(tbm("study lab --runs 0" + out), "tbm study: --runs = 0 is not allowed");
-  expect_refused(tbm("study lab --runs 3-2" + out), "tbm study: --runs = 3-2 is not allowed: the range 3-2 runs backwards.");
-  expect_refused(tbm("study lab --runs x" + out), "tbm study: --runs = x is not allowed");
+  const fs::path never = fs::temp_directory_path() / ("tbmdem_study_never_made_" + std::to_string(::getpid()));
+  const std::string four = "study lab --resolutions '' --strain-rates 4 --out '" + never.string() + "' --runs ";
+  const std::string allowed = " is not allowed: it must be none or run numbers from 1 to 4 (this study has 4 runs)";
+  for (const char* runs : {"5", "0", "3-2", "x", "1-", "''", ","})
+    expect_refused(tbm(four + runs), "tbm study: --runs = " + std::string(runs == std::string("''") ? "" : runs) + allowed);
+  EXPECT_FALSE(fs::exists(never));  // refused before anything ran
   expect_refused(tbm("study"), "tbm study: tbm study needs the study as its first word");
   expect_refused(tbm("study fidelity --case 80"), "tbm study: --case = 80 is not allowed");
   expect_refused(tbm("study fidelity --knobs radius,colour"), "tbm study: --knobs = radius,colour is not allowed");

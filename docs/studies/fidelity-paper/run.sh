@@ -21,7 +21,7 @@ set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 REPO="$(cd "$HERE/../../.." && pwd)"
-WORK="${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}"
+WORK="$(realpath -m "${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}")"
 DATA_COMMIT=9dc5bfc  # data/ as the committed runs read it (granite-fine added)
 RUNS=16
 # The run numbers (as `tbm study` numbers them) in the order they are made: the reference
@@ -30,15 +30,18 @@ ORDER="1 2 3 4 5 7 9 15 6 8 16 10 11 12 13 14"
 STUDY=(study fidelity --preset paper --case 80,6 --single-pass --threads 1 --material granite-paper
        --radii-mm 4,2 --out out --resume --json)
 
-done_runs() { for k in $(seq 1 $RUNS); do [ -f "$WORK/out/runs/fidelity-$((k - 1)).json" ] && echo "$k"; done; true; }
-is_done() { [ -f "$WORK/out/runs/fidelity-$(($1 - 1)).json" ] || [ -f "$HERE/runs/fidelity-$(($1 - 1)).json" ]; }
-left() { for k in $ORDER; do is_done "$k" || echo "$k"; done; }
+say() { echo "run.sh: $*" >&2; }
 
 prepare() {
-  [ -x "$REPO/build/bin/tbm" ] || { echo "run.sh: build/bin/tbm is missing: run bash scripts/main.sh (or scripts/test.sh) first." >&2; exit 2; }
+  command -v flock > /dev/null || { say "flock is missing (apt-get install util-linux)."; exit 2; }
+  [ -x "$REPO/build/bin/tbm" ] || { say "build/bin/tbm is missing: run bash scripts/main.sh (or scripts/test.sh) first."; exit 2; }
+  git -C "$REPO" cat-file -e "$DATA_COMMIT^{commit}" 2> /dev/null ||
+    { say "the data of commit $DATA_COMMIT is needed and this clone lacks it (git fetch --unshallow)."; exit 2; }
   mkdir -p "$WORK/out/runs"
-  if [ ! -d "$WORK/data" ]; then
-    git -C "$REPO" archive "$DATA_COMMIT" data | tar -x -C "$WORK"
+  if [ "$(cat "$WORK/data.commit" 2> /dev/null)" != "$DATA_COMMIT" ]; then  # frozen data: whole, of this commit
+    rm -rf "$WORK/data" "$WORK/data.tmp" && mkdir -p "$WORK/data.tmp"
+    git -C "$REPO" archive "$DATA_COMMIT" data | tar -x -C "$WORK/data.tmp"
+    mv "$WORK/data.tmp/data" "$WORK/data" && rmdir "$WORK/data.tmp" && echo "$DATA_COMMIT" > "$WORK/data.commit"
   fi
   [ -x "$WORK/tbm" ] || cp "$REPO/build/bin/tbm" "$WORK/tbm"
   for f in "$HERE"/runs/fidelity-*.json; do  # the committed runs, where the work folder has none
@@ -46,6 +49,22 @@ prepare() {
   done
   true
 }
+
+# The runs still to make, in ORDER, as tbm itself sees them (a run file made with other
+# inputs is no run): `--runs none` makes nothing, and writes the table when all are in.
+left() {
+  local said line missing=() k
+  said=$(cd "$WORK" && TBMDEM_DATA_DIR="$WORK/data" ./tbm "${STUDY[@]}" --runs none 2>&1 > /dev/null) ||
+    { say "tbm refused to read the study: $said"; exit 2; }
+  line=$(sed -n 's/.*still to make: --runs \([0-9,-]*\).*/\1/p' <<< "$said")
+  for item in ${line//,/ }; do
+    if [[ $item == *-* ]]; then missing+=($(seq "${item%-*}" "${item#*-}")); else missing+=("$item"); fi
+  done
+  for k in $ORDER; do [[ " ${missing[*]} " == *" $k "* ]] && echo "$k"; done
+  true
+}
+
+workers_running() { pgrep -f "fidelity-paper/run.sh worker" > /dev/null; }
 
 worker() {  # takes run numbers from queue.txt until it is empty
   cd "$WORK"
@@ -64,23 +83,29 @@ worker() {  # takes run numbers from queue.txt until it is empty
 case "${1:-status}" in
   start)
     prepare
+    if workers_running; then say "workers are running already (run.sh status)."; exit 2; fi
     left > "$WORK/queue.txt"
-    echo "run.sh: $(wc -l < "$WORK/queue.txt") runs to make ($(tr '\n' ' ' < "$WORK/queue.txt")) in $WORK"
+    if [ ! -s "$WORK/queue.txt" ]; then
+      say "every run is in: the table is in $WORK/out (run.sh harvest copies it here)."
+      exit 0
+    fi
+    say "$(wc -l < "$WORK/queue.txt") runs to make ($(tr '\n' ' ' < "$WORK/queue.txt")) in $WORK"
     for w in $(seq 1 "${2:-2}"); do
-      (setsid bash "$0" worker "$w" > /dev/null 2>&1 &)
+      (setsid bash "$HERE/run.sh" worker "$w" >> "$WORK/worker-$w.log" 2>&1 &)
     done ;;
   worker) worker "$2" ;;
-  plan) left | tr '\n' ' '; echo ;;
+  plan) prepare; left | tr '\n' ' '; echo ;;
   status)
-    echo "done: $(for k in $(seq 1 $RUNS); do is_done "$k" && echo -n "$k "; done; true)"
+    prepare
     echo "left: $(left | tr '\n' ' ')"
+    echo "queued: $(tr '\n' ' ' < "$WORK/queue.txt" 2> /dev/null)"
     pgrep -af "study fidelity --preset paper --case 80,6" || echo "no run is running" ;;
   harvest)
     mkdir -p "$HERE/runs"
-    for k in $(done_runs); do cp "$WORK/out/runs/fidelity-$((k - 1)).json" "$HERE/runs/"; done
+    for f in "$WORK"/out/runs/fidelity-*.json; do [ -f "$f" ] && cp "$f" "$HERE/runs/"; done
     for f in fidelity.md fidelity.csv fidelity.json fidelity.svg; do
       [ -f "$WORK/out/$f" ] && cp "$WORK/out/$f" "$HERE/"
     done
-    echo "run.sh: $(ls "$HERE"/runs/*.json 2>/dev/null | wc -l) of $RUNS runs in $HERE/runs" ;;
-  *) echo "usage: run.sh start [WORKERS] | status | harvest | plan" >&2; exit 2 ;;
+    say "$(ls "$HERE"/runs/*.json 2> /dev/null | wc -l) of $RUNS run files in $HERE/runs" ;;
+  *) say "usage: run.sh start [WORKERS] | status | harvest | plan"; exit 2 ;;
 esac

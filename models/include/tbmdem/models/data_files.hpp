@@ -29,8 +29,9 @@ std::vector<std::filesystem::path> data_directories();
 std::filesystem::path resolve_preset_file(std::string_view request, PresetKind kind);
 
 /// How a file is named in what the program writes (provenance, reports): a file in a
-/// data directory as "data/<folder>/<name>", wherever that directory is on this
-/// machine; any other file as its path, unchanged.
+/// data directory (the deepest, when one lies in another) as "data/<folder>/<name>",
+/// the request that finds it again wherever that directory is on a machine ($TBMDEM_DATA_DIR's
+/// files included: they come first); any other file as its path, unchanged.
 std::string data_relative_name(const std::filesystem::path& file);
 
 }  // namespace tbmdem::models

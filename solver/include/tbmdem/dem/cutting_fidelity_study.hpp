@@ -44,6 +44,11 @@ struct CuttingFidelityOptions {
   double checkpoint_every_seconds = 300.0;
   bool resume_checkpoints = false;
   void validate(const models::DiscCutter& cutter) const;
+  /// The study's runs: the seeds (the reference's included), then one per setting.
+  std::size_t run_count() const {
+    return seeds + radii.size() + safety_factors.size() + speeds.size() + dampings.size() + margin_factors.size() +
+           (vary_sleeping ? 1 : 0) + steady_lengths.size();
+  }
 };
 
 /// Metrics of the table: F_N (kN), F_R (kN), SE (kWh/m³).

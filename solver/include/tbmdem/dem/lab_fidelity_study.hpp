@@ -23,6 +23,8 @@ struct LabFidelityOptions {
   std::vector<double> strain_rates;   ///< other strain rates, 1/s
   std::size_t seeds = 3;              ///< packings at the reference, the reference's included
   void validate() const;
+  /// The study's runs: the seeds (the reference's included), then one per setting.
+  std::size_t run_count() const { return seeds + resolutions.size() + strain_rates.size(); }
 };
 
 /// Metrics of the table: UCS (MPa), BTS (MPa), E (GPa), ν.
