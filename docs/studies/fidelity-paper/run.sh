@@ -26,7 +26,7 @@ DATA_COMMIT=9dc5bfc  # data/ as the committed runs read it (granite-fine added)
 RUNS=16
 # The run numbers (as `tbm study` numbers them) in the order they are made: the reference
 # and its seeds and the resolutions first, then the cheaper knobs before the dearer.
-ORDER="1 2 3 4 5 7 9 15 6 8 16 10 11 12 13 14"
+ORDER="1 2 3 4 5 9 15 7 6 8 16 10 11 12 13 14"
 STUDY=(study fidelity --preset paper --case 80,6 --single-pass --threads 1 --material granite-paper
        --radii-mm 4,2 --out out --resume --json)
 
