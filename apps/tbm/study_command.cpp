@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -232,7 +233,7 @@ struct SavedRuns {
   }
 };
 
-void require_out_for_resume(bool resume, const po::variables_map& vm, const std::string& runs,
+void require_out_for_saved_runs(bool resume, const po::variables_map& vm, const std::string& runs,
                             const std::string& out_dir) {
   if (resume && out_dir.empty())
     throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
@@ -314,7 +315,7 @@ FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved,
   const FidelityRunMapper ranks = rank_mapper();
   return [saved, ranks, only](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
     std::vector<std::size_t> make(count);
-    for (std::size_t k = 0; k < count; ++k) make[k] = k;
+    std::iota(make.begin(), make.end(), std::size_t{0});
     if (only) make = *only;
     const auto one = [&](std::size_t i) { return saved->get(make[i], count, run); };
     std::vector<FidelityRun> made;
@@ -452,7 +453,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  require_out_for_resume(resume, vm, runs_text, out_dir);
+  require_out_for_saved_runs(resume, vm, runs_text, out_dir);
   const std::vector<double> sp = number_list(case_text, "--case");
   if (sp.size() != 2) throw InputError("--case = " + case_text + " is not allowed: it must be S,p in mm (e.g. 80,6).");
   const CuttingPreset& preset = cutting_preset(preset_name);
@@ -600,7 +601,7 @@ int run_lab_study(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
-  require_out_for_resume(resume, vm, runs_text, out_dir);
+  require_out_for_saved_runs(resume, vm, runs_text, out_dir);
   o.resolutions = number_list(resolutions_text, "--resolutions");
   o.strain_rates = number_list(rates_text, "--strain-rates");
   o.validate();
