@@ -124,6 +124,15 @@ nlohmann::ordered_json table_json(const FidelityTable& t) {
     rows.push_back(row);
   }
   j["runs"] = rows;
+  nlohmann::ordered_json allowed = nlohmann::ordered_json::array();
+  for (const auto& a : t.allowances()) {
+    nlohmann::ordered_json k;
+    k["knob"] = a.knob;
+    k["run"] = a.run ? nlohmann::ordered_json(*a.run) : nlohmann::ordered_json();  // null: keep the reference's
+    k["setting"] = a.run ? nlohmann::ordered_json(t.runs()[*a.run].setting) : nlohmann::ordered_json();
+    allowed.push_back(k);
+  }
+  j["fastest_within_scatter"] = allowed;
   return j;
 }
 

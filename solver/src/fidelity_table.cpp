@@ -91,7 +91,21 @@ void FidelityTable::finish() {
   }
   std::sort(front_.begin(), front_.end(),
             [&](std::size_t a, std::size_t b) { return runs_[a].cpu_seconds < runs_[b].cpu_seconds; });
+  find_allowances(ref.cpu_seconds);
   finished_ = true;
+}
+
+void FidelityTable::find_allowances(double reference_cpu_seconds) {
+  allowances_.clear();
+  for (std::size_t i = 0; i < runs_.size(); ++i) {
+    const auto& r = runs_[i];
+    if (in_scatter(r)) continue;
+    auto a = std::find_if(allowances_.begin(), allowances_.end(), [&](const auto& k) { return k.knob == r.knob; });
+    if (a == allowances_.end()) a = allowances_.insert(allowances_.end(), KnobAllowance{r.knob, std::nullopt});
+    const bool within = std::all_of(r.within_scatter.begin(), r.within_scatter.end(), [](bool w) { return w; });
+    if (within && r.cpu_seconds < reference_cpu_seconds && (!a->run || r.cpu_seconds < runs_[*a->run].cpu_seconds))
+      a->run = i;
+  }
 }
 
 std::string FidelityTable::csv() const {
@@ -141,6 +155,19 @@ std::string FidelityTable::markdown(const std::string& title) const {
     out << ' ' << metrics_[k] << ' ' << fixed(100.0 * scatter_[k], 1) << " %" << (k + 1 < metrics_.size() ? "," : ".");
   out << " An error marked \"in scatter\" is within " << kScatterMultiple
       << " of it: no different from changing the packing.\n";
+  out << "\nThe fastest setting of each knob within the bound (cheaper than the reference, in scatter on every "
+         "metric), from which a preset is read; each was measured alone, so a preset of several needs its own run:\n";
+  for (const auto& a : allowances_) {
+    out << "\n- " << a.knob << ": ";
+    if (!a.run) {
+      out << "none cheaper is within the bound: keep the reference's";
+      continue;
+    }
+    const auto& r = runs_[*a.run];
+    out << r.setting << " (CPU " << fixed(r.cpu_seconds, 0) << " s, "
+        << fixed(100.0 * r.cpu_seconds / reference().cpu_seconds, 0) << " % of the reference's)";
+  }
+  out << '\n';
   std::vector<std::string> notes;
   for (const auto& r : runs_)
     if (!r.note.empty() && std::find(notes.begin(), notes.end(), r.note) == notes.end()) notes.push_back(r.note);

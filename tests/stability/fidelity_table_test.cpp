@@ -55,6 +55,34 @@ TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
   EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("Pareto front"), std::string::npos);
 }
 
+TEST(FidelityTable, EachKnobAllowsItsFastestSettingWithinTheScatterOnEveryMetric) {
+  FidelityTable t({"F", "G"}, {"kN", "kN"});
+  t.add(run("reference", "4 mm", 10.0, {10.0, 20.0}));
+  t.add(run("seed", "2", 10.0, {11.0, 22.0}));
+  t.add(run("seed", "3", 10.0, {9.0, 18.0}));  // scatter 10 % on both: the bound is ±20 %
+  t.add(run("speed", "2 m/s", 6.0, {11.0, 21.0}));   // in scatter, cheaper
+  t.add(run("speed", "4 m/s", 3.0, {11.9, 23.9}));   // in scatter (+19 %, +19.5 %), the cheapest → allowed
+  t.add(run("speed", "8 m/s", 1.5, {15.0, 20.0}));   // cheaper still but F +50 %: not allowed
+  t.add(run("steady", "60 mm", 5.0, {10.0, 25.0}));  // G +25 %: beyond the bound on one metric
+  t.add(run("steady", "240 mm", 20.0, {10.0, 20.0}));  // exact, but dearer than the reference
+  t.add(run("damping", "0.5", 8.0, {10.1, 19.0}));     // in scatter, cheaper
+  t.finish();
+  const auto& a = t.allowances();
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[0].knob, "speed");
+  ASSERT_TRUE(a[0].run.has_value());
+  EXPECT_EQ(*a[0].run, 4u);
+  EXPECT_EQ(a[1].knob, "steady");
+  EXPECT_FALSE(a[1].run.has_value());  // neither cheaper-and-within: keep the reference's
+  EXPECT_EQ(a[2].knob, "damping");
+  ASSERT_TRUE(a[2].run.has_value());
+  EXPECT_EQ(*a[2].run, 8u);
+  const std::string md = t.markdown("t");
+  EXPECT_NE(md.find("- speed: 4 m/s (CPU 3 s, 30 % of the reference's)"), std::string::npos) << md;
+  EXPECT_NE(md.find("- steady: none cheaper is within the bound: keep the reference's"), std::string::npos) << md;
+  EXPECT_NE(md.find("- damping: 0.5 (CPU 8 s, 80 % of the reference's)"), std::string::npos) << md;
+}
+
 TEST(FidelityTable, RefusesRunsWithoutAReferenceOrWithTheWrongNumberOfValues) {
   FidelityTable t({"F"}, {"kN"});
   EXPECT_THROW(t.add(run("seed", "2", 1.0, {1.0, 2.0})), tbmdem::InputError);

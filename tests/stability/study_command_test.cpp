@@ -27,7 +27,25 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
     EXPECT_GT(run["values"][0].get<double>(), 0.0);  // UCS
     EXPECT_GT(run["values"][0].get<double>(), run["values"][1].get<double>());  // UCS > BTS
   }
+  // The one knob's allowance: its setting when it is cheaper than the reference and in
+  // scatter on all four metrics, null otherwise.
+  ASSERT_EQ(j["fastest_within_scatter"].size(), 1u);
+  const auto& allowed = j["fastest_within_scatter"][0];
+  const auto& rate = j["runs"][3];
+  EXPECT_EQ(allowed["knob"], rate["knob"]);
+  bool within = rate["cpu_seconds"].get<double>() < j["runs"][0]["cpu_seconds"].get<double>();
+  for (const auto& w : rate["within_scatter"]) within = within && w.get<bool>();
+  if (within) {
+    EXPECT_EQ(allowed["run"], 3);
+    EXPECT_EQ(allowed["setting"], rate["setting"]);
+  } else {
+    EXPECT_TRUE(allowed["run"].is_null()) << allowed;
+  }
   for (const char* f : {"lab.csv", "lab.json", "lab.md", "lab.gp", "lab.dat"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream md(dir / "lab.md");
+  const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(table.find("The fastest setting of each knob within the bound"), std::string::npos) << table;
+  EXPECT_NE(table.find("- " + rate["knob"].get<std::string>() + ": "), std::string::npos) << table;
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     EXPECT_TRUE(fs::exists(dir / "lab.svg"));
   }

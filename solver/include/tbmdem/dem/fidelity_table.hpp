@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,13 @@ struct FidelityRun {
 /// `tbm study` under mpirun), and returns them in k order.
 using FidelityRunMapper =
     std::function<std::vector<FidelityRun>(std::size_t count, const std::function<FidelityRun(std::size_t)>& run)>;
+
+/// What the table allows of one knob: the cheapest of its settings that is both cheaper
+/// than the reference (CPU time) and within the seed scatter on every metric, if any.
+struct KnobAllowance {
+  std::string knob;
+  std::optional<std::size_t> run;  ///< index into runs(); none: keep the reference's setting
+};
 
 class FidelityTable {
  public:
@@ -59,6 +67,11 @@ class FidelityTable {
   /// not wall time: a long study shares its machine, and the wall time of a run carries
   /// whatever else ran beside it; the CPU time is the run's own work.
   const std::vector<std::size_t>& pareto_front() const { return front_; }
+  /// Per knob (in the order the knobs first appear; not the reference or the seeds):
+  /// the fastest setting whose errors all stay within the seed scatter, the table's
+  /// bound, from which a preset is read. Each was measured alone: settings taken
+  /// together may add their errors, so a preset made of several needs its own run.
+  const std::vector<KnobAllowance>& allowances() const { return allowances_; }
 
   std::string csv() const;
   std::string markdown(const std::string& title) const;
@@ -68,10 +81,13 @@ class FidelityTable {
   std::string gnuplot_data() const;
 
  private:
+  void find_allowances(double reference_cpu_seconds);
+
   std::vector<std::string> metrics_, units_;
   std::vector<FidelityRun> runs_;
   std::vector<double> mean_, scatter_;
   std::vector<std::size_t> front_;
+  std::vector<KnobAllowance> allowances_;
   bool finished_ = false;
 };
 
