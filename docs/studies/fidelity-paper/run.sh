@@ -25,8 +25,10 @@ WORK="$(realpath -m "${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}")"
 DATA_COMMIT=9dc5bfc  # data/ as the committed runs read it (granite-fine added)
 RUNS=16
 # The run numbers (as `tbm study` numbers them) in the order they are made: the reference
-# and its seeds and the resolutions first, then the cheaper knobs before the dearer.
-ORDER="1 2 3 4 5 9 15 7 6 8 16 10 11 12 13 14"
+# and its seeds and the resolutions first, then the settings that would make a preset faster
+# (speed ×2, steady 60 mm, Δt 0.95, margins ×0.5), then the checks of the reference (Δt 0.4,
+# speed ×0.5, damping, steady 240 mm, sleeping off, margins ×1.5).
+ORDER="1 2 3 4 5 9 15 7 12 6 8 10 11 16 14 13"
 STUDY=(study fidelity --preset paper --case 80,6 --single-pass --threads 1 --material granite-paper
        --radii-mm 4,2 --out out --resume --json)
 
