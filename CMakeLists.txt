@@ -53,9 +53,22 @@ endif()
 # wall on 2 cores), the same run times and bits (interleaved lab suite and `tbm cut`).
 set(TBMDEM_GLUE_OPTIMIZATION "-O1" CACHE STRING
     "Optimization flag of the tbm program's and the test suites' own sources in Release (empty: the build type's)")
+# The glue is also compiled in batches of files (CMake's unity build), which shares the
+# parsing and the instantiation of the headers every file includes (json, Boost, gtest):
+# see apps/CMakeLists.txt and tests/CMakeLists.txt. The libraries are never batched: what
+# a compiler inlines across the files of one batch could change the bits of the engine's
+# arithmetic (FMA contraction), and their files are compiled one by one as before.
+# Clean Release build, 2 cores: compile time summed 533 → 469 s, 314 → 289 s wall.
+option(TBMDEM_GLUE_UNITY_BUILD "Compile the tbm program and the test suites in batches of files (unity build)" ON)
 add_library(tbmdem_glue_flags INTERFACE)
 if(TBMDEM_GLUE_OPTIMIZATION)
   target_compile_options(tbmdem_glue_flags INTERFACE $<$<CONFIG:Release>:${TBMDEM_GLUE_OPTIMIZATION}>)
+endif()
+# The sanitizer tree (scripts/test.sh) compiles the test suites' own sources unoptimized:
+# instrumenting them at -O1 took a third longer, and their run time is the libraries'
+# (clean sanitizer tree: 513 → 397 s summed, 292 → 229 s wall; its suites 113 → 104 s).
+if(TBMDEM_SANITIZE)
+  target_compile_options(tbmdem_glue_flags INTERFACE -O0)
 endif()
 
 include(cmake/PrecompiledHeaders.cmake)

@@ -3,20 +3,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tbmdem_add_test_executable(NAME SOURCES sources... LIBS libs... [LABELS labels...])
+# tbmdem_add_test_executable(NAME SOURCES sources... LIBS libs... [LABELS labels...] [FILE_BY_FILE])
+#
+# A suite is compiled in batches of files (TBMDEM_GLUE_UNITY_BUILD) unless it says
+# FILE_BY_FILE: the closed-form suites each define their scene's constants (kRadius, kEc)
+# at file scope, which is right for a test that is read on its own and collides in a batch.
 #
 # The sanitizer tree (TBMDEM_SANITIZE) holds only the suites that run under the
 # sanitizers: a suite labelled no-sanitizer is neither built nor listed there, which
 # keeps scripts/test.sh's second build to what it runs (CI's time budget).
 function(tbmdem_add_test_executable name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "FILE_BY_FILE" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(TBMDEM_SANITIZE AND "no-sanitizer" IN_LIST T_LABELS)
     return()
   endif()
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main tbmdem_build_flags
+  # TBB for every suite: the shared precompiled header includes its headers, whose inline
+  # functions call into libtbb when the sanitizer tree compiles a suite unoptimized.
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main TBB::tbb tbmdem_build_flags
                         tbmdem_glue_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
+  if(TBMDEM_GLUE_UNITY_BUILD AND NOT T_FILE_BY_FILE)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
+  endif()
   target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET tbm)  # not in the sanitizer tree
     target_compile_definitions(${name} PRIVATE TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")
