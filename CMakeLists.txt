@@ -58,7 +58,9 @@ set(TBMDEM_GLUE_OPTIMIZATION "-O1" CACHE STRING
 # see apps/CMakeLists.txt and tests/CMakeLists.txt. The libraries are never batched: what
 # a compiler inlines across the files of one batch could change the bits of the engine's
 # arithmetic (FMA contraction), and their files are compiled one by one as before.
-# Clean Release build, 2 cores: compile time summed 533 → 469 s, 314 → 289 s wall.
+# Clean Release build of this tree (glue already at -O1), 2 cores, the fidelity study
+# beside at nice 19: compile time summed 533 → 469 s, 314 → 289 s wall (the -O1 figures
+# above are an earlier tree's).
 option(TBMDEM_GLUE_UNITY_BUILD "Compile the tbm program and the test suites in batches of files (unity build)" ON)
 add_library(tbmdem_glue_flags INTERFACE)
 if(TBMDEM_GLUE_OPTIMIZATION)
@@ -67,6 +69,9 @@ endif()
 # The sanitizer tree (scripts/test.sh) compiles the test suites' own sources unoptimized:
 # instrumenting them at -O1 took a third longer, and their run time is the libraries'
 # (clean sanitizer tree: 513 → 397 s summed, 292 → 229 s wall; its suites 113 → 104 s).
+# Unoptimized, a suite's object keeps out-of-line copies of the inline engine and Eigen
+# functions it uses, which the linker may also hand to the libraries' calls: the same
+# arithmetic (GCC contracts no FMA at -O0 or -O1), and it is the sanitizer tree only.
 if(TBMDEM_SANITIZE)
   target_compile_options(tbmdem_glue_flags INTERFACE -O0)
 endif()
@@ -76,6 +81,11 @@ include(cmake/PrecompiledHeaders.cmake)
 add_subdirectory(models)
 add_subdirectory(solver)
 add_subdirectory(optimizer)
+foreach(library tbmdem_models tbmdem_solver tbmdem_distributed tbmdem_calibration tbmdem_design)
+  if(TARGET ${library})  # never batched (the glue's comment above), even with -DCMAKE_UNITY_BUILD=ON
+    set_target_properties(${library} PROPERTIES UNITY_BUILD OFF)
+  endif()
+endforeach()
 # The sanitizer tree (scripts/test.sh) runs the libraries' suites only; the `tbm`
 # program and the suites that drive it are built and run in the Release tree.
 if(NOT TBMDEM_SANITIZE)

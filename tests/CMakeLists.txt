@@ -25,6 +25,8 @@ function(tbmdem_add_test_executable name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
   if(TBMDEM_GLUE_UNITY_BUILD AND NOT T_FILE_BY_FILE)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
+  else()
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)  # also against -DCMAKE_UNITY_BUILD=ON
   endif()
   target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET tbm)  # not in the sanitizer tree

@@ -41,7 +41,7 @@ constexpr double kTable1RelativeTolerance = 0.05;  ///< UCS, BTS, E
 constexpr double kTable1PoissonTolerance = 0.02;   ///< ν, absolute
 
 struct CalibrateFlags {
-  std::string rock = kDefaultRock, preset = "coarse", law = "elastic-brittle", start = "granite-initial";
+  std::string rock = kDefaultRock, preset = "coarse", law = "elastic-brittle", start = kDefaultDemMaterial;
   std::string out, name, jacobian = "dimensional", fix;
   double particles_across = 10.0, strain_rate = dem::LabPropertiesOptions{}.strain_rate;
   double bond_range = 0.0, shear_to_tensile = 0.0, bond_friction = 1.0;  // 0: the start material's

@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
+#include "model_inputs.hpp"
 #include "tbmdem/dem/brazilian_test.hpp"
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/dem/uniaxial_compression_test.hpp"
@@ -26,10 +27,8 @@ using namespace tbmdem::dem;
 
 namespace {
 
-constexpr const char* kDefaultMaterial = "granite-initial";
-
 struct LabFlags {
-  std::string material = kDefaultMaterial;
+  std::string material = kDefaultDemMaterial;
   double particles_across = 10.0;
   std::uint64_t seed = 1;
   double strain_rate = PlatenLoadingOptions{}.strain_rate;

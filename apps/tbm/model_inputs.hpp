@@ -17,6 +17,9 @@ namespace tbmdem::app {
 inline constexpr const char* kDefaultRock = "granite";
 inline constexpr const char* kDefaultCutter = "ccs_17in_432mm";
 inline constexpr const char* kDefaultMachine = "gripper_8m";
+/// The DEM material of tbm lab, cut and study, and the start of tbm calibrate: the
+/// paper's granite micro-parameters at 2.7 mm (data/materials/granite-initial.toml).
+inline constexpr const char* kDefaultDemMaterial = "granite-initial";
 
 /// A value type loaded from a file, with the path it came from.
 template <class T>

@@ -42,7 +42,6 @@ using namespace tbmdem::dem;
 
 namespace {
 
-constexpr const char* kDefaultMaterial = "granite-initial";
 constexpr double kSameRadius = 0.02;  // a calibrated material serves a resolution within 2 % of its radius
 
 /// "a,b,c" → numbers; "" → none. `flag` names the flag in the refusal.
@@ -124,15 +123,18 @@ nlohmann::ordered_json table_json(const FidelityTable& t) {
     rows.push_back(row);
   }
   j["runs"] = rows;
+  // What the table allows per knob (FidelityTable::allowances); null without a bound
+  // (one packing). "run" is the 1-based run number, as --runs and the progress lines count.
   nlohmann::ordered_json allowed = nlohmann::ordered_json::array();
   for (const auto& a : t.allowances()) {
     nlohmann::ordered_json k;
     k["knob"] = a.knob;
-    k["run"] = a.run ? nlohmann::ordered_json(*a.run) : nlohmann::ordered_json();  // null: keep the reference's
+    k["run"] = a.run ? nlohmann::ordered_json(*a.run + 1) : nlohmann::ordered_json();  // null: the reference's
     k["setting"] = a.run ? nlohmann::ordered_json(t.runs()[*a.run].setting) : nlohmann::ordered_json();
     allowed.push_back(k);
   }
-  j["fastest_within_scatter"] = allowed;
+  j["min_saving"] = FidelityTable::kMinSaving;
+  j["cheapest_in_scatter"] = t.bounded() ? allowed : nlohmann::ordered_json();
   return j;
 }
 
@@ -411,7 +413,7 @@ std::string study_key(const std::string& study, const std::vector<std::string>& 
 }
 
 int run_fidelity(const std::vector<std::string>& args) {
-  std::string material_file = kDefaultMaterial, preset_name = "coarse", case_text = "80,6", out_dir;
+  std::string material_file = kDefaultDemMaterial, preset_name = "coarse", case_text = "80,6", out_dir;
   std::string calibrated = "granite-coarse,granite-paper,granite-fine", knobs_text = "all";
   std::string radii_text, safety_text, speeds_text, dampings_text = "0.5,0.85",
               margins_text = "0.5,1.5", steady_text;
@@ -583,7 +585,7 @@ int run_fidelity(const std::vector<std::string>& args) {
 }
 
 int run_lab_study(const std::vector<std::string>& args) {
-  std::string material_file = kDefaultMaterial, out_dir, resolutions_text = "6,8,14", rates_text = "0.25,1,2";
+  std::string material_file = kDefaultDemMaterial, out_dir, resolutions_text = "6,8,14", rates_text = "0.25,1,2";
   LabFidelityOptions o;
   int threads = tbb::info::default_concurrency();
   std::string runs_text;

@@ -91,21 +91,30 @@ void FidelityTable::finish() {
   }
   std::sort(front_.begin(), front_.end(),
             [&](std::size_t a, std::size_t b) { return runs_[a].cpu_seconds < runs_[b].cpu_seconds; });
-  find_allowances(ref.cpu_seconds);
+  find_allowances();
   finished_ = true;
 }
 
-void FidelityTable::find_allowances(double reference_cpu_seconds) {
+void FidelityTable::find_allowances() {
   allowances_.clear();
+  const bool known = bounded();  // without a scatter nothing is "in scatter"; said in so many words
+  double scatter_cpu = INFINITY;  // the cheapest of the runs that do the reference's work
+  for (const auto& r : runs_)
+    if (in_scatter(r)) scatter_cpu = std::min(scatter_cpu, r.cpu_seconds);
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
     if (in_scatter(r)) continue;
     auto a = std::find_if(allowances_.begin(), allowances_.end(), [&](const auto& k) { return k.knob == r.knob; });
     if (a == allowances_.end()) a = allowances_.insert(allowances_.end(), KnobAllowance{r.knob, std::nullopt});
     const bool within = std::all_of(r.within_scatter.begin(), r.within_scatter.end(), [](bool w) { return w; });
-    if (within && r.cpu_seconds < reference_cpu_seconds && (!a->run || r.cpu_seconds < runs_[*a->run].cpu_seconds))
-      a->run = i;
+    const bool saves = r.cpu_seconds <= (1.0 - kMinSaving) * scatter_cpu;
+    if (known && within && saves && (!a->run || r.cpu_seconds < runs_[*a->run].cpu_seconds)) a->run = i;
   }
+}
+
+bool FidelityTable::bounded() const {
+  return !scatter_.empty() &&
+         std::all_of(scatter_.begin(), scatter_.end(), [](double s) { return std::isfinite(s); });
 }
 
 std::string FidelityTable::csv() const {
@@ -155,22 +164,30 @@ std::string FidelityTable::markdown(const std::string& title) const {
     out << ' ' << metrics_[k] << ' ' << fixed(100.0 * scatter_[k], 1) << " %" << (k + 1 < metrics_.size() ? "," : ".");
   out << " An error marked \"in scatter\" is within " << kScatterMultiple
       << " of it: no different from changing the packing.\n";
-  out << "\nThe fastest setting of each knob within the bound (cheaper than the reference, in scatter on every "
-         "metric), from which a preset is read; each was measured alone, so a preset of several needs its own run:\n";
-  for (const auto& a : allowances_) {
-    out << "\n- " << a.knob << ": ";
-    if (!a.run) {
-      out << "none cheaper is within the bound: keep the reference's";
-      continue;
-    }
-    const auto& r = runs_[*a.run];
-    out << r.setting << " (CPU " << fixed(r.cpu_seconds, 0) << " s, "
-        << fixed(100.0 * r.cpu_seconds / reference().cpu_seconds, 0) << " % of the reference's)";
+  if (!allowances_.empty()) {
+    out << "\nWhat the table allows, knob by knob: the cheapest setting in scatter on every metric that saves at "
+           "least "
+        << fixed(100.0 * kMinSaving, 0)
+        << " % of the CPU time of the cheapest reference-and-seed run, from which a preset is read. Each was "
+           "measured alone: a preset of several needs its own run.\n\n";
+    if (!bounded())
+      out << "No bound: one packing gives no seed scatter (run at least 2 seeds).\n";
+    else
+      for (const auto& a : allowances_) {
+        out << "- " << a.knob << ": ";
+        if (!a.run) {
+          out << "nothing cheaper is in scatter: the reference's setting\n";
+          continue;
+        }
+        const auto& r = runs_[*a.run];
+        out << r.setting << " (run " << *a.run + 1 << ", CPU " << fixed(r.cpu_seconds, 1) << " s, "
+            << fixed(100.0 * r.cpu_seconds / reference().cpu_seconds, 1) << " % of the reference's)\n";
+      }
   }
-  out << '\n';
   std::vector<std::string> notes;
   for (const auto& r : runs_)
     if (!r.note.empty() && std::find(notes.begin(), notes.end(), r.note) == notes.end()) notes.push_back(r.note);
+  if (!notes.empty()) out << "\nNotes:\n";
   for (const auto& n : notes) out << "\n- " << n;
   if (!notes.empty()) out << '\n';
   return out.str();

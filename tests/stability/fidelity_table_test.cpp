@@ -55,32 +55,57 @@ TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
   EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("Pareto front"), std::string::npos);
 }
 
-TEST(FidelityTable, EachKnobAllowsItsFastestSettingWithinTheScatterOnEveryMetric) {
+TEST(FidelityTable, EachKnobAllowsItsCheapestSettingInScatterOnEveryMetricThatSavesTime) {
   FidelityTable t({"F", "G"}, {"kN", "kN"});
   t.add(run("reference", "4 mm", 10.0, {10.0, 20.0}));
-  t.add(run("seed", "2", 10.0, {11.0, 22.0}));
-  t.add(run("seed", "3", 10.0, {9.0, 18.0}));  // scatter 10 % on both: the bound is ±20 %
+  t.add(run("seed", "2", 12.0, {11.0, 22.0}));
+  t.add(run("seed", "3", 11.0, {9.0, 18.0}));  // scatter 10 % on both: the bound is ±20 %; saving: ≤ 9 s
   t.add(run("speed", "2 m/s", 6.0, {11.0, 21.0}));   // in scatter, cheaper
   t.add(run("speed", "4 m/s", 3.0, {11.9, 23.9}));   // in scatter (+19 %, +19.5 %), the cheapest → allowed
+  t.add(run("speed", "3 m/s", 5.0, {10.0, 20.0}));   // exact and cheaper, but dearer than 4 m/s
   t.add(run("speed", "8 m/s", 1.5, {15.0, 20.0}));   // cheaper still but F +50 %: not allowed
   t.add(run("steady", "60 mm", 5.0, {10.0, 25.0}));  // G +25 %: beyond the bound on one metric
   t.add(run("steady", "240 mm", 20.0, {10.0, 20.0}));  // exact, but dearer than the reference
-  t.add(run("damping", "0.5", 8.0, {10.1, 19.0}));     // in scatter, cheaper
+  t.add(run("damping", "0.5", 9.0, {10.1, 19.0}));     // in scatter, saves exactly 10 %
+  t.add(run("damping", "0.85", 8.0, {10.1, 15.0}));    // cheaper, but G −25 %
+  t.add(run("sleeping", "off", 9.5, {10.0, 20.0}));    // the reference's work: 9.5 s saves nothing
   t.finish();
+  ASSERT_TRUE(t.bounded());
   const auto& a = t.allowances();
-  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(a.size(), 4u);
   EXPECT_EQ(a[0].knob, "speed");
   ASSERT_TRUE(a[0].run.has_value());
   EXPECT_EQ(*a[0].run, 4u);
   EXPECT_EQ(a[1].knob, "steady");
-  EXPECT_FALSE(a[1].run.has_value());  // neither cheaper-and-within: keep the reference's
+  EXPECT_FALSE(a[1].run.has_value());  // neither cheaper-and-within: the reference's
   EXPECT_EQ(a[2].knob, "damping");
   ASSERT_TRUE(a[2].run.has_value());
-  EXPECT_EQ(*a[2].run, 8u);
+  EXPECT_EQ(*a[2].run, 9u);
+  EXPECT_EQ(a[3].knob, "sleeping");
+  EXPECT_FALSE(a[3].run.has_value());
   const std::string md = t.markdown("t");
-  EXPECT_NE(md.find("- speed: 4 m/s (CPU 3 s, 30 % of the reference's)"), std::string::npos) << md;
-  EXPECT_NE(md.find("- steady: none cheaper is within the bound: keep the reference's"), std::string::npos) << md;
-  EXPECT_NE(md.find("- damping: 0.5 (CPU 8 s, 80 % of the reference's)"), std::string::npos) << md;
+  EXPECT_NE(md.find("- speed: 4 m/s (run 5, CPU 3.0 s, 30.0 % of the reference's)"), std::string::npos) << md;
+  EXPECT_NE(md.find("- steady: nothing cheaper is in scatter: the reference's setting"), std::string::npos) << md;
+  EXPECT_NE(md.find("- damping: 0.5 (run 10, CPU 9.0 s, 90.0 % of the reference's)"), std::string::npos) << md;
+  EXPECT_NE(md.find("- sleeping: nothing cheaper"), std::string::npos) << md;
+}
+
+TEST(FidelityTable, OnePackingGivesNoBoundAndAllowsNothing) {
+  FidelityTable t({"F"}, {"kN"});
+  t.add(run("reference", "4 mm", 10.0, {10.0}));
+  t.add(run("speed", "4 m/s", 3.0, {10.0}));  // exact and cheaper: still no bound to be within
+  FidelityRun noted = run("radius", "5 mm", 5.0, {10.0});
+  noted.note = "radius 5 mm: granite-initial re-sized";
+  t.add(noted);
+  t.finish();
+  EXPECT_FALSE(t.bounded());
+  ASSERT_EQ(t.allowances().size(), 2u);
+  for (const auto& a : t.allowances()) EXPECT_FALSE(a.run.has_value()) << a.knob;
+  const std::string md = t.markdown("t");
+  EXPECT_NE(md.find("No bound: one packing gives no seed scatter"), std::string::npos) << md;
+  EXPECT_EQ(md.find("- speed:"), std::string::npos) << md;
+  EXPECT_NE(md.find("Notes:\n\n- radius 5 mm: granite-initial re-sized"), std::string::npos) << md;
+  EXPECT_EQ(md.find("nan"), std::string::npos) << md;
 }
 
 TEST(FidelityTable, RefusesRunsWithoutAReferenceOrWithTheWrongNumberOfValues) {

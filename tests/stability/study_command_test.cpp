@@ -2,6 +2,7 @@
 // plot, the seed scatter), and the refusals of both studies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,24 +28,27 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
     EXPECT_GT(run["values"][0].get<double>(), 0.0);  // UCS
     EXPECT_GT(run["values"][0].get<double>(), run["values"][1].get<double>());  // UCS > BTS
   }
-  // The one knob's allowance: its setting when it is cheaper than the reference and in
-  // scatter on all four metrics, null otherwise.
-  ASSERT_EQ(j["fastest_within_scatter"].size(), 1u);
-  const auto& allowed = j["fastest_within_scatter"][0];
+  // The one knob's allowance: its setting when it is in scatter on all four metrics and
+  // costs at most 90 % of the cheapest reference-and-seed run, null otherwise.
+  ASSERT_EQ(j["cheapest_in_scatter"].size(), 1u);
+  const auto& allowed = j["cheapest_in_scatter"][0];
   const auto& rate = j["runs"][3];
   EXPECT_EQ(allowed["knob"], rate["knob"]);
-  bool within = rate["cpu_seconds"].get<double>() < j["runs"][0]["cpu_seconds"].get<double>();
+  double scatter_cpu = 1e300;
+  for (std::size_t k = 0; k < 3; ++k) scatter_cpu = std::min(scatter_cpu, j["runs"][k]["cpu_seconds"].get<double>());
+  bool within = rate["cpu_seconds"].get<double>() <= (1.0 - j["min_saving"].get<double>()) * scatter_cpu;
   for (const auto& w : rate["within_scatter"]) within = within && w.get<bool>();
   if (within) {
-    EXPECT_EQ(allowed["run"], 3);
+    EXPECT_EQ(allowed["run"], 4);  // 1-based, as --runs counts
     EXPECT_EQ(allowed["setting"], rate["setting"]);
   } else {
     EXPECT_TRUE(allowed["run"].is_null()) << allowed;
+    EXPECT_TRUE(allowed["setting"].is_null()) << allowed;
   }
   for (const char* f : {"lab.csv", "lab.json", "lab.md", "lab.gp", "lab.dat"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   std::ifstream md(dir / "lab.md");
   const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
-  EXPECT_NE(table.find("The fastest setting of each knob within the bound"), std::string::npos) << table;
+  EXPECT_NE(table.find("What the table allows, knob by knob"), std::string::npos) << table;
   EXPECT_NE(table.find("- " + rate["knob"].get<std::string>() + ": "), std::string::npos) << table;
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     EXPECT_TRUE(fs::exists(dir / "lab.svg"));

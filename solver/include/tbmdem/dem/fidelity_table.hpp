@@ -34,11 +34,12 @@ struct FidelityRun {
 using FidelityRunMapper =
     std::function<std::vector<FidelityRun>(std::size_t count, const std::function<FidelityRun(std::size_t)>& run)>;
 
-/// What the table allows of one knob: the cheapest of its settings that is both cheaper
-/// than the reference (CPU time) and within the seed scatter on every metric, if any.
+/// What the table allows of one knob: its cheapest setting that is within the seed
+/// scatter (kScatterMultiple × it) on every metric and saves at least kMinSaving of the
+/// CPU time of the cheapest reference-and-seed run, if any.
 struct KnobAllowance {
   std::string knob;
-  std::optional<std::size_t> run;  ///< index into runs(); none: keep the reference's setting
+  std::optional<std::size_t> run;  ///< index into runs() (0-based); none: the reference's setting
 };
 
 class FidelityTable {
@@ -47,6 +48,11 @@ class FidelityTable {
   /// indistinguishable from a change of packing (the difference of two runs has √2
   /// times their scatter; two of it cover most of its range).
   static constexpr double kScatterMultiple = 2.0;
+  /// A setting saves time when it costs at most 90 % of the cheapest run that does the
+  /// reference's work (the reference and its seeds): the packings alone moved the paper
+  /// case's CPU time by 10 % (2,052–2,259 s), so a knob that changes no work (damping,
+  /// say) would otherwise come out "cheaper" by chance.
+  static constexpr double kMinSaving = 0.10;
 
   FidelityTable(std::vector<std::string> metrics, std::vector<std::string> units);
   const std::vector<std::string>& metrics() const { return metrics_; }
@@ -68,10 +74,12 @@ class FidelityTable {
   /// whatever else ran beside it; the CPU time is the run's own work.
   const std::vector<std::size_t>& pareto_front() const { return front_; }
   /// Per knob (in the order the knobs first appear; not the reference or the seeds):
-  /// the fastest setting whose errors all stay within the seed scatter, the table's
-  /// bound, from which a preset is read. Each was measured alone: settings taken
-  /// together may add their errors, so a preset made of several needs its own run.
+  /// its allowance (KnobAllowance), from which a preset is read. Each setting was
+  /// measured alone: settings taken together may add their errors, so a preset of
+  /// several needs its own run. With one packing (no scatter) no setting is allowed.
   const std::vector<KnobAllowance>& allowances() const { return allowances_; }
+  /// Whether the seed scatter of every metric is known (at least two packings).
+  bool bounded() const;
 
   std::string csv() const;
   std::string markdown(const std::string& title) const;
@@ -81,7 +89,7 @@ class FidelityTable {
   std::string gnuplot_data() const;
 
  private:
-  void find_allowances(double reference_cpu_seconds);
+  void find_allowances();
 
   std::vector<std::string> metrics_, units_;
   std::vector<FidelityRun> runs_;
