@@ -9,11 +9,13 @@
 #                                                               in, the table and plot) here, to commit
 #   bash docs/studies/fidelity-paper/run.sh plan              the runs left, in the order they are made
 #
-# Needs build/bin/tbm (bash scripts/main.sh or scripts/test.sh builds it). The work
-# folder is $TBMDEM_STUDY_DIR (default build/studies/fidelity-paper): a frozen copy of
-# the program and of data/ as of DATA_COMMIT, because a run file is accepted only by
-# the inputs that made it (the key: code version, flags, the contents of the material
-# files) and a data file changed since would make every run start again. Each worker is
+# Needs the Debian packages (bash scripts/main.sh or scripts/test.sh installs them). The
+# work folder is $TBMDEM_STUDY_DIR (default build/studies/fidelity-paper): the program
+# built from PROGRAM_COMMIT and data/ as of DATA_COMMIT, both frozen, because a run file is
+# accepted only by the inputs that made it (the key: code version, flags, the contents of
+# the material files) and one program must make and read every run of the table: a later
+# program may key its runs otherwise (a preset's values, say), and a data file changed
+# since would make every run start again. A work folder keeps the program it has. Each worker is
 # one single-threaded `tbm study fidelity --runs K` at the lowest priority; a cut
 # checkpoints every 5 minutes, so a sitting stopped mid-run loses at most that much if
 # the machine is kept, and the run if it is not.
@@ -23,6 +25,7 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 REPO="$(cd "$HERE/../../.." && pwd)"
 WORK="$(realpath -m "${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}")"
 DATA_COMMIT=9dc5bfc  # data/ as the committed runs read it (granite-fine added)
+PROGRAM_COMMIT=1d37d84  # a tbm whose runs have the committed runs' keys and bits (sessions 8-10's engine)
 RUNS=16
 # The run numbers (as `tbm study` numbers them) in the order they are made: the reference
 # and its seeds and the resolutions first, then the settings that would make a preset faster
@@ -36,16 +39,27 @@ say() { echo "run.sh: $*" >&2; }
 
 prepare() {
   command -v flock > /dev/null || { say "flock is missing (apt-get install util-linux)."; exit 2; }
-  [ -x "$REPO/build/bin/tbm" ] || { say "build/bin/tbm is missing: run bash scripts/main.sh (or scripts/test.sh) first."; exit 2; }
-  git -C "$REPO" cat-file -e "$DATA_COMMIT^{commit}" 2> /dev/null ||
-    { say "the data of commit $DATA_COMMIT is needed and this clone lacks it (git fetch --unshallow)."; exit 2; }
+  command -v cmake > /dev/null || { say "cmake is missing: run bash scripts/main.sh (or scripts/test.sh) first."; exit 2; }
+  for c in "$DATA_COMMIT" "$PROGRAM_COMMIT"; do
+    git -C "$REPO" cat-file -e "$c^{commit}" 2> /dev/null ||
+      { say "commit $c is needed and this clone lacks it (git fetch --unshallow)."; exit 2; }
+  done
   mkdir -p "$WORK/out/runs"
   if [ "$(cat "$WORK/data.commit" 2> /dev/null)" != "$DATA_COMMIT" ]; then  # frozen data: whole, of this commit
     rm -rf "$WORK/data" "$WORK/data.tmp" && mkdir -p "$WORK/data.tmp"
     git -C "$REPO" archive "$DATA_COMMIT" data | tar -x -C "$WORK/data.tmp"
     mv "$WORK/data.tmp/data" "$WORK/data" && rmdir "$WORK/data.tmp" && echo "$DATA_COMMIT" > "$WORK/data.commit"
   fi
-  [ -x "$WORK/tbm" ] || cp "$REPO/build/bin/tbm" "$WORK/tbm"
+  if [ ! -x "$WORK/tbm" ]; then  # the program of PROGRAM_COMMIT, built once (~3 min on two cores)
+    say "building tbm of $PROGRAM_COMMIT in $WORK/program"
+    rm -rf "$WORK/program" && mkdir -p "$WORK/program/src"
+    git -C "$REPO" archive "$PROGRAM_COMMIT" | tar -x -C "$WORK/program/src"
+    cmake -S "$WORK/program/src" -B "$WORK/program/build" -DCMAKE_BUILD_TYPE=Release -DTBMDEM_BUILD_TESTS=OFF > /dev/null
+    cmake --build "$WORK/program/build" --target tbm -j"$(nproc)" > "$WORK/program/build.log" 2>&1 ||
+      { say "the build failed: $WORK/program/build.log"; exit 2; }
+    cp "$WORK/program/build/bin/tbm" "$WORK/tbm.tmp" && mv "$WORK/tbm.tmp" "$WORK/tbm"
+    echo "$PROGRAM_COMMIT" > "$WORK/program.commit"
+  fi
   for f in "$HERE"/runs/fidelity-*.json; do  # the committed runs, where the work folder has none
     [ -f "$f" ] && [ ! -f "$WORK/out/runs/$(basename "$f")" ] && cp "$f" "$WORK/out/runs/"
   done
