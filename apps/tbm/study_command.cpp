@@ -29,6 +29,7 @@
 #include "tbmdem/dem/cutting_presets.hpp"
 #include "tbmdem/dem/lab_fidelity_study.hpp"
 #include "tbmdem/dem/material.hpp"
+#include "tbmdem/design/cutting_scene_json.hpp"
 #include "tbmdem/design/objective.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
@@ -386,11 +387,42 @@ std::optional<FidelityTable> table_or_progress(const std::function<FidelityTable
   }
 }
 
+/// What a cutting study's runs are made with, as its flags and preset resolve them.
+nlohmann::ordered_json cutting_study_settings(const CuttingFidelityOptions& o) {
+  nlohmann::ordered_json j;
+  j["spacing_m"] = o.reference.spacing;
+  j["penetration_m"] = o.reference.penetration;
+  j["reference"] = design::cutting_scene_json(o.reference);
+  j["reference_radius_m"] = o.reference_radius;
+  j["radii_m"] = o.radii;
+  j["safety_factors"] = o.safety_factors;
+  j["speeds_m_s"] = o.speeds;
+  j["dampings"] = o.dampings;
+  j["margin_factors"] = o.margin_factors;
+  j["vary_sleeping"] = o.vary_sleeping;
+  j["steady_lengths_m"] = o.steady_lengths;
+  j["seeds"] = o.seeds;
+  return j;
+}
+
+/// What a lab study's runs are made with.
+nlohmann::ordered_json lab_study_settings(const LabFidelityOptions& o) {
+  nlohmann::ordered_json j;
+  j["particles_across"] = o.particles_across;
+  j["strain_rate"] = o.strain_rate;
+  j["seed"] = o.seed;
+  j["resolutions"] = o.resolutions;
+  j["strain_rates"] = o.strain_rates;
+  j["seeds"] = o.seeds;
+  return j;
+}
+
 /// The key of a study's inputs: the code version, the study, its flags (those that do
-/// not change a result left out) and the contents of the files it reads (materials,
-/// cutter).
+/// not change a result left out), the settings they resolve to (`settings`: a preset's
+/// or a default's values, which a later program may change under the same flags) and
+/// the contents of the files it reads (materials, cutter).
 std::string study_key(const std::string& study, const std::vector<std::string>& args,
-                      const std::vector<std::filesystem::path>& files) {
+                      const nlohmann::ordered_json& settings, const std::vector<std::filesystem::path>& files) {
   static const std::set<std::string> ignored = {"--threads", "--json", "--out", "--resume", "--runs"};
   std::ostringstream key;
   key << design::code_version() << "\nstudy " << study << "\n";
@@ -403,6 +435,7 @@ std::string study_key(const std::string& study, const std::vector<std::string>& 
     }
     key << args[k] << "\n";
   }
+  key << "settings " << settings.dump() << "\n";
   for (const auto& f : files) {
     std::ifstream in(f, std::ios::binary);
     std::ostringstream content;
@@ -545,7 +578,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   std::optional<SavedRuns> saved;
   if (!out_dir.empty()) {
     if (!cutter.file.empty()) read_files.push_back(cutter.file);
-    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "fidelity", study_key("fidelity", args, read_files), resume};
+    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "fidelity",
+                      study_key("fidelity", args, cutting_study_settings(o), read_files), resume};
     // Checkpoints in a folder of their inputs' own: a study started with other flags never
     // meets (and refuses) a cut checkpoint of these.
     char folder[40];
@@ -621,7 +655,8 @@ int run_lab_study(const std::vector<std::string>& args) {
   const models::DemMaterial dem = models::load_dem_material(path);
   std::optional<SavedRuns> saved;
   if (!out_dir.empty())
-    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "lab", study_key("lab", args, {path}), resume};
+    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "lab", study_key("lab", args, lab_study_settings(o), {path}),
+                      resume};
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(

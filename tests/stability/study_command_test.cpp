@@ -46,6 +46,15 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
     EXPECT_TRUE(allowed["setting"].is_null()) << allowed;
   }
   for (const char* f : {"lab.csv", "lab.json", "lab.md", "lab.gp", "lab.dat"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  // A run's key holds the settings the flags resolve to (a later default under the same
+  // flags is another key), besides the flags themselves.
+  std::ifstream run_file(dir / "runs" / "lab-0.json");
+  const std::string key = nlohmann::json::parse(run_file)["key"].get<std::string>();
+  EXPECT_NE(key.find("\n--strain-rate\n2\n"), std::string::npos) << key;
+  EXPECT_NE(key.find("\nsettings {\"particles_across\":6.0,\"strain_rate\":2.0,\"seed\":1,\"resolutions\":[],"
+                     "\"strain_rates\":[4.0],\"seeds\":3}\n"),
+            std::string::npos)
+      << key;
   std::ifstream md(dir / "lab.md");
   const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(table.find("What the table allows, knob by knob"), std::string::npos) << table;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "tbmdem/design/cutting_scene_json.hpp"
 #include "tbmdem/dem/cutting_presets.hpp"
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/models/cutting_geometry.hpp"
@@ -99,25 +100,7 @@ CanonicalCase Objective::canonical(const DesignCase& at) const {
     nlohmann::ordered_json m = fields_json(inputs_.material, models::dem_material_fields());
     m["law"] = inputs_.material.law;
     j["material"] = m;
-    const dem::LinearCuttingOptions o = cutting_options(at);
-    nlohmann::ordered_json s;
-    s["speed_m_s"] = o.speed;
-    s["paper_block"] = o.paper_block;
-    s["steady_length_m"] = o.margins.steady_length;
-    s["exit_margin_m"] = o.margins.exit;
-    s["side_margin_m"] = o.margins.side;
-    s["below_margin_m"] = o.margins.below;
-    s["paper_block_m"] = {o.paper.length, o.paper.width, o.paper.depth};
-    s["cutter_youngs_modulus_Pa"] = o.cutter_youngs_modulus;
-    s["cutter_friction"] = o.cutter_friction;
-    s["gravity"] = o.gravity;
-    s["local_damping"] = o.local_damping;
-    s["sleeping"] = o.sleeping;
-    s["second_pass"] = o.second_pass;
-    s["sample_every"] = o.sample_every;
-    s["seed"] = o.seed;
-    s["safety_factor"] = o.safety_factor;
-    j["scene"] = s;
+    j["scene"] = cutting_scene_json(cutting_options(at));
   } else {
     j["rock"] = fields_json(inputs_.rock, models::rock_fields());
     j["csm"] = {{"psi", inputs_.csm.psi},
