@@ -33,6 +33,7 @@
 #include "tbmdem/design/objective.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
+#include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
 
@@ -440,7 +441,7 @@ std::string study_key(const std::string& study, const std::vector<std::string>& 
     std::ifstream in(f, std::ios::binary);
     std::ostringstream content;
     content << in.rdbuf();
-    key << "file " << f.filename().string() << " " << std::hash<std::string>{}(content.str()) << "\n";
+    key << "file " << f.filename().string() << " " << models::fnv1a_64(content.str()) << "\n";
   }
   return key.str();
 }
@@ -583,7 +584,8 @@ int run_fidelity(const std::vector<std::string>& args) {
     // Checkpoints in a folder of their inputs' own: a study started with other flags never
     // meets (and refuses) a cut checkpoint of these.
     char folder[40];
-    std::snprintf(folder, sizeof folder, "checkpoints-%016zx", std::hash<std::string>{}(saved->key));
+    std::snprintf(folder, sizeof folder, "checkpoints-%016llx",
+                  static_cast<unsigned long long>(models::fnv1a_64(saved->key)));
     o.checkpoint_dir = saved->dir / folder;
     o.resume_checkpoints = resume;
   }

@@ -12,6 +12,7 @@
 
 #include "tbmdem/dem/critical_time_step.hpp"
 #include "tbmdem/dem/pair_geometry.hpp"
+#include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
@@ -851,14 +852,8 @@ void Simulation::set_motion(std::size_t s, Motion m) {
 BondCounts Simulation::bond_counts() const { return bonds_; }
 
 std::uint64_t Simulation::state_hash() const {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* data, std::size_t bytes) {
-    const auto* c = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) {
-      h ^= c[k];
-      h *= 1099511628211ull;
-    }
-  };
+  std::uint64_t h = kEngineHashBasis;
+  auto mix = [&h](const void* data, std::size_t bytes) { h = models::fnv1a_64(data, bytes, h); };
   const auto& p = particles_;
   for (std::size_t s = 0; s < p.size(); ++s) {
     const auto k = slot_of_sphere_[s];

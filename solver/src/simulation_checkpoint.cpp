@@ -17,6 +17,7 @@
 #include "tbmdem/dem/checkpoint.hpp"
 #include "tbmdem/dem/neighbour_search.hpp"
 #include "tbmdem/models/atomic_write.hpp"
+#include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
@@ -38,14 +39,8 @@ constexpr std::size_t kPairBytes = 2 * 4 + 2 * 1 + 4 * 8 + 6 * 8;
 constexpr std::size_t kBoundaryPairBytes = 4 + 2 + 13 * 8;
 constexpr std::size_t kBrokenBondBytes = 3 * 8 + 2 * 4 + 1 + 8 + 8;
 
-std::uint64_t fnv1a(const char* data, std::size_t bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t k = 0; k < bytes; ++k) {
-    h ^= static_cast<unsigned char>(data[k]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+/// The checksum of a checkpoint: FNV-1a (models/fnv1a.hpp) from the engine's basis.
+std::uint64_t fnv1a(const char* data, std::size_t bytes) { return models::fnv1a_64(data, bytes, kEngineHashBasis); }
 
 template <class T>
 concept Raw = std::is_arithmetic_v<T> || std::is_enum_v<T>;

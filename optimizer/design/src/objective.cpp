@@ -7,6 +7,7 @@
 #include "tbmdem/dem/cutting_presets.hpp"
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/models/cutting_geometry.hpp"
+#include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/specific_energy.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -19,13 +20,8 @@ namespace {
 constexpr const char* kEvaluationSchema = "lct-1";
 
 std::string hash_key(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
   char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(models::fnv1a_64(text)));
   return buffer;
 }
 

@@ -37,6 +37,11 @@
 
 namespace tbmdem::dem {
 
+/// The basis the engine's FNV-1a hashes start from (the state hash, a checkpoint's
+/// checksum): FNV's offset basis 14695981039346656037 with its last digit lost when the
+/// engine was first written. Kept: checkpoint files on disk carry checksums made with it.
+inline constexpr std::uint64_t kEngineHashBasis = 1469598103934665603ull;
+
 /// Sleeping (DESIGN.md "model only what a scene requires"): a free sphere found at
 /// rest at `calm_checks` checks in a row, and not near a waking boundary, stops
 /// being integrated; pairs whose spheres are both at rest are not recomputed (their
@@ -176,7 +181,8 @@ class Simulation {
   BondCounts bond_counts() const;
   const std::vector<BrokenBond>& broken_bonds() const { return broken_; }
   const RunStatistics& statistics() const { return stats_; }
-  /// 64-bit FNV-1a hash of positions, velocities, spins (by user index), bonds and step.
+  /// 64-bit FNV-1a hash (from kEngineHashBasis) of positions, velocities, spins (by user
+  /// index), bonds and step.
   std::uint64_t state_hash() const;
   /// Bytes held by particle, pair and boundary arrays.
   std::size_t memory_bytes() const;
