@@ -97,7 +97,6 @@ void FidelityTable::finish() {
 
 void FidelityTable::find_allowances() {
   allowances_.clear();
-  const bool known = bounded();  // without a scatter nothing is "in scatter"; said in so many words
   double scatter_cpu = INFINITY;  // the cheapest of the runs that do the reference's work
   for (const auto& r : runs_)
     if (in_scatter(r)) scatter_cpu = std::min(scatter_cpu, r.cpu_seconds);
@@ -106,9 +105,10 @@ void FidelityTable::find_allowances() {
     if (in_scatter(r)) continue;
     auto a = std::find_if(allowances_.begin(), allowances_.end(), [&](const auto& k) { return k.knob == r.knob; });
     if (a == allowances_.end()) a = allowances_.insert(allowances_.end(), KnobAllowance{r.knob, std::nullopt});
+    // Within on every metric needs every metric's scatter: with one packing nothing is.
     const bool within = std::all_of(r.within_scatter.begin(), r.within_scatter.end(), [](bool w) { return w; });
     const bool saves = r.cpu_seconds <= (1.0 - kMinSaving) * scatter_cpu;
-    if (known && within && saves && (!a->run || r.cpu_seconds < runs_[*a->run].cpu_seconds)) a->run = i;
+    if (within && saves && (!a->run || r.cpu_seconds < runs_[*a->run].cpu_seconds)) a->run = i;
   }
 }
 
