@@ -482,8 +482,8 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("steady-mm", po::value(&steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
       ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
       ("reference-steady-mm", po::value(&steady_mm), "the reference's steady length, mm (default: the preset's)")
-      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40))")
-      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45))")
+      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40) x the preset's margin scale: 0.5 at paper)")
+      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45) x the preset's margin scale)")
       ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir),
@@ -601,10 +601,12 @@ int run_fidelity(const std::vector<std::string>& args) {
   if (!made) return kExitOk;
   const FidelityTable& table = *made;
 
+  const BlockMargins ref_margins = effective_margins(ref, cutter.value);
   std::ostringstream title;
   title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
         << preset.name << " (" << o.reference_radius * 1e3 << " mm spheres, " << ref.speed << " m/s, steady "
-        << ref.margins.steady_length * 1e3 << " mm), " << (single_pass ? "unrelieved pass" : "relieved pass") << ", "
+        << ref.margins.steady_length * 1e3 << " mm, side " << ref_margins.side * 1e3 << " / below "
+        << ref_margins.below * 1e3 << " mm), " << (single_pass ? "unrelieved pass" : "relieved pass") << ", "
         << threads << " thread(s)";
   nlohmann::ordered_json j = table_json(table);
   j["study"] = "fidelity";
@@ -614,6 +616,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   j["reference_radius_mm"] = o.reference_radius * 1e3;
   j["reference_speed_m_s"] = ref.speed;
   j["reference_steady_mm"] = ref.margins.steady_length * 1e3;
+  j["reference_side_margin_mm"] = ref_margins.side * 1e3;
+  j["reference_below_margin_mm"] = ref_margins.below * 1e3;
   j["pass"] = single_pass ? 1 : 2;
   j["threads"] = threads;
   j["cutter"] = cutter_json(cutter);

@@ -15,13 +15,24 @@ const std::vector<CuttingPreset>& cutting_presets() {
   // +8 %, F_R +15 % against seed sds of 6 % and 35 %) — docs/cut-shortcuts.md. coarse
   // keeps 0.5, the figures its users and tests have compared since session 1 (at 5 m/s
   // its speed error dwarfs Δt's).
+  //
+  // paper: the paper-case fidelity table (tbm study fidelity --preset paper --case 80,6,
+  // granite-paper; docs/fidelity.md "The paper case") measured one knob at a time from
+  // 2.7 mm, 0.27 v*, 120 mm steady, margins ×1, Δt 0.8 against three packings. Its rule
+  // allows two knobs, each in scatter on F_N, F_R and SE: the steady part 60 mm (run 15,
+  // 54 % of the reference's CPU) and the margins ×0.5 (run 12: side 40, below 22.5 mm at
+  // S 80, p 6; 45 %). Both together were cut on three packings of their own (docs/fidelity.md
+  // "The presets"). Speed ×2 and Δt 0.95 were beyond the scatter, and a finer Δt or a
+  // slower cutter moved nothing beyond it: the speed and Δt stay. fine keeps the table's
+  // reference settings at 2 mm: it is what errors are measured against.
   static const std::vector<CuttingPreset> presets = {
-      {"coarse", 4.0e-3, 5.0, 0.0, 0.03, 0.5,
+      {"coarse", 4.0e-3, 5.0, 0.0, 0.03, 1.0, 0.5,
        "quick look and tests: 4 mm spheres, 5 m/s (not quasi-static: forces high), about a minute on two cores"},
-      {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.12, 0.8,
-       "the paper's resolution (the material's radius, 2.7 mm for granite) at the quasi-static cutter speed"},
-      {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, 0.8,
-       "reference for error estimates: 2 mm spheres, quasi-static"},
+      {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.06, 0.5, 0.8,
+       "the paper's resolution (the material's radius, 2.7 mm for granite) at the quasi-static cutter speed, "
+       "60 mm steady, half margins: within three packings' scatter of the 120 mm, full-margin cut"},
+      {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, 1.0, 0.8,
+       "reference for error estimates: 2 mm spheres, quasi-static, 120 mm steady, full margins"},
   };
   return presets;
 }
@@ -46,6 +57,7 @@ void apply_cutting_preset(const CuttingPreset& preset, const models::DemMaterial
                           LinearCuttingOptions& options) {
   options.speed = preset_cutter_speed(preset, material);
   options.margins.steady_length = preset.steady_length;
+  options.margins.default_scale = preset.margin_scale;
   options.safety_factor = preset.safety_factor;
 }
 

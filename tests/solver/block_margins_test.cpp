@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "tbmdem/dem/linear_cutting_test.hpp"
 #include "tbmdem/models/preset_files.hpp"
+#include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
 namespace {
@@ -28,6 +30,45 @@ TEST(BlockMargins, DefaultsFollowThePaperCaseEdgeEffectCheck) {
   }
   o.margins.below = 0.03;  // an explicit margin is kept
   EXPECT_EQ(effective_margins(o, cutter).below, 0.03);
+}
+
+// A preset's margin scale (`paper`: 0.5, docs/fidelity.md "The presets") scales the two
+// defaults and nothing else: at the paper case S 80, p 6 the half-margin block of the
+// fidelity table's run 12, side 40 and below 22.5 mm; a margin given in metres is kept;
+// the exit (half a chord) stays.
+TEST(BlockMargins, DefaultScaleScalesTheSideAndBelowDefaultsOnly) {
+  const auto cutter =
+      models::load_disc_cutter(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data/cutters/ccs_17in_432mm.toml");
+  LinearCuttingOptions o;
+  o.spacing = 0.08;
+  o.penetration = 0.006;
+  const BlockMargins full = effective_margins(o, cutter);
+  o.margins.default_scale = 0.5;
+  const BlockMargins half = effective_margins(o, cutter);
+  EXPECT_DOUBLE_EQ(half.side, 0.04);
+  EXPECT_DOUBLE_EQ(half.below, 0.0225);
+  EXPECT_DOUBLE_EQ(half.exit, full.exit);
+  EXPECT_DOUBLE_EQ(half.steady_length, full.steady_length);
+  o.spacing = 0.02;  // below the 40 mm floor: half of the floor
+  EXPECT_DOUBLE_EQ(effective_margins(o, cutter).side, 0.02);
+  o.margins.side = 0.06;
+  o.margins.below = 0.05;
+  EXPECT_EQ(effective_margins(o, cutter).side, 0.06);
+  EXPECT_EQ(effective_margins(o, cutter).below, 0.05);
+}
+
+TEST(BlockMargins, DefaultScaleOutsideATenthToTenIsRefusedByName) {
+  BlockMargins m;
+  m.default_scale = 0.05;
+  try {
+    m.validate();
+    FAIL() << "a scale of 0.05 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scale of the default side and below margins"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.05"), std::string::npos) << e.what();
+  }
+  m.default_scale = 10.0;
+  EXPECT_NO_THROW(m.validate());
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ struct BlockMargins {
   double exit = 0.0;            ///< beyond the steady part; default: half the contact chord
   double side = 0.0;            ///< beyond each outer groove edge; default max(S, 40 mm)
   double below = 0.0;           ///< below the cut's depth p; default max(5p, 45 mm)
+  /// The side and below defaults × this (a preset's: `paper` takes 0.5, docs/fidelity.md
+  /// "The presets"); a side or below margin given in metres is taken as it is.
+  double default_scale = 1.0;
   void validate() const;
 };
 
