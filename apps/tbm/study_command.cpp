@@ -140,7 +140,9 @@ nlohmann::ordered_json table_json(const FidelityTable& t) {
   return j;
 }
 
-/// Writes name.csv/.json/.md/.dat/.gp and, when gnuplot runs, name.svg into `dir`.
+/// Writes name.csv/.json/.md/.dat/.gp and, when gnuplot draws it, name.svg into `dir`:
+/// gnuplot draws into name.svg.tmp, renamed once it has succeeded, so that a failed plot
+/// leaves no svg (it once left an empty one for a study of seeds only).
 void write_study(const std::filesystem::path& dir, const std::string& name, const FidelityTable& t,
                  const nlohmann::ordered_json& j, const std::string& title) {
   write_file_atomically(dir / (name + ".csv"), t.csv());
@@ -148,11 +150,23 @@ void write_study(const std::filesystem::path& dir, const std::string& name, cons
   write_file_atomically(dir / (name + ".md"), t.markdown(title));
   const auto data = dir / (name + ".dat"), script = dir / (name + ".gp"), svg = dir / (name + ".svg");
   write_file_atomically(data, t.gnuplot_data());
-  write_file_atomically(script, t.gnuplot_script(data.string(), svg.string(), title));
+  const auto drawing = dir / (name + ".svg.tmp");
+  write_file_atomically(script, t.gnuplot_script(data.string(), drawing.string(), title));
+  std::error_code ec;
+  if (!t.has_plot_points()) {
+    std::filesystem::remove(svg, ec);  // no plot of an earlier table beside this one
+    std::fprintf(stderr, "tbm study: no plot: the study has no run besides the reference\n");
+    return;
+  }
   const std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
-  if (std::system(command.c_str()) != 0)
+  const bool drawn = std::system(command.c_str()) == 0 && std::filesystem::file_size(drawing, ec) > 0 && !ec;
+  if (drawn) std::filesystem::rename(drawing, svg, ec);
+  if (!drawn || ec) {
+    std::filesystem::remove(drawing, ec);
+    std::filesystem::remove(svg, ec);  // no plot of an earlier table beside this one
     std::fprintf(stderr, "tbm study: gnuplot did not draw %s (is gnuplot installed?); the script is %s\n",
                  svg.string().c_str(), script.string().c_str());
+  }
 }
 
 /// Writes the study's files when `out_dir` is given; prints JSON or the markdown table.

@@ -194,20 +194,42 @@ std::string FidelityTable::markdown(const std::string& title) const {
 }
 
 std::string FidelityTable::gnuplot_data() const {
-  std::ostringstream out;
-  out << std::setprecision(8) << "# cpu_s max_error_percent pareto label\n";
+  // Three blocks (gnuplot's `index` 0, 1, 2). gnuplot merges an empty block into the
+  // separators around it, which would shift the next block's index, so an empty block
+  // holds one missing point ("?", `set datafile missing` in the script).
+  std::ostringstream out, settings, front, packings;
+  out << std::setprecision(8);
+  settings << std::setprecision(8);
+  front << std::setprecision(8);
+  packings << std::setprecision(8);
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
     if (r.knob == "seed" || r.knob == "reference") continue;  // the reference: a vertical line (log scale)
-    const bool front = std::find(front_.begin(), front_.end(), i) != front_.end();
-    std::string label = r.knob == "reference" ? "reference" : r.knob + " " + r.setting;
+    const bool on_front = std::find(front_.begin(), front_.end(), i) != front_.end();
+    std::string label = r.knob + " " + r.setting;
     std::replace(label.begin(), label.end(), '"', '\'');
-    out << r.cpu_seconds << ' ' << 100.0 * r.max_error << ' ' << (front ? 1 : 0) << " \"" << label << "\"\n";
+    settings << r.cpu_seconds << ' ' << 100.0 * r.max_error << ' ' << (on_front ? 1 : 0) << " \"" << label << "\"\n";
   }
-  out << "\n\n# Pareto front, by CPU time\n";
   for (std::size_t i : front_)
-    if (runs_[i].max_error > 0.0) out << runs_[i].cpu_seconds << ' ' << 100.0 * runs_[i].max_error << '\n';
+    if (runs_[i].max_error > 0.0) front << runs_[i].cpu_seconds << ' ' << 100.0 * runs_[i].max_error << '\n';
+  // The other packings at the reference: what a setting's error is read against, and
+  // the plot's only points when a study varies no knob (seeds only).
+  for (const auto& r : runs_)
+    if (r.knob == "seed" && r.max_error > 0.0) packings << r.cpu_seconds << ' ' << 100.0 * r.max_error << '\n';
+  const auto block = [&](const char* heading, const std::ostringstream& rows, const char* none) {
+    const std::string text = rows.str();
+    out << heading << '\n' << (text.empty() ? std::string(none) : text);
+  };
+  block("# settings: cpu_s max_error_percent pareto label", settings, "? ? 0 \"\"\n");
+  out << "\n\n";
+  block("# Pareto front, by CPU time", front, "? ?\n");
+  out << "\n\n";
+  block("# packings at the reference (seeds)", packings, "? ?\n");
   return out.str();
+}
+
+bool FidelityTable::has_plot_points() const {
+  return std::any_of(runs_.begin(), runs_.end(), [](const FidelityRun& r) { return r.knob != "reference" && r.max_error > 0.0; });
 }
 
 std::string FidelityTable::gnuplot_script(const std::string& data_file, const std::string& svg_file,
@@ -220,7 +242,7 @@ std::string FidelityTable::gnuplot_script(const std::string& data_file, const st
     << "set output '" << svg_file << "'\n"
     << "set title '" << title << "' noenhanced font ',9'\n"
     << "set xlabel 'CPU time per run (all threads), s'\nset ylabel 'largest |error| against the reference, %'\n"
-    << "set logscale xy\nset grid\nset key top right\n"
+    << "set datafile missing '?'\nset logscale xy\nset grid\nset key top right\n"
     << "set arrow from " << reference().cpu_seconds << ", graph 0 to " << reference().cpu_seconds
     << ", graph 1 nohead lw 2 lc rgb '#2ca02c'\n"
     << "set label 'reference' at " << reference().cpu_seconds << ", graph 0.95 offset 0.5,0 tc rgb '#2ca02c'\n";
@@ -231,7 +253,8 @@ std::string FidelityTable::gnuplot_script(const std::string& data_file, const st
       << 100.0 * kScatterMultiple * scatter << " offset 0,0.6 tc rgb '#888888'\n";
   g << "plot '" << data_file << "' index 0 using 1:2 with points pt 7 ps 1 lc rgb '#1f77b4' title 'settings', \\\n"
     << "     '' index 0 using 1:2:4 with labels offset 0.8,0.6 left font ',8' noenhanced notitle, \\\n"
-    << "     '' index 1 using 1:2 with linespoints pt 6 ps 1.6 lw 2 lc rgb '#d62728' title 'Pareto front'\n";
+    << "     '' index 1 using 1:2 with linespoints pt 6 ps 1.6 lw 2 lc rgb '#d62728' title 'Pareto front', \\\n"
+    << "     '' index 2 using 1:2 with points pt 2 ps 1.2 lc rgb '#888888' title 'other packings (seeds)'\n";
   return g.str();
 }
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tbmdem/dem/fidelity_table.hpp"
 #include "tbmdem/models/validation.hpp"
@@ -53,6 +55,32 @@ TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
   EXPECT_NE(t.csv().find("\nspeed,10 m/s; fast,1,"), std::string::npos) << t.csv();  // one field, still
   EXPECT_NE(t.markdown("t").find("+5.0 % (in scatter)"), std::string::npos) << t.markdown("t");
   EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("Pareto front"), std::string::npos);
+}
+
+// The plot's data: three blocks (settings, the front, the other packings) that gnuplot
+// selects by index. A study of seeds only has no settings and no front: those blocks
+// hold one missing point each, or gnuplot would merge them away and plot the packings
+// as block 0 (it once drew nothing and left an empty svg).
+TEST(FidelityTable, PlotDataKeepsThreeBlocksWhenAStudyVariesNoKnob) {
+  FidelityTable t({"F", "G"}, {"kN", "kN"});
+  t.add(run("reference", "4 mm", 10.0, {10.0, 20.0}));
+  t.add(run("seed", "2", 11.0, {11.0, 20.0}));
+  t.add(run("seed", "3", 12.0, {8.0, 22.0}));
+  t.finish();
+  const std::string data = t.gnuplot_data();
+  std::vector<std::string> blocks;
+  for (std::size_t from = 0;;) {
+    const std::size_t at = data.find("\n\n\n", from);
+    blocks.push_back(data.substr(from, at == std::string::npos ? std::string::npos : at + 1 - from));
+    if (at == std::string::npos) break;
+    from = at + 3;
+  }
+  ASSERT_EQ(blocks.size(), 3u) << data;
+  EXPECT_EQ(blocks[0], "# settings: cpu_s max_error_percent pareto label\n? ? 0 \"\"\n");
+  EXPECT_EQ(blocks[1], "# Pareto front, by CPU time\n? ?\n");
+  EXPECT_EQ(blocks[2], "# packings at the reference (seeds)\n11 10\n12 20\n");  // max |error|: F +10 %, F −20 %
+  EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("set datafile missing '?'"), std::string::npos);
+  EXPECT_NE(t.gnuplot_script("d", "p.svg", "t").find("index 2 using 1:2"), std::string::npos);
 }
 
 TEST(FidelityTable, EachKnobAllowsItsCheapestSettingInScatterOnEveryMetricThatSavesTime) {

@@ -65,6 +65,48 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
   fs::remove_all(dir);
 }
 
+// A study of packings only (no knob varied) still draws its plot: the other packings'
+// errors against CPU time (it once left an empty svg, gnuplot having no point to draw).
+// A study of the reference alone has nothing to draw and says so; a failed drawing leaves
+// no svg either (write_study draws into name.svg.tmp first).
+TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
+  if (std::system("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_seeds_" + std::to_string(::getpid()));
+  const auto r = tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates '' --seeds 3 "
+                     "--threads 2 --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(dir / "lab.svg")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "lab.svg.tmp"));
+  std::ifstream in(dir / "lab.svg");
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Markers drawn in a series: in its group, up to the next one.
+  const auto markers = [&](const std::string& series) {
+    const auto from = svg.find("<title>" + series + "</title>");
+    if (from == std::string::npos) return std::size_t(0);
+    const auto to = svg.find("<g id=\"gnuplot_plot_", from);
+    std::size_t n = 0;
+    for (auto at = svg.find("<use xlink:href='#gpPt", from); at < to; at = svg.find("<use xlink:href='#gpPt", at + 1))
+      ++n;
+    return n;
+  };
+  ASSERT_NE(svg.find("<title>other packings (seeds)</title>"), std::string::npos) << svg;
+  // The two other packings and the key's sample (gnuplot draws no sample for an empty series).
+  EXPECT_EQ(markers("other packings (seeds)"), 3u) << svg;
+  EXPECT_EQ(markers("settings"), 0u) << svg;
+  EXPECT_EQ(markers("Pareto front"), 0u) << svg;
+
+  // One packing, no knob: nothing to draw. No svg, a sentence, and the tables as usual.
+  const fs::path one = dir / "one";
+  const auto single = tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates '' "
+                          "--seeds 1 --threads 2 --out '" + one.string() + "'");
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  EXPECT_TRUE(fs::exists(one / "lab.md"));
+  EXPECT_FALSE(fs::exists(one / "lab.svg"));
+  EXPECT_FALSE(fs::exists(one / "lab.svg.tmp"));
+  EXPECT_NE(single.err.find("no plot: the study has no run besides the reference"), std::string::npos) << single.err;
+  fs::remove_all(dir);
+}
+
 // A study keeps each finished run in DIR/runs; started again with --resume it reads
 // them instead of running them, runs again what is missing or was made with other
 // inputs, and gives the same table.

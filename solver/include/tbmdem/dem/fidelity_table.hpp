@@ -86,7 +86,11 @@ class FidelityTable {
   /// A gnuplot script drawing max |error| (%) against CPU time (s) into `svg_file`,
   /// with the Pareto front and the seed scatter; `data_file` is written by data().
   std::string gnuplot_script(const std::string& data_file, const std::string& svg_file, const std::string& title) const;
+  /// The plot's points: settings, the front, the other packings (three blocks).
   std::string gnuplot_data() const;
+  /// Whether the plot has a point (a run besides the reference, with a positive error
+  /// for the log scale): a study of the reference alone draws none.
+  bool has_plot_points() const;
 
  private:
   void find_allowances();
