@@ -40,8 +40,8 @@ void add_design_options(po::options_description& options, DesignFlags& flags, co
       ("radius-mm", po::value(&flags.radius_mm), "DEM: mean sphere radius, mm (default: the preset's)")
       ("speed-m-s", po::value(&flags.speed_m_s), "DEM: cutter speed, m/s (default: the preset's)")
       ("steady-mm", po::value(&flags.steady_mm), "DEM: steady length of each pass, mm (default: the preset's)")
-      ("side-margin-mm", po::value(&flags.side_mm), "DEM: rock beyond each outer groove edge, mm (default max(S, 40) x the preset's margin scale: 0.5 at paper)")
-      ("depth-margin-mm", po::value(&flags.below_mm), "DEM: rock below the cut, mm (default max(5p, 45) x the preset's margin scale)")
+      ("side-margin-mm", po::value(&flags.side_mm), "DEM: rock beyond each outer groove edge, mm (default max(S, 40))")
+      ("depth-margin-mm", po::value(&flags.below_mm), "DEM: rock below the cut, mm (default max(5p, 45))")
       ("block", po::value(&flags.block)->default_value(flags.block),
        "DEM: auto (sized from the scene) or paper (0.4 x 0.2 x 0.05 m)")
       ("no-sleep", po::bool_switch(&flags.no_sleep), "DEM: integrate every sphere every step")

@@ -140,9 +140,9 @@ nlohmann::ordered_json table_json(const FidelityTable& t) {
   return j;
 }
 
-/// Writes name.csv/.json/.md/.dat/.gp and, when gnuplot draws it, name.svg into `dir`:
-/// gnuplot draws into name.svg.tmp, renamed once it has succeeded, so that a failed plot
-/// leaves no svg (it once left an empty one for a study of seeds only).
+/// Writes name.csv/.json/.md/.dat/.gp and, when gnuplot draws it, name.svg into `dir`; a
+/// failed or empty drawing is removed (gnuplot once left an empty svg for a study of seeds
+/// only), so an svg beside the table is its plot.
 void write_study(const std::filesystem::path& dir, const std::string& name, const FidelityTable& t,
                  const nlohmann::ordered_json& j, const std::string& title) {
   write_file_atomically(dir / (name + ".csv"), t.csv());
@@ -150,20 +150,17 @@ void write_study(const std::filesystem::path& dir, const std::string& name, cons
   write_file_atomically(dir / (name + ".md"), t.markdown(title));
   const auto data = dir / (name + ".dat"), script = dir / (name + ".gp"), svg = dir / (name + ".svg");
   write_file_atomically(data, t.gnuplot_data());
-  const auto drawing = dir / (name + ".svg.tmp");
-  write_file_atomically(script, t.gnuplot_script(data.string(), drawing.string(), title));
+  write_file_atomically(script, t.gnuplot_script(data.string(), svg.string(), title));
   std::error_code ec;
+  std::filesystem::remove(svg, ec);  // no plot of an earlier table beside this one
   if (!t.has_plot_points()) {
-    std::filesystem::remove(svg, ec);  // no plot of an earlier table beside this one
-    std::fprintf(stderr, "tbm study: no plot: the study has no run besides the reference\n");
+    std::fprintf(stderr, "tbm study: no plot: no run besides the reference has a nonzero error\n");
     return;
   }
   const std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
-  const bool drawn = std::system(command.c_str()) == 0 && std::filesystem::file_size(drawing, ec) > 0 && !ec;
-  if (drawn) std::filesystem::rename(drawing, svg, ec);
-  if (!drawn || ec) {
-    std::filesystem::remove(drawing, ec);
-    std::filesystem::remove(svg, ec);  // no plot of an earlier table beside this one
+  const bool drawn = std::system(command.c_str()) == 0 && std::filesystem::file_size(svg, ec) > 0 && !ec;
+  if (!drawn) {
+    std::filesystem::remove(svg, ec);
     std::fprintf(stderr, "tbm study: gnuplot did not draw %s (is gnuplot installed?); the script is %s\n",
                  svg.string().c_str(), script.string().c_str());
   }
@@ -492,12 +489,12 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("safety-factors", po::value(&safety_text), "other Δt/Δt_crit (default: the reference's x 0.5 and x 1.6, at most 0.95)")
       ("speeds-m-s", po::value(&speeds_text), "other cutter speeds, m/s (default: the reference's x 0.5, 2)")
       ("dampings", po::value(&dampings_text)->default_value(dampings_text), "other local damping α")
-      ("margin-factors", po::value(&margins_text)->default_value(margins_text), "side and below margins x these")
+      ("margin-factors", po::value(&margins_text)->default_value(margins_text), "the reference's side and below margins x these")
       ("steady-mm", po::value(&steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
       ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
       ("reference-steady-mm", po::value(&steady_mm), "the reference's steady length, mm (default: the preset's)")
-      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40) x the preset's margin scale: 0.5 at paper)")
-      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45) x the preset's margin scale)")
+      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40), x0.5 at paper with --single-pass)")
+      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45), x0.5 at paper with --single-pass)")
       ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir),

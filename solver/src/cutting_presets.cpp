@@ -22,7 +22,9 @@ const std::vector<CuttingPreset>& cutting_presets() {
   // allows two knobs, each in scatter on F_N, F_R and SE: the steady part 60 mm (run 15,
   // 54 % of the reference's CPU) and the margins ×0.5 (run 12: side 40, below 22.5 mm at
   // S 80, p 6; 45 %). Both together were cut on three packings of their own (docs/fidelity.md
-  // "The presets"). Speed ×2 and Δt 0.95 were beyond the scatter, and a finer Δt or a
+  // "The presets"). The table is of the unrelieved pass (--single-pass): the half margins
+  // apply to that cut alone, because a shallow base props the relieved pass (30 mm: +14 %,
+  // docs/cut-shortcuts.md "Block size") and no relieved-pass table exists yet. Speed ×2 and Δt 0.95 were beyond the scatter, and a finer Δt or a
   // slower cutter moved nothing beyond it: the speed and Δt stay. fine keeps the table's
   // reference settings at 2 mm: it is what errors are measured against.
   static const std::vector<CuttingPreset> presets = {
@@ -30,7 +32,8 @@ const std::vector<CuttingPreset>& cutting_presets() {
        "quick look and tests: 4 mm spheres, 5 m/s (not quasi-static: forces high), about a minute on two cores"},
       {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.06, 0.5, 0.8,
        "the paper's resolution (the material's radius, 2.7 mm for granite) at the quasi-static cutter speed, "
-       "60 mm steady, half margins: within three packings' scatter of the 120 mm, full-margin cut"},
+       "60 mm steady (half margins for the unrelieved pass alone): within three packings' scatter of the 120 mm, "
+       "full-margin cut"},
       {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, 1.0, 0.8,
        "reference for error estimates: 2 mm spheres, quasi-static, 120 mm steady, full margins"},
   };
@@ -57,7 +60,7 @@ void apply_cutting_preset(const CuttingPreset& preset, const models::DemMaterial
                           LinearCuttingOptions& options) {
   options.speed = preset_cutter_speed(preset, material);
   options.margins.steady_length = preset.steady_length;
-  options.margins.default_scale = preset.margin_scale;
+  options.margins.single_pass_scale = preset.single_pass_margin_scale;
   options.safety_factor = preset.safety_factor;
 }
 

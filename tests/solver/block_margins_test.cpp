@@ -32,18 +32,23 @@ TEST(BlockMargins, DefaultsFollowThePaperCaseEdgeEffectCheck) {
   EXPECT_EQ(effective_margins(o, cutter).below, 0.03);
 }
 
-// A preset's margin scale (`paper`: 0.5, docs/fidelity.md "The presets") scales the two
-// defaults and nothing else: at the paper case S 80, p 6 the half-margin block of the
-// fidelity table's run 12, side 40 and below 22.5 mm; a margin given in metres is kept;
-// the exit (half a chord) stays.
-TEST(BlockMargins, DefaultScaleScalesTheSideAndBelowDefaultsOnly) {
+// A preset's single-pass margin scale (`paper`: 0.5, docs/fidelity.md "The presets")
+// scales the two defaults of an unrelieved-only cut and nothing else: at the paper case
+// S 80, p 6 the half-margin block of the fidelity table's run 12, side 40 and below
+// 22.5 mm; a margin given in metres is kept; the exit (half a chord) stays; a cut with the
+// relieved pass keeps the full defaults, which the table did not measure.
+TEST(BlockMargins, SinglePassScaleScalesTheSideAndBelowDefaultsOfAnUnrelievedCutOnly) {
   const auto cutter =
       models::load_disc_cutter(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data/cutters/ccs_17in_432mm.toml");
   LinearCuttingOptions o;
   o.spacing = 0.08;
   o.penetration = 0.006;
-  const BlockMargins full = effective_margins(o, cutter);
-  o.margins.default_scale = 0.5;
+  o.margins.single_pass_scale = 0.5;
+  ASSERT_TRUE(o.second_pass);
+  const BlockMargins full = effective_margins(o, cutter);  // both passes: the scale is not taken
+  EXPECT_DOUBLE_EQ(full.side, 0.08);
+  EXPECT_DOUBLE_EQ(full.below, 0.045);
+  o.second_pass = false;
   const BlockMargins half = effective_margins(o, cutter);
   EXPECT_DOUBLE_EQ(half.side, 0.04);
   EXPECT_DOUBLE_EQ(half.below, 0.0225);
@@ -57,17 +62,17 @@ TEST(BlockMargins, DefaultScaleScalesTheSideAndBelowDefaultsOnly) {
   EXPECT_EQ(effective_margins(o, cutter).below, 0.05);
 }
 
-TEST(BlockMargins, DefaultScaleOutsideATenthToTenIsRefusedByName) {
+TEST(BlockMargins, SinglePassScaleOutsideATenthToTenIsRefusedByName) {
   BlockMargins m;
-  m.default_scale = 0.05;
+  m.single_pass_scale = 0.05;
   try {
     m.validate();
     FAIL() << "a scale of 0.05 was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("scale of the default side and below margins"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scale of the default side and below margins of a single-pass cut"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("0.05"), std::string::npos) << e.what();
   }
-  m.default_scale = 10.0;
+  m.single_pass_scale = 10.0;
   EXPECT_NO_THROW(m.validate());
 }
 

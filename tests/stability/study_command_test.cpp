@@ -67,8 +67,8 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
 
 // A study of packings only (no knob varied) still draws its plot: the other packings'
 // errors against CPU time (it once left an empty svg, gnuplot having no point to draw).
-// A study of the reference alone has nothing to draw and says so; a failed drawing leaves
-// no svg either (write_study draws into name.svg.tmp first).
+// A study of the reference alone has nothing to draw and says so, leaving no svg (a failed
+// drawing is removed likewise).
 TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
   if (std::system("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_seeds_" + std::to_string(::getpid()));
@@ -76,7 +76,6 @@ TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
                      "--threads 2 --out '" + dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir / "lab.svg")) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "lab.svg.tmp"));
   std::ifstream in(dir / "lab.svg");
   const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // Markers drawn in a series: in its group, up to the next one.
@@ -89,7 +88,8 @@ TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
       ++n;
     return n;
   };
-  ASSERT_NE(svg.find("<title>other packings (seeds)</title>"), std::string::npos) << svg;
+  for (const char* series : {"other packings (seeds)", "settings", "Pareto front"})  // each series, drawn or empty
+    ASSERT_NE(svg.find("<title>" + std::string(series) + "</title>"), std::string::npos) << series << "\n" << svg;
   // The two other packings and the key's sample (gnuplot draws no sample for an empty series).
   EXPECT_EQ(markers("other packings (seeds)"), 3u) << svg;
   EXPECT_EQ(markers("settings"), 0u) << svg;
@@ -102,8 +102,8 @@ TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
   ASSERT_EQ(single.exit_code, 0) << single.err;
   EXPECT_TRUE(fs::exists(one / "lab.md"));
   EXPECT_FALSE(fs::exists(one / "lab.svg"));
-  EXPECT_FALSE(fs::exists(one / "lab.svg.tmp"));
-  EXPECT_NE(single.err.find("no plot: the study has no run besides the reference"), std::string::npos) << single.err;
+  EXPECT_NE(single.err.find("no plot: no run besides the reference has a nonzero error"), std::string::npos)
+      << single.err;
   fs::remove_all(dir);
 }
 

@@ -12,8 +12,9 @@
 # the same material files, as the table they are compared with; the finished runs are
 # committed in runs/ beside this script and read back (a run file is taken only by the
 # inputs that made it). The reference flags spell out what the preset now does by itself:
-# `tbm study fidelity --preset paper --knobs '' --seeds 3` with today's program cuts the
-# same blocks (steady 60 mm, side 0.5·max(S, 40 mm), below 0.5·max(5p, 45 mm)).
+# `tbm study fidelity --preset paper --case 80,6 --single-pass --material granite-paper
+# --knobs '' --seeds 3` with today's program cuts the same blocks (steady 60 mm, side
+# 0.5·max(S, 40 mm), below 0.5·max(5p, 45 mm): the half margins of a single-pass cut).
 set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

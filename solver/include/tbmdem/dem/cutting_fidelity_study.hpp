@@ -33,7 +33,7 @@ struct CuttingFidelityOptions {
   std::vector<double> safety_factors;  ///< Δt/Δt_crit
   std::vector<double> speeds;          ///< m/s
   std::vector<double> dampings;        ///< Cundall α (the reference: the material's, or reference.local_damping)
-  std::vector<double> margin_factors;  ///< side and below margins × this (of their defaults)
+  std::vector<double> margin_factors;  ///< the reference's side and below margins (effective_margins) × this
   bool vary_sleeping = true;           ///< one run with sleeping toggled
   std::vector<double> steady_lengths;  ///< m
   std::size_t seeds = 3;               ///< packings at the reference, the reference's included (≥ 3 for a scatter)

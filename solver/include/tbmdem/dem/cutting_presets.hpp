@@ -23,14 +23,15 @@ struct CuttingPreset {
   double speed;          ///< cutter speed, m/s, when speed_number is 0
   double speed_number;   ///< cutter speed as v/v* of the material (0: `speed` in m/s)
   double steady_length;  ///< steady part of each pass, m
-  double margin_scale;   ///< the block's default side and below margins × this (BlockMargins::default_scale)
+  double single_pass_margin_scale;  ///< default side and below margins × this, unrelieved pass alone (BlockMargins)
   double safety_factor;  ///< Δt / Δt_crit (docs/cut-shortcuts.md, "The quasi-static paper case")
   std::string purpose;
 };
 
 /// coarse (4 mm spheres, 5 m/s, 30 mm steady, margins ×1, Δt 0.5 Δt_crit: a minute on
-/// two cores), paper (the material's 2.7 mm, 0.27 v*, 60 mm, margins ×0.5, Δt 0.8
-/// Δt_crit), fine (2 mm, 0.27 v*, 120 mm, margins ×1, 0.8: the table's reference settings).
+/// two cores), paper (the material's 2.7 mm, 0.27 v*, 60 mm, margins ×0.5 for the
+/// unrelieved pass alone and ×1 with the relieved pass, Δt 0.8 Δt_crit), fine (2 mm,
+/// 0.27 v*, 120 mm, margins ×1, 0.8: the table's reference settings).
 const std::vector<CuttingPreset>& cutting_presets();
 /// The preset of that name; InputError naming the known ones otherwise.
 const CuttingPreset& cutting_preset(const std::string& name);
@@ -45,7 +46,7 @@ double preset_cutter_speed(const CuttingPreset& preset, const models::DemMateria
 
 struct LinearCuttingOptions;
 /// Puts the preset's cut settings into `options`: its cutter speed for this material,
-/// its steady length, the scale of its default margins and its time step. (Its radius re-sizes the material, which the
+/// its steady length, the scale of its default margins (single-pass cuts) and its time step. (Its radius re-sizes the material, which the
 /// caller does.) Callers override these with their own flags afterwards.
 void apply_cutting_preset(const CuttingPreset& preset, const models::DemMaterial& material,
                           LinearCuttingOptions& options);
