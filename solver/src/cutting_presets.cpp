@@ -24,9 +24,10 @@ const std::vector<CuttingPreset>& cutting_presets() {
   // S 80, p 6; 45 %). Both together were cut on three packings of their own (docs/fidelity.md
   // "The presets"). The table is of the unrelieved pass (--single-pass): the half margins
   // apply to that cut alone, because a shallow base props the relieved pass (30 mm: +14 %,
-  // docs/cut-shortcuts.md "Block size") and no relieved-pass table exists yet. Speed ×2 and Δt 0.95 were beyond the scatter, and a finer Δt or a
-  // slower cutter moved nothing beyond it: the speed and Δt stay. fine keeps the table's
-  // reference settings at 2 mm: it is what errors are measured against.
+  // docs/cut-shortcuts.md "Block size") and no relieved-pass table exists yet. Speed ×2
+  // and Δt 0.95 were beyond the scatter, and a finer Δt or a slower cutter moved nothing
+  // beyond it: the speed and Δt stay. fine keeps the table's reference settings at 2 mm:
+  // it is what errors are measured against.
   static const std::vector<CuttingPreset> presets = {
       {"coarse", 4.0e-3, 5.0, 0.0, 0.03, 1.0, 0.5,
        "quick look and tests: 4 mm spheres, 5 m/s (not quasi-static: forces high), about a minute on two cores"},

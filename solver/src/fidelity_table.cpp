@@ -229,7 +229,8 @@ std::string FidelityTable::gnuplot_data() const {
 }
 
 bool FidelityTable::has_plot_points() const {
-  return std::any_of(runs_.begin(), runs_.end(), [](const FidelityRun& r) { return r.knob != "reference" && r.max_error > 0.0; });
+  return std::any_of(runs_.begin(), runs_.end(),
+                     [](const FidelityRun& r) { return r.knob != "reference" && r.max_error > 0.0; });
 }
 
 std::string FidelityTable::gnuplot_script(const std::string& data_file, const std::string& svg_file,
