@@ -194,38 +194,32 @@ std::string FidelityTable::markdown(const std::string& title) const {
 }
 
 std::string FidelityTable::gnuplot_data() const {
-  // Three blocks (gnuplot's `index` 0, 1, 2). gnuplot merges an empty block into the
-  // separators around it, which would shift the next block's index, so an empty block
-  // holds one missing point ("?", `set datafile missing` in the script).
-  std::ostringstream out, settings, front, packings;
-  out << std::setprecision(8);
-  settings << std::setprecision(8);
-  front << std::setprecision(8);
-  packings << std::setprecision(8);
+  const auto point = [](double cpu_seconds, double error) {
+    std::ostringstream p;
+    p << std::setprecision(8) << cpu_seconds << ' ' << 100.0 * error;
+    return p.str();
+  };
+  std::string settings, front, packings;
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const auto& r = runs_[i];
     if (r.knob == "seed" || r.knob == "reference") continue;  // the reference: a vertical line (log scale)
     const bool on_front = std::find(front_.begin(), front_.end(), i) != front_.end();
     std::string label = r.knob + " " + r.setting;
     std::replace(label.begin(), label.end(), '"', '\'');
-    settings << r.cpu_seconds << ' ' << 100.0 * r.max_error << ' ' << (on_front ? 1 : 0) << " \"" << label << "\"\n";
+    settings += point(r.cpu_seconds, r.max_error) + (on_front ? " 1" : " 0") + " \"" + label + "\"\n";
   }
   for (std::size_t i : front_)
-    if (runs_[i].max_error > 0.0) front << runs_[i].cpu_seconds << ' ' << 100.0 * runs_[i].max_error << '\n';
+    if (runs_[i].max_error > 0.0) front += point(runs_[i].cpu_seconds, runs_[i].max_error) + '\n';
   // The other packings at the reference: what a setting's error is read against, and
   // the plot's only points when a study varies no knob (seeds only).
   for (const auto& r : runs_)
-    if (r.knob == "seed" && r.max_error > 0.0) packings << r.cpu_seconds << ' ' << 100.0 * r.max_error << '\n';
-  const auto block = [&](const char* heading, const std::ostringstream& rows, const char* none) {
-    const std::string text = rows.str();
-    out << heading << '\n' << (text.empty() ? std::string(none) : text);
-  };
-  block("# settings: cpu_s max_error_percent pareto label", settings, "? ? 0 \"\"\n");
-  out << "\n\n";
-  block("# Pareto front, by CPU time", front, "? ?\n");
-  out << "\n\n";
-  block("# packings at the reference (seeds)", packings, "? ?\n");
-  return out.str();
+    if (r.knob == "seed" && r.max_error > 0.0) packings += point(r.cpu_seconds, r.max_error) + '\n';
+  // Three blocks (gnuplot's `index` 0, 1, 2). gnuplot merges an empty block into the
+  // separators around it, which would shift the next block's index, so an empty block
+  // holds one missing point ("?", `set datafile missing` in the script).
+  return "# settings: cpu_s max_error_percent pareto label\n" + (settings.empty() ? "? ? 0 \"\"\n" : settings) +
+         "\n\n# Pareto front, by CPU time\n" + (front.empty() ? "? ?\n" : front) +
+         "\n\n# packings at the reference (seeds)\n" + (packings.empty() ? "? ?\n" : packings);
 }
 
 bool FidelityTable::has_plot_points() const {
