@@ -1,0 +1,110 @@
+#!/bin/bash
+# The relieved-pass check of the `paper` preset (issue 8): the paper-case fidelity table and
+# the preset check are of the unrelieved pass alone (`--single-pass`); the force `tbm cut` and
+# `tbm design`'s DEM stage report is the relieved pass's (the second cut, at spacing S beside
+# the first groove). Three arms, both passes, three packings each (docs/fidelity.md "The presets"):
+#
+#   A  the reference: steady 120 mm, full margins (side 80, below 45 mm at S 80, p 6)
+#   B  the `paper` preset as a two-pass cut takes it: steady 60 mm, full margins
+#   C  steady 60 mm and the half margins (side 40, below 22.5 mm), which the preset takes for
+#      an unrelieved cut alone: may a two-pass cut take them too?
+#
+#   bash docs/studies/fidelity-paper-relieved/run.sh start     two workers in the background
+#   bash docs/studies/fidelity-paper-relieved/run.sh status    what is in, running, left
+#   bash docs/studies/fidelity-paper-relieved/run.sh harvest   copy the finished runs (and each
+#                                                               arm's table once its 3 are in) here
+#
+# Cost (CPU s of one thread, from the unrelieved runs ×2): A ~4,300, B ~2,450, C ~1,200 per
+# packing, ~24,000 in all: one worker makes A (it waits for the paper-case study's workers
+# to end first), the other B and C in turn. Each run is a single-threaded
+# `tbm study fidelity --knobs '' --seeds 3 --runs K` at the lowest priority with the
+# paper-case study's frozen program and data (fidelity-paper/run.sh builds them in
+# $TBMDEM_STUDY_DIR), so the arms are cut by the engine and the material files of the table
+# they extend; a cut checkpoints every 5 minutes and `start` again resumes it (a kept machine
+# loses at most that much). Finished runs are committed in runs-A/, runs-B/, runs-C/ beside
+# this script and read back (a run file is taken only by the inputs that made it).
+set -euo pipefail
+
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+REPO="$(cd "$HERE/../../.." && pwd)"
+PAPER_WORK="$(realpath -m "${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}")"
+WORK="$(realpath -m "${TBMDEM_RELIEVED_STUDY_DIR:-$REPO/build/studies/fidelity-paper-relieved}")"
+ARMS="A B C"
+
+say() { echo "run.sh: $*" >&2; }
+
+arm_flags() {  # the reference of each arm, spelled out (the frozen program's `paper` is steady 120, 80 / 45)
+  case "$1" in
+    A) echo "--reference-steady-mm 120 --reference-side-margin-mm 80 --reference-depth-margin-mm 45" ;;
+    B) echo "--reference-steady-mm 60 --reference-side-margin-mm 80 --reference-depth-margin-mm 45" ;;
+    C) echo "--reference-steady-mm 60 --reference-side-margin-mm 40 --reference-depth-margin-mm 22.5" ;;
+  esac
+}
+
+study() {  # study ARM ARGS...: the arm's study in its own folder of the work folder
+  local arm=$1; shift
+  (cd "$WORK/$arm" && TBMDEM_DATA_DIR="$PAPER_WORK/data" "$PAPER_WORK/tbm" study fidelity --preset paper --case 80,6 \
+     --threads 1 --material granite-paper --knobs '' --seeds 3 $(arm_flags "$arm") --out out --resume --json "$@")
+}
+
+prepare() {
+  [ -x "$PAPER_WORK/tbm" ] || TBMDEM_STUDY_DIR="$PAPER_WORK" bash "$HERE/../fidelity-paper/run.sh" plan > /dev/null
+  for arm in $ARMS; do
+    mkdir -p "$WORK/$arm/out/runs"
+    for f in "$HERE/runs-$arm"/fidelity-*.json; do  # the committed runs, where the work folder has none
+      [ -f "$f" ] && [ ! -f "$WORK/$arm/out/runs/$(basename "$f")" ] && cp "$f" "$WORK/$arm/out/runs/"
+    done
+  done
+  true
+}
+
+have() { [ -f "$WORK/$1/out/runs/fidelity-$(($2 - 1)).json" ]; }  # have ARM K: run K's file is in
+
+worker() {  # worker JOBS...: each job ARM:K, made in turn unless its run file is in
+  exec >> "$WORK/worker-$1.log" 2>&1
+  echo 19 > /proc/self/autogroup 2> /dev/null || true
+  renice -n 19 -p $$ > /dev/null  # the lowest priority, for every run this worker starts
+  local name=$1 arm k rc; shift
+  if [ "$name" = A ]; then  # two single-thread workers on two cores: wait for the table's own
+    while pgrep -f "fidelity-paper/run.sh worker" > /dev/null; do sleep 60; done
+  fi
+  for job in "$@"; do
+    arm=${job%:*} k=${job#*:}
+    have "$arm" "$k" && continue
+    echo "=== $arm run $k start $(date -u +%FT%TZ)"
+    rc=0
+    study "$arm" --runs "$k" > /dev/null || rc=$?
+    echo "=== $arm run $k rc $rc end $(date -u +%FT%TZ)"
+  done
+  for arm in $ARMS; do  # each arm's table, once its runs are in
+    have "$arm" 1 && have "$arm" 2 && have "$arm" 3 && study "$arm" --runs none > /dev/null || true
+  done
+}
+
+workers_running() { pgrep -f "fidelity-paper-relieved/run.sh worker" > /dev/null; }
+
+case "${1:-status}" in
+  start)
+    prepare
+    if workers_running; then say "workers are running already (run.sh status)."; exit 2; fi
+    (setsid bash "$HERE/run.sh" worker A A:1 A:2 A:3 &)
+    (setsid bash "$HERE/run.sh" worker BC B:1 C:1 B:2 C:2 B:3 C:3 &)
+    say "started: worker A (after the paper-case study's workers) and worker BC; logs in $WORK" ;;
+  worker) shift; prepare; worker "$@" ;;
+  status)
+    for arm in $ARMS; do
+      in=""; for k in 1 2 3; do have "$arm" "$k" && in+=" $k"; done
+      echo "arm $arm ($(arm_flags "$arm")): runs in:${in:- none}"
+    done
+    pgrep -af "fidelity --preset paper --case 80,6 --threads 1" || echo "no run is running" ;;
+  harvest)
+    for arm in $ARMS; do
+      mkdir -p "$HERE/runs-$arm"
+      for f in "$WORK/$arm"/out/runs/fidelity-*.json; do [ -f "$f" ] && cp "$f" "$HERE/runs-$arm/"; done
+      for f in fidelity.md fidelity.csv fidelity.json; do
+        [ -f "$WORK/$arm/out/$f" ] && cp "$WORK/$arm/out/$f" "$HERE/fidelity-$arm.${f#*.}"
+      done
+    done
+    say "$(ls "$HERE"/runs-?/*.json 2> /dev/null | wc -l) of 9 run files in $HERE/runs-A, -B, -C" ;;
+  *) say "usage: run.sh start | status | harvest"; exit 2 ;;
+esac
