@@ -222,7 +222,7 @@ TEST(StudyCommand, PaperPresetStudyReportsTheHalvedMarginsOfItsUnrelievedReferen
   ASSERT_EQ(halved.exit_code, 0) << halved.err;
   const auto j = nlohmann::json::parse(halved.out);
   EXPECT_EQ(j["pass"], 1);
-  EXPECT_EQ(j["reference_steady_mm"].get<double>(), 10.0);
+  EXPECT_NEAR(j["reference_steady_mm"].get<double>(), 10.0, 1e-9);
   // Defaults max(S, 40 mm) = 40 and max(5p, 45 mm) = 45, halved (to the rounding of mm -> m -> mm).
   EXPECT_NEAR(j["reference_side_margin_mm"].get<double>(), 20.0, 1e-9);
   EXPECT_NEAR(j["reference_below_margin_mm"].get<double>(), 22.5, 1e-9);

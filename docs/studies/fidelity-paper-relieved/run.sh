@@ -16,19 +16,21 @@
 #
 # Cost (CPU s of one thread, from the unrelieved runs ×2): A ~4,300, B ~2,450, C ~1,200 per
 # packing, ~24,000 in all: one worker makes A (it waits for the paper-case study's workers
-# to end first), the other B and C in turn. Each run is a single-threaded
+# to end first: ~3.6 h after that), the other B and C in turn (~3 h). Each run is a single-threaded
 # `tbm study fidelity --knobs '' --seeds 3 --runs K` at the lowest priority with the
 # paper-case study's frozen program and data (fidelity-paper/run.sh builds them in
 # $TBMDEM_STUDY_DIR), so the arms are cut by the engine and the material files of the table
 # they extend; a cut checkpoints every 5 minutes and `start` again resumes it (a kept machine
 # loses at most that much). Finished runs are committed in runs-A/, runs-B/, runs-C/ beside
-# this script and read back (a run file is taken only by the inputs that made it).
+# this script and read back (a run file is taken only by the inputs that made it). The work
+# folder is $TBMDEM_RELIEVED_STUDY_DIR, by default fidelity-paper-relieved beside the
+# paper-case study's ($TBMDEM_STUDY_DIR, default build/studies/fidelity-paper).
 set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 REPO="$(cd "$HERE/../../.." && pwd)"
 PAPER_WORK="$(realpath -m "${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}")"
-WORK="$(realpath -m "${TBMDEM_RELIEVED_STUDY_DIR:-$REPO/build/studies/fidelity-paper-relieved}")"
+WORK="$(realpath -m "${TBMDEM_RELIEVED_STUDY_DIR:-$(dirname "$PAPER_WORK")/fidelity-paper-relieved}")"
 ARMS="A B C"
 
 say() { echo "run.sh: $*" >&2; }
@@ -58,45 +60,54 @@ prepare() {
   true
 }
 
-have() { [ -f "$WORK/$1/out/runs/fidelity-$(($2 - 1)).json" ]; }  # have ARM K: run K's file is in
+# The runs of ARM still to make, as tbm itself sees them (a run file made with other inputs
+# is no run): `--runs none` makes nothing, and writes the arm's table once all are in.
+missing() {
+  local said line
+  said=$(study "$1" --runs none 2>&1 > /dev/null) || { say "tbm refused to read arm $1: $said"; exit 2; }
+  line=$(sed -n 's/.*still to make: --runs \([0-9,-]*\).*/\1/p' <<< "$said")
+  for item in ${line//,/ }; do
+    if [[ $item == *-* ]]; then seq "${item%-*}" "${item#*-}"; else echo "$item"; fi
+  done
+}
 
-worker() {  # worker JOBS...: each job ARM:K, made in turn unless its run file is in
-  exec >> "$WORK/worker-$1.log" 2>&1
+worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has its run already
   echo 19 > /proc/self/autogroup 2> /dev/null || true
   renice -n 19 -p $$ > /dev/null  # the lowest priority, for every run this worker starts
-  local name=$1 arm k rc; shift
-  if [ "$name" = A ]; then  # two single-thread workers on two cores: wait for the table's own
-    while pgrep -f "fidelity-paper/run.sh worker" > /dev/null; do sleep 60; done
-  fi
+  local name=$1 job arm k rc waited=""; shift
   for job in "$@"; do
     arm=${job%:*} k=${job#*:}
-    have "$arm" "$k" && continue
+    [[ " $(missing "$arm" | tr '\n' ' ') " == *" $k "* ]] || continue
+    while [ "$name" = A ] && [ -z "$waited" ] && pgrep -f "fidelity-paper/run.sh worker" > /dev/null; do
+      sleep 60  # two single-thread workers on two cores: A waits for the table's own to end
+    done
+    waited=yes
     echo "=== $arm run $k start $(date -u +%FT%TZ)"
     rc=0
     study "$arm" --runs "$k" > /dev/null || rc=$?
     echo "=== $arm run $k rc $rc end $(date -u +%FT%TZ)"
   done
-  for arm in $ARMS; do  # each arm's table, once its runs are in
-    have "$arm" 1 && have "$arm" 2 && have "$arm" 3 && study "$arm" --runs none > /dev/null || true
-  done
+  for arm in $ARMS; do missing "$arm" > /dev/null; done  # each arm's table, once its runs are in
 }
 
-workers_running() { pgrep -f "fidelity-paper-relieved/run.sh worker" > /dev/null; }
+RUNNING="fidelity --preset paper --case 80,6 --threads 1"  # the arms' runs (the table's have --single-pass here)
+workers_running() { pgrep -f "fidelity-paper-relieved/run.sh worker" > /dev/null || pgrep -f "$RUNNING" > /dev/null; }
 
 case "${1:-status}" in
   start)
     prepare
     if workers_running; then say "workers are running already (run.sh status)."; exit 2; fi
-    (setsid bash "$HERE/run.sh" worker A A:1 A:2 A:3 &)
-    (setsid bash "$HERE/run.sh" worker BC B:1 C:1 B:2 C:2 B:3 C:3 &)
+    (setsid bash "$HERE/run.sh" worker A A:1 A:2 A:3 >> "$WORK/worker-A.log" 2>&1 &)
+    (setsid bash "$HERE/run.sh" worker BC B:1 C:1 B:2 C:2 B:3 C:3 >> "$WORK/worker-BC.log" 2>&1 &)
     say "started: worker A (after the paper-case study's workers) and worker BC; logs in $WORK" ;;
-  worker) shift; prepare; worker "$@" ;;
+  worker) shift; worker "$@" ;;
   status)
+    prepare
     for arm in $ARMS; do
-      in=""; for k in 1 2 3; do have "$arm" "$k" && in+=" $k"; done
-      echo "arm $arm ($(arm_flags "$arm")): runs in:${in:- none}"
+      echo "arm $arm ($(arm_flags "$arm")): left: $(missing "$arm" | tr '\n' ' ')"
     done
-    pgrep -af "fidelity --preset paper --case 80,6 --threads 1" || echo "no run is running" ;;
+    pgrep -af "fidelity-paper-relieved/run.sh worker" || echo "no worker is running"
+    pgrep -af "$RUNNING" || echo "no run is running" ;;
   harvest)
     for arm in $ARMS; do
       mkdir -p "$HERE/runs-$arm"
