@@ -183,7 +183,9 @@ TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
 // this check (docs/cut-shortcuts.md). 100 times the steps: a benchmark, not a test —
 // run by tests/benchmarks/slow_cutter.sh (TBMDEM_SLOW_FACTOR=10 for a quicker look,
 // TBMDEM_SLOW_BASE_M_S for another default speed, TBMDEM_SLOW_SEEDS=1,2,3 for the
-// slow cut's mean over those packings instead of seed 1 alone).
+// slow cut's mean over those packings instead of seed 1 alone, TBMDEM_SLOW_CHECKPOINT_DIR
+// for cuts that checkpoint there every 5 minutes and resume when started again: the 100×
+// cut is hours per packing, longer than a sitting).
 TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatter) {
   const char* env = std::getenv("TBMDEM_SLOW_FACTOR");
   const double factor = env ? std::atof(env) : 100.0;
@@ -194,10 +196,22 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
   o.speed = base && *base ? std::atof(base) : kQuasiStaticSpeedNumber * v_star;
   o.second_pass = false;
   o.margins.steady_length = 0.02;
+  const char* checkpoints = std::getenv("TBMDEM_SLOW_CHECKPOINT_DIR");
+  const auto cut_seed = [&](std::uint64_t seed) {  // the cut of o at this seed, checkpointed when asked
+    o.seed = seed;
+    if (checkpoints && *checkpoints) {
+      char name[80];
+      std::snprintf(name, sizeof name, "cut-%.6g-m-s-seed-%llu.checkpoint", o.speed, (unsigned long long)seed);
+      o.checkpoint.file = std::filesystem::path(checkpoints) / name;
+      o.checkpoint.resume = true;
+    }
+    const auto r = cut(rock(), o);
+    if (!o.checkpoint.file.empty()) std::filesystem::remove(o.checkpoint.file);  // the cut is done
+    return r;
+  };
   double sum_n = 0.0, sum_r = 0.0, sq_n = 0.0, sq_r = 0.0, wall = 0.0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    o.seed = seed;
-    const auto r = cut(rock(), o);
+    const auto r = cut_seed(seed);
     std::printf("%.3g m/s, seed %llu: F_N %.3f kN, F_R %.3f kN, %zu steps, %.1f s\n", o.speed,
                 (unsigned long long)seed, r.pass1.normal.mean / 1e3, r.pass1.rolling.mean / 1e3, r.steps,
                 r.wall_seconds);
@@ -215,8 +229,7 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
   o.speed /= factor;
   double slow_n = 0.0, slow_r = 0.0;
   for (std::uint64_t seed : slow_seeds) {
-    o.seed = seed;
-    const auto slow = cut(rock(), o);
+    const auto slow = cut_seed(seed);
     std::printf("%.3g m/s (x1/%g), seed %llu: F_N %.3f kN, F_R %.3f kN, %zu steps, %.1f s\n", o.speed, factor,
                 (unsigned long long)seed, slow.pass1.normal.mean / 1e3, slow.pass1.rolling.mean / 1e3, slow.steps,
                 slow.wall_seconds);
