@@ -115,7 +115,7 @@ case "${1:-status}" in
     prepare
     echo "left: $(left | tr '\n' ' ')"
     echo "queued: $(tr '\n' ' ' < "$WORK/queue.txt" 2> /dev/null)"
-    pgrep -af "study fidelity --preset paper --case 80,6" || echo "no run is running" ;;
+    pgrep -af "study fidelity --preset paper --case 80,6 --single-pass" || echo "no run is running" ;;  # not the relieved check's
   harvest)
     mkdir -p "$HERE/runs"
     for f in "$WORK"/out/runs/fidelity-*.json; do [ -f "$f" ] && cp "$f" "$HERE/runs/"; done
