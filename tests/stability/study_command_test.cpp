@@ -56,8 +56,7 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
                      "\"strain_rates\":[4.0],\"seeds\":3}\n"),
             std::string::npos)
       << key;
-  std::ifstream md(dir / "lab.md");
-  const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  const std::string table = slurp(dir / "lab.md");
   EXPECT_NE(table.find("What the table allows, knob by knob"), std::string::npos) << table;
   EXPECT_NE(table.find("- " + rate["knob"].get<std::string>() + ": "), std::string::npos) << table;
   if (std::system("command -v gnuplot > /dev/null") == 0) {
@@ -77,8 +76,7 @@ TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
                      "--threads 2 --out '" + dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir / "lab.svg")) << r.err;
-  std::ifstream in(dir / "lab.svg");
-  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string svg = slurp(dir / "lab.svg");
   // Markers drawn in a series: in its group, up to the next one.
   const auto markers = [&](const std::string& series) {
     const auto from = svg.find("<title>" + series + "</title>");
@@ -229,8 +227,7 @@ TEST(StudyCommand, PaperPresetStudyReportsTheHalvedMarginsOfItsUnrelievedReferen
   ASSERT_EQ(j["runs"].size(), 1u);
   EXPECT_GT(j["runs"][0]["values"][0].get<double>(), 0.0);  // F_N of a real cut
   expect_finite_numbers(j["runs"][0]["values"]);
-  std::ifstream md(dir / "halved" / "fidelity.md");
-  const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  const std::string table = slurp(dir / "halved" / "fidelity.md");
   EXPECT_NE(table.find("reference preset paper (4 mm spheres, "), std::string::npos) << table;
   EXPECT_NE(table.find("steady 10 mm, side 20 / below 22.5 mm), unrelieved pass"), std::string::npos) << table;
 

@@ -34,6 +34,7 @@ WORK="$(realpath -m "${TBMDEM_RELIEVED_STUDY_DIR:-$(dirname "$PAPER_WORK")/fidel
 ARMS="A B C"
 
 say() { echo "run.sh: $*" >&2; }
+source "$HERE/../runs_left.sh"
 
 arm_flags() {  # the reference of each arm, spelled out (the frozen program's `paper` is steady 120, 80 / 45)
   case "$1" in
@@ -63,12 +64,9 @@ prepare() {
 # The runs of ARM still to make, as tbm itself sees them (a run file made with other inputs
 # is no run): `--runs none` makes nothing, and writes the arm's table once all are in.
 missing() {
-  local said line
+  local said
   said=$(study "$1" --runs none 2>&1 > /dev/null) || { say "tbm refused to read arm $1: $said"; exit 2; }
-  line=$(sed -n 's/.*still to make: --runs \([0-9,-]*\).*/\1/p' <<< "$said")
-  for item in ${line//,/ }; do
-    if [[ $item == *-* ]]; then seq "${item%-*}" "${item#*-}"; else echo "$item"; fi
-  done
+  runs_still_to_make "$said"
 }
 
 worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has its run already

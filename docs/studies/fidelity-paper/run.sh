@@ -36,6 +36,7 @@ STUDY=(study fidelity --preset paper --case 80,6 --single-pass --threads 1 --mat
        --radii-mm 4,2 --out out --resume --json)
 
 say() { echo "run.sh: $*" >&2; }
+source "$HERE/../runs_left.sh"
 
 prepare() {
   command -v flock > /dev/null || { say "flock is missing (apt-get install util-linux)."; exit 2; }
@@ -69,13 +70,10 @@ prepare() {
 # The runs still to make, in ORDER, as tbm itself sees them (a run file made with other
 # inputs is no run): `--runs none` makes nothing, and writes the table when all are in.
 left() {
-  local said line missing=() k
+  local said missing k
   said=$(cd "$WORK" && TBMDEM_DATA_DIR="$WORK/data" ./tbm "${STUDY[@]}" --runs none 2>&1 > /dev/null) ||
     { say "tbm refused to read the study: $said"; exit 2; }
-  line=$(sed -n 's/.*still to make: --runs \([0-9,-]*\).*/\1/p' <<< "$said")
-  for item in ${line//,/ }; do
-    if [[ $item == *-* ]]; then missing+=($(seq "${item%-*}" "${item#*-}")); else missing+=("$item"); fi
-  done
+  missing=($(runs_still_to_make "$said"))
   for k in $ORDER; do [[ " ${missing[*]} " == *" $k "* ]] && echo "$k"; done
   true
 }
