@@ -20,6 +20,7 @@ TBMDEM_PACKAGES=(
   libopenmpi-dev openmpi-bin      # MPI: sweeps, calibrations and studies spread over ranks (mpirun -np K tbm ...)
 )
 
+started=$SECONDS  # each phase says how long it took, so a slow CI run shows where the time went
 missing=()
 for p in "${TBMDEM_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -33,8 +34,11 @@ if [ ${#missing[@]} -gt 0 ]; then
     $SUDO apt-get update >&2
     $SUDO apt-get install -y --no-install-recommends "${missing[@]}" >&2
   fi
+  echo "tbmdem: packages installed in $((SECONDS - started)) s" >&2
 fi
 
 JOBS=$(nproc 2>/dev/null || echo 2)
+started=$SECONDS
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${TBMDEM_CMAKE_ARGS:-} >&2
 cmake --build build -j"$JOBS" >&2
+echo "tbmdem: Release build configured and built in $((SECONDS - started)) s" >&2

@@ -16,7 +16,7 @@
 #
 # Cost (CPU s of one thread, from the unrelieved runs ×2): A ~4,300, B ~2,450, C ~1,200 per
 # packing, ~24,000 in all: one worker makes A (it waits for the paper-case study's workers
-# to end first: ~3.6 h after that), the other B and C in turn (~3 h). Each run is a single-threaded
+# to end first), the other B and C in turn, then whichever A run is not yet taken (~3.3 h). Each run is a single-threaded
 # `tbm study fidelity --knobs '' --seeds 3 --runs K` at the lowest priority with the
 # paper-case study's frozen program and data (fidelity-paper/run.sh builds them in
 # $TBMDEM_STUDY_DIR), so the arms are cut by the engine and the material files of the table
@@ -72,10 +72,16 @@ missing() {
 worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has its run already
   echo 19 > /proc/self/autogroup 2> /dev/null || true
   renice -n 19 -p $$ > /dev/null  # the lowest priority, for every run this worker starts
-  local name=$1 job arm k rc waited=""; shift
+  local name=$1 job arm k rc lock waited=""; shift
   for job in "$@"; do
     arm=${job%:*} k=${job#*:}
     [[ " $(missing "$arm" | tr '\n' ' ') " == *" $k "* ]] || continue
+    # Both workers list every run: the first to lock it makes it, the other goes on to its
+    # next (a lock dies with its holder, so a stopped session leaves none behind).
+    exec {lock}> "$WORK/$arm/run-$k.lock"
+    if ! flock -n "$lock" || [[ " $(missing "$arm" | tr '\n' ' ') " != *" $k "* ]]; then
+      exec {lock}>&-; continue
+    fi
     while [ "$name" = A ] && [ -z "$waited" ] && pgrep -f "fidelity-paper/run.sh worker" > /dev/null; do
       sleep 60  # two single-thread workers on two cores: A waits for the table's own to end
     done
@@ -84,6 +90,7 @@ worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has i
     rc=0
     study "$arm" --runs "$k" > /dev/null || rc=$?
     echo "=== $arm run $k rc $rc end $(date -u +%FT%TZ)"
+    exec {lock}>&-
   done
   for arm in $ARMS; do missing "$arm" > /dev/null; done  # each arm's table, once its runs are in
 }
@@ -95,8 +102,8 @@ case "${1:-status}" in
   start)
     prepare
     if workers_running; then say "workers are running already (run.sh status)."; exit 2; fi
-    (setsid bash "$HERE/run.sh" worker A A:1 A:2 A:3 >> "$WORK/worker-A.log" 2>&1 &)
-    (setsid bash "$HERE/run.sh" worker BC B:1 C:1 B:2 C:2 B:3 C:3 >> "$WORK/worker-BC.log" 2>&1 &)
+    (setsid bash "$HERE/run.sh" worker A A:1 A:2 A:3 B:3 C:3 B:2 C:2 B:1 C:1 >> "$WORK/worker-A.log" 2>&1 &)
+    (setsid bash "$HERE/run.sh" worker BC B:1 C:1 B:2 C:2 B:3 C:3 A:3 A:2 A:1 >> "$WORK/worker-BC.log" 2>&1 &)
     say "started: worker A (after the paper-case study's workers) and worker BC; logs in $WORK" ;;
   worker) shift; worker "$@" ;;
   status)
