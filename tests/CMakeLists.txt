@@ -3,17 +3,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tbmdem_add_test_executable(NAME SOURCES sources... LIBS libs... [LABELS labels...] [FILE_BY_FILE])
+# tbmdem_add_test_executable(NAME SOURCES sources... LIBS libs... [LABELS labels...])
 #
-# A suite is compiled in batches of files (TBMDEM_GLUE_UNITY_BUILD) unless it says
-# FILE_BY_FILE: the closed-form suites each define their scene's constants (kRadius, kEc)
-# at file scope, which is right for a test that is read on its own and collides in a batch.
+# A suite is compiled in batches of files (TBMDEM_GLUE_UNITY_BUILD). The closed-form suites
+# each define their scene's constants (kRadius, kEc) for a reader of that one file, so each
+# file's tests live in a namespace named after the file, where they cannot collide in a
+# batch (solver_tests compiled one file at a time: 174 → 85 s summed, 139 → 79 s wall).
 #
 # The sanitizer tree (TBMDEM_SANITIZE) holds only the suites that run under the
 # sanitizers: a suite labelled no-sanitizer is neither built nor listed there, which
 # keeps scripts/test.sh's second build to what it runs (CI's time budget).
 function(tbmdem_add_test_executable name)
-  cmake_parse_arguments(T "FILE_BY_FILE" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(TBMDEM_SANITIZE AND "no-sanitizer" IN_LIST T_LABELS)
     return()
   endif()
@@ -23,11 +24,7 @@ function(tbmdem_add_test_executable name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main TBB::tbb tbmdem_build_flags
                         tbmdem_glue_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
-  if(TBMDEM_GLUE_UNITY_BUILD AND NOT T_FILE_BY_FILE)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
-  else()
-    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)  # also against -DCMAKE_UNITY_BUILD=ON
-  endif()
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${TBMDEM_GLUE_UNITY_BUILD})
   target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET tbm)  # not in the sanitizer tree
     target_compile_definitions(${name} PRIVATE TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")

@@ -1,2 +1,2 @@
 file(GLOB SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-tbmdem_add_test_executable(solver_tests SOURCES ${SOLVER_TEST_SOURCES} LIBS tbmdem::solver FILE_BY_FILE)
+tbmdem_add_test_executable(solver_tests SOURCES ${SOLVER_TEST_SOURCES} LIBS tbmdem::solver)

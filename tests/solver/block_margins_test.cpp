@@ -10,7 +10,7 @@
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
 
-namespace tbmdem::dem {
+namespace tbmdem::dem::block_margins_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace {
 
 // The defaults the edge-effect check justified (docs/cut-shortcuts.md): rock below the
@@ -77,4 +77,4 @@ TEST(BlockMargins, SinglePassScaleOutsideATenthToTenIsRefusedByName) {
 }
 
 }  // namespace
-}  // namespace tbmdem::dem
+}  // namespace tbmdem::dem::block_margins_test

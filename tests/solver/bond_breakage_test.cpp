@@ -9,6 +9,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace bond_breakage_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9, kRatio = 0.3;
 constexpr double kStrength = 10e6;  // Pa: the strength under test (σ_b or τ_b)
@@ -158,3 +160,5 @@ TEST(BondBreakage, ShearBreaksInTheStepItsTangentialForceFirstReachesStrength) {
   EXPECT_EQ(sim.bond_counts().broken_shear, 1u);
   EXPECT_EQ(sim.bond_counts().broken_tension, 0u);
 }
+
+}  // namespace bond_breakage_test

@@ -30,6 +30,8 @@ using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 using ::testing::HasSubstr;
 
+namespace checkpoint_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 
 using SceneFactory = std::function<std::unique_ptr<Simulation>()>;
@@ -821,3 +823,5 @@ TEST(Checkpoint, FileRoundTripOverwritesAtomically) {
   EXPECT_EQ(restored->step(), 200u);
   std::filesystem::remove(path);
 }
+
+}  // namespace checkpoint_test

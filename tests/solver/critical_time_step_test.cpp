@@ -11,6 +11,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace critical_time_step_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9;
 // k_t = k_n, the largest ratio allowed: the shear mode (ω² = 7k_t/m) is then far
@@ -83,3 +85,5 @@ TEST(CriticalTimeStep, EstimateBoundsTheExactLimitAndTwoSpheresStayBoundedJustBe
               estimate / exact_limit, stretch_max / stretch_amplitude, shear_max / shear_amplitude,
               static_cast<unsigned long long>(sim.step()));
 }
+
+}  // namespace critical_time_step_test

@@ -10,7 +10,7 @@
 #include "tbmdem/models/preset_files.hpp"
 #include "test_scenes.hpp"
 
-namespace tbmdem::dem {
+namespace tbmdem::dem::cutting_speed_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace {
 
 // v* = σ_b/√(ρ E_c) of the shipped granite-initial: 33 MPa / √(2650 · 76.5 GPa).
@@ -110,4 +110,4 @@ TEST(CuttingPresets, PaperTakesTheTablesSixtyMillimetreSteadyPartAndHalfMargins)
 }
 
 }  // namespace
-}  // namespace tbmdem::dem
+}  // namespace tbmdem::dem::cutting_speed_test

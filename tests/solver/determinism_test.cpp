@@ -14,6 +14,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace determinism_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 struct BreakingRun {
   std::uint64_t hash = 0;
@@ -179,3 +181,5 @@ TEST(Determinism, VerletSkinDoesNotChangeTheTrajectoryOfAParallelBondScene) {
                                                              {"friction", 0.5},
                                                              {"damping_ratio", 0.05}}));
 }
+
+}  // namespace determinism_test

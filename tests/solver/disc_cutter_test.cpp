@@ -28,6 +28,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 using tbmdem::InputError;
+
+namespace disc_cutter_test {  // each suite in its own namespace: the suites are compiled in batches
 using Vec2 = Eigen::Vector2d;  // (ρ, ζ)
 
 namespace {
@@ -690,3 +692,5 @@ TEST(DiscCutterTool, RollingSpinLeavesTheLowestPointAtRest) {
   std::printf("pass over a sphere: tangential load rolling %.3e N, sliding %.3e N (k_t v t = %.3e N)\n",
               tangential[0], tangential[1], expected_drag);
 }
+
+}  // namespace disc_cutter_test

@@ -10,6 +10,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace energy_conservation_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9, kRatio = 0.3;
 constexpr std::size_t kSpheres = 500;
@@ -159,3 +161,5 @@ TEST(EnergyConservation, DampedBondedBlockFromRandomMotionLosesMechanicalEnergyM
   std::printf("damped block (random start): |total − E0|/E0 = %.3e, dissipated %.3f of E0\n", r.total_error,
               r.dissipated_share);
 }
+
+}  // namespace energy_conservation_test

@@ -7,7 +7,7 @@
 
 #include "tbmdem/dem/linear_cutting_test.hpp"
 
-namespace tbmdem::dem {
+namespace tbmdem::dem::force_statistics_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace {
 
 // Four batches of three samples whose batch means are 1, 3, 1, 3 kN (inside each
@@ -45,4 +45,4 @@ TEST(ForceStatistics, PartialBatchesAndTooFewBatches) {
 }
 
 }  // namespace
-}  // namespace tbmdem::dem
+}  // namespace tbmdem::dem::force_statistics_test

@@ -14,6 +14,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace gather_slots_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 
 /// ~600 bonded spheres (r 1 mm ± 10 %) shaken for 200 steps: bonds and contacts of
@@ -82,3 +84,5 @@ TEST(GatherSlots, TheGatheredForceAndTorqueAreThePairSumsInSlotOrder) {
   }
   EXPECT_GT(largest, 0.0);  // the block is loaded: the comparison is not between zeros
 }
+
+}  // namespace gather_slots_test

@@ -16,6 +16,8 @@ using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 using tbmdem::InputError;
 
+namespace input_validation_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -150,3 +152,5 @@ TEST(InputValidation, BadOptionsAndEmptyScenesAreRefused) {
   expect_names(refusal([&] { sim.bond_pairs_within(5.0); }), "bond range factor", "5");
   expect_names(refusal([&] { sim.position(7); }), "sphere index 7", "2");
 }
+
+}  // namespace input_validation_test

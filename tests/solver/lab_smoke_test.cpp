@@ -8,6 +8,8 @@
 
 using namespace tbmdem::dem;
 
+namespace lab_smoke_test {  // each suite in its own namespace: the suites are compiled in batches
+
 TEST(LabSmoke, SmallestUcsAndBrazilianRunsGivePlausibleProperties) {
   LabMaterial m;
   m.law = make_elastic_brittle_law({60e9, 0.3, 30e6, 60e6}, {60e9, 0.3, 0.5}, {0.05});
@@ -30,3 +32,5 @@ TEST(LabSmoke, SmallestUcsAndBrazilianRunsGivePlausibleProperties) {
   EXPECT_LT(bts.bts, ucs.ucs);
   EXPECT_GT(bts.broken_tension, 0u);
 }
+
+}  // namespace lab_smoke_test

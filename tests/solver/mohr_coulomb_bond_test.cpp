@@ -9,6 +9,8 @@
 
 using namespace tbmdem::dem;
 
+namespace mohr_coulomb_bond_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kR = 1e-3, kEc = 50e9, kRatio = 0.5, kSigma = 20e6, kTau = 10e6;
 
@@ -76,3 +78,5 @@ TEST(MohrCoulombBond, BadFrictionCoefficientIsRefused) {
     EXPECT_NE(std::string(e.what()).find("friction_coefficient"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace mohr_coulomb_bond_test

@@ -16,6 +16,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace parallel_bond_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kR = 1e-3, kEc = 50e9, kRatio = 0.4;
 constexpr double kL0 = 2 * kR;  // the spheres touch when bonded
@@ -351,3 +353,5 @@ TEST(ParallelBond, UndampedBlockWithLongBondsConservesEnergyAtTheAutomaticTimeSt
   EXPECT_LT(drift, 1e-3);
   std::printf("long-bond block: %zu spheres, Δt %.3g s, max |ΔE|/E0 = %.2e\n", sim.size(), sim.time_step(), drift);
 }
+
+}  // namespace parallel_bond_test

@@ -12,6 +12,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace spin_torque_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kGravity = 9.81;
 
@@ -165,3 +167,5 @@ TEST(SpinAndTorque, SpinningSphereOnWallSlowsAtFrictionTorqueThenRolls) {
               spin_rate / (-kFriction * normal * d / inertia), accel / (kFriction * kGravity), v_roll / v_expected,
               v_roll / (2.0 / 7.0 * omega0 * kRadius), v_roll / (w_roll * d));
 }
+
+}  // namespace spin_torque_test

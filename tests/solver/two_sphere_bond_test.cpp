@@ -8,6 +8,8 @@
 
 using namespace tbmdem::dem;
 
+namespace two_sphere_bond_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kRadius = 1e-3, kDensity = 2650.0, kEc = 50e9;
 
@@ -46,3 +48,5 @@ TEST(TwoSphereBond, AxialOscillationPeriodMatchesClosedForm) {
   const double measured = (crossings.back() - crossings.front()) / double(crossings.size() - 1);
   EXPECT_NEAR(measured / period, 1.0, 0.005);
 }
+
+}  // namespace two_sphere_bond_test

@@ -10,6 +10,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace two_sphere_tangential_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9, kRatio = 0.3;
 }  // namespace
@@ -70,3 +72,5 @@ TEST(TwoSphereBond, TangentialOscillationPeriodAndAmplitudeMatchClosedForm) {
   std::printf("shear mode: period %.3e relative error, amplitude %.3e relative error, stretch/q_max %.1e\n",
               measured / period - 1.0, torque_max / torque_expected - 1.0, stretch_max / q_max);
 }
+
+}  // namespace two_sphere_tangential_test

@@ -37,6 +37,8 @@
 
 using namespace tbmdem::dem;
 using tbmdem::InputError;
+
+namespace vtk_output_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace fs = std::filesystem;
 
 namespace {
@@ -810,3 +812,5 @@ TEST(VtkOutput, ReferenceOfAnotherSceneIsRefused) {
   std::fill(unbonded.initial_bonds.begin(), unbonded.initial_bonds.end(), 0u);
   EXPECT_THROW(write_particles_vtk(file, b.sim(), unbonded), InputError);
 }
+
+}  // namespace vtk_output_test

@@ -12,6 +12,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace wall_friction_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 constexpr double kRadius = 0.01;  // m
 constexpr double kEc = 1e6;       // Pa: a soft contact, so that the steps are long
@@ -109,3 +111,5 @@ TEST(WallContact, SlidingSphereFrictionForceEqualsMuTimesNormalLoad) {
   std::printf("sliding: worst |F_t/(μN) − 1| = %.2e, v̇/(−μg) = %.6f, rolling at %.6f of 5/7 v0\n", worst_ratio,
               accel / (-kFriction * kGravity), v_roll / (5.0 / 7.0 * kSpeed));
 }
+
+}  // namespace wall_friction_test

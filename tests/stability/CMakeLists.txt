@@ -5,7 +5,7 @@
 tbmdem_add_test_executable(stability_tests
                            SOURCES time_step_limit_test.cpp material_extremes_test.cpp tiny_scene_test.cpp
                                    fidelity_table_test.cpp
-                           LIBS tbmdem::solver LABELS "stability" FILE_BY_FILE)
+                           LIBS tbmdem::solver LABELS "stability")
 tbmdem_add_test_executable(stability_cut_tests SOURCES cutting_extremes_test.cpp study_command_test.cpp
                                    fidelity_resume_test.cpp
                            LIBS tbmdem::solver nlohmann_json::nlohmann_json LABELS "stability;no-sanitizer")

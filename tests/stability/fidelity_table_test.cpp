@@ -12,6 +12,8 @@
 
 using namespace tbmdem::dem;
 
+namespace fidelity_table_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 // The wall times run the other way round from the CPU times (a run beside other jobs):
 // the front must follow the CPU times.
@@ -147,3 +149,5 @@ TEST(FidelityTable, RefusesRunsWithoutAReferenceOrWithTheWrongNumberOfValues) {
     EXPECT_NE(std::string(e.what()).find("no reference run"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace fidelity_table_test

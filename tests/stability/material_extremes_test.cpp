@@ -13,6 +13,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace material_extremes_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 
 constexpr double kRadius = 1e-3;  // m
@@ -198,3 +200,5 @@ TEST(MaterialExtremes, TenPercentInitialOverlapsSettleWithBoundedEnergy) {
     EXPECT_TRUE(((x - lo).array() > 0.0).all() && ((hi - x).array() > 0.0).all()) << "sphere " << k;
   }
 }
+
+}  // namespace material_extremes_test

@@ -15,6 +15,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace time_step_limit_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 
 constexpr double kRadius = 1e-3;   // m
@@ -130,3 +132,5 @@ TEST(TimeStepLimit, TheForcingOptionChangesNothingBelowTheCriticalStep) {
   b->run(2000);
   EXPECT_EQ(a->state_hash(), b->state_hash());
 }
+
+}  // namespace time_step_limit_test

@@ -14,6 +14,8 @@
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 
+namespace tiny_scene_test {  // each suite in its own namespace: the suites are compiled in batches
+
 namespace {
 
 struct PullHistory {
@@ -73,3 +75,5 @@ TEST(TinyScene, SpheresTenTimesSmallerAreTheSameSystemScaled) {
   EXPECT_LT(worst, 1e-6);
   for (double f : tiny.reaction) ASSERT_TRUE(std::isfinite(f));
 }
+
+}  // namespace tiny_scene_test
