@@ -5,15 +5,6 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 JOBS=$(nproc 2>/dev/null || echo 2)
-# ctest starts the longest tests first when it knows their times (a tree's
-# Testing/Temporary/CTestCostData.txt, written by every run); a fresh tree (CI) is given
-# the times recorded in tests/ctest_costs/, else it met the longest ones last, one core
-# idle behind them (refresh: copy a tree's file there; a test not listed starts last).
-seed_test_costs() {  # seed_test_costs TREE RECORD
-  mkdir -p "$1/Testing/Temporary"
-  [ -f "$1/Testing/Temporary/CTestCostData.txt" ] || cp "tests/ctest_costs/$2.txt" "$1/Testing/Temporary/CTestCostData.txt"
-}
-seed_test_costs build release
 started=$SECONDS
 ctest --test-dir build --output-on-failure -j"$JOBS"
 echo "tbmdem: Release test suite ran in $((SECONDS - started)) s" >&2
@@ -22,12 +13,13 @@ echo "tbmdem: sanitizer build (address + undefined) of the test suite" >&2
 started=$SECONDS
 # -O1 -g1 (line tables for the sanitizers' stack traces) compiles in about half the
 # time of RelWithDebInfo's -O2 -g; the tree holds only the suites that run here.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+GENERATOR=()
+[ -f build-asan/CMakeCache.txt ] || GENERATOR=(-G Ninja)  # as scripts/setup.sh's
+cmake -S . -B build-asan "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
       -DTBMDEM_SANITIZE=ON >&2
 cmake --build build-asan -j"$JOBS" >&2
 echo "tbmdem: sanitizer build configured and built in $((SECONDS - started)) s" >&2
 started=$SECONDS
-seed_test_costs build-asan sanitizer
 # The install/consumer test and benchmarks need no second run under sanitizers.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j"$JOBS" -LE "no-sanitizer"
