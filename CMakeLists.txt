@@ -38,17 +38,20 @@ target_compile_options(tbmdem_build_flags INTERFACE -fno-math-errno -fno-trappin
 if(TBMDEM_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(tbmdem_build_flags INTERFACE -march=${TBMDEM_ARCH})
 endif()
-# UBSan without its pointer checks (alignment, null, nonnull-attribute): they instrument
-# every load and store, and were three quarters of its compile time (linear_cutting_test.cpp
-# at -O1: 4.4 s plain, 5.7 with ASan, 9.9 with ASan + UBSan, 6.9 without those four); ASan
-# reports a null dereference itself, and x86-64 loads a misaligned double correctly. The
-# checks that find numerical bugs stay: signed overflow, shifts, bounds, float-to-int casts,
-# division by zero, invalid bool and enum values, unreachable code and missing returns.
+# UBSan without its four pointer checks (alignment, null, nonnull-attribute,
+# returns-nonnull-attribute): they instrument every load and store, and were three quarters
+# of its compile time (linear_cutting_test.cpp at -O1: 4.4 s plain, 5.7 with ASan, 9.9 with
+# ASan + UBSan, 6.9 without those four). ASan still reports a dereference of a null pointer
+# (not a reference bound to one), and x86-64 loads a misaligned double correctly. The checks
+# that find numerical bugs stay: signed overflow, shifts, bounds, division by zero, invalid
+# bool and enum values, unreachable code and missing returns. float-cast-overflow, which
+# -fsanitize=undefined leaves out, is added: a double outside an integer's range cast to it
+# (a cell index from a NaN or a runaway coordinate).
 if(TBMDEM_SANITIZE)
-  target_compile_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined
+  target_compile_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined,float-cast-overflow
                          -fno-sanitize=alignment,null,nonnull-attribute,returns-nonnull-attribute
-                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined)
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined,float-cast-overflow)
+  target_link_options(tbmdem_build_flags INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # The glue — the tbm program's commands and the test suites — drives the libraries: it

@@ -11,6 +11,6 @@ foreach(part distributed calibration design)
   endif()
 endforeach()
 tbmdem_precompile(tbm JSON PROGRAM_OPTIONS)
-set_target_properties(tbm PROPERTIES UNITY_BUILD ${TBMDEM_GLUE_UNITY_BUILD})  # CMakeLists.txt: the glue
+set_target_properties(tbm PROPERTIES UNITY_BUILD "${TBMDEM_GLUE_UNITY_BUILD}")  # CMakeLists.txt: the glue
 include(GNUInstallDirs)
 install(TARGETS tbm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -42,7 +42,7 @@ started=$SECONDS
 # A new tree is made with Ninja, which keeps both cores busy where Make waits for a
 # library before compiling the files that use it; a tree made before keeps its generator.
 GENERATOR=()
-[ -f build/CMakeCache.txt ] || GENERATOR=(-G Ninja)
+[ -f build/CMakeCache.txt ] || ! command -v ninja > /dev/null || GENERATOR=(-G Ninja)
 cmake -S . -B build "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release ${TBMDEM_CMAKE_ARGS:-} >&2
 cmake --build build -j"$JOBS" >&2
 echo "tbmdem: Release build configured and built in $((SECONDS - started)) s" >&2

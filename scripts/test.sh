@@ -14,7 +14,7 @@ started=$SECONDS
 # -O1 -g1 (line tables for the sanitizers' stack traces) compiles in about half the
 # time of RelWithDebInfo's -O2 -g; the tree holds only the suites that run here.
 GENERATOR=()
-[ -f build-asan/CMakeCache.txt ] || GENERATOR=(-G Ninja)  # as scripts/setup.sh's
+[ -f build-asan/CMakeCache.txt ] || ! command -v ninja > /dev/null || GENERATOR=(-G Ninja)  # as setup.sh's
 cmake -S . -B build-asan "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
       -DTBMDEM_SANITIZE=ON >&2
 cmake --build build-asan -j"$JOBS" >&2

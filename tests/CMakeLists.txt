@@ -7,8 +7,9 @@ include(GoogleTest)
 #
 # A suite is compiled in batches of files (TBMDEM_GLUE_UNITY_BUILD). The closed-form suites
 # each define their scene's constants (kRadius, kEc) for a reader of that one file, so each
-# file's tests live in a namespace named after the file, where they cannot collide in a
-# batch (solver_tests compiled one file at a time: 174 → 85 s summed, 139 → 79 s wall).
+# file's tests (and its using-declarations) live in a namespace named after the file, where
+# they cannot collide in a batch (solver_tests in batches instead of one file at a time:
+# 174 → 85 s summed, 139 → 79 s wall, Release).
 #
 # The sanitizer tree (TBMDEM_SANITIZE) holds only the suites that run under the
 # sanitizers: a suite labelled no-sanitizer is neither built nor listed there, which
@@ -24,7 +25,7 @@ function(tbmdem_add_test_executable name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main TBB::tbb tbmdem_build_flags
                         tbmdem_glue_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/common/...
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ${TBMDEM_GLUE_UNITY_BUILD})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD "${TBMDEM_GLUE_UNITY_BUILD}")
   target_compile_definitions(${name} PRIVATE TBMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET tbm)  # not in the sanitizer tree
     target_compile_definitions(${name} PRIVATE TBMDEM_TBM_PROGRAM="$<TARGET_FILE:tbm>")

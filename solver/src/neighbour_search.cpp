@@ -107,7 +107,9 @@ void CellGrid::build(const double* px, const double* py, const double* pz, std::
   for_blocks(n, kParticleBlock, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       int c[3];
-      for (int d = 0; d < 3; ++d) c[d] = std::clamp(int((coord[d][k] - lo_[d]) * inv), 0, n_[d] - 1);
+      // Clamped before the cast: a sphere far outside the limits (an ejected fragment) may be
+      // more cells away than an int holds. The same cell as clamping after it, where it fits.
+      for (int d = 0; d < 3; ++d) c[d] = int(std::clamp((coord[d][k] - lo_[d]) * inv, 0.0, double(n_[d] - 1)));
       cell_[k] = std::uint32_t((c[a0] * n_[a1] + c[a1]) * n_[a2] + c[a2]);
     }
   });

@@ -26,11 +26,11 @@
 #include "tbmdem/dem/disc_cutter_tool.hpp"
 #include "test_scenes.hpp"
 
+namespace checkpoint_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 using ::testing::HasSubstr;
-
-namespace checkpoint_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 

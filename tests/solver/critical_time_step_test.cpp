@@ -8,10 +8,10 @@
 
 #include "test_scenes.hpp"
 
+namespace critical_time_step_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace critical_time_step_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9;

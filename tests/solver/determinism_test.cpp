@@ -11,10 +11,10 @@
 #include "tbmdem/dem/boundary.hpp"
 #include "test_scenes.hpp"
 
+namespace determinism_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace determinism_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 struct BreakingRun {

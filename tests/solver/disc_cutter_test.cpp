@@ -25,11 +25,11 @@
 #include "tbmdem/models/validation.hpp"
 #include "test_scenes.hpp"
 
+namespace disc_cutter_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 using tbmdem::InputError;
-
-namespace disc_cutter_test {  // each suite in its own namespace: the suites are compiled in batches
 using Vec2 = Eigen::Vector2d;  // (ρ, ζ)
 
 namespace {

@@ -11,10 +11,10 @@
 
 #include "test_scenes.hpp"
 
+namespace gather_slots_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace gather_slots_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 

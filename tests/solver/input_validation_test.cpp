@@ -12,11 +12,11 @@
 #include "tbmdem/models/validation.hpp"
 #include "test_scenes.hpp"
 
+namespace input_validation_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
 using tbmdem::InputError;
-
-namespace input_validation_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9;

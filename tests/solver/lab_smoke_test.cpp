@@ -6,9 +6,9 @@
 #include "tbmdem/dem/contact_laws.hpp"
 #include "tbmdem/dem/uniaxial_compression_test.hpp"
 
-using namespace tbmdem::dem;
-
 namespace lab_smoke_test {  // each suite in its own namespace: the suites are compiled in batches
+
+using namespace tbmdem::dem;
 
 TEST(LabSmoke, SmallestUcsAndBrazilianRunsGivePlausibleProperties) {
   LabMaterial m;

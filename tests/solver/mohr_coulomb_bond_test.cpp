@@ -7,9 +7,9 @@
 #include "tbmdem/dem/simulation.hpp"
 #include "tbmdem/models/validation.hpp"
 
-using namespace tbmdem::dem;
-
 namespace mohr_coulomb_bond_test {  // each suite in its own namespace: the suites are compiled in batches
+
+using namespace tbmdem::dem;
 
 namespace {
 constexpr double kR = 1e-3, kEc = 50e9, kRatio = 0.5, kSigma = 20e6, kTau = 10e6;

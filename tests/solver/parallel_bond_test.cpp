@@ -13,10 +13,10 @@
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
 
+namespace parallel_bond_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace parallel_bond_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 constexpr double kR = 1e-3, kEc = 50e9, kRatio = 0.4;

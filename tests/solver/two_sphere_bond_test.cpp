@@ -6,9 +6,9 @@
 #include "tbmdem/dem/contact_laws.hpp"
 #include "tbmdem/dem/simulation.hpp"
 
-using namespace tbmdem::dem;
-
 namespace two_sphere_bond_test {  // each suite in its own namespace: the suites are compiled in batches
+
+using namespace tbmdem::dem;
 
 namespace {
 constexpr double kRadius = 1e-3, kDensity = 2650.0, kEc = 50e9;

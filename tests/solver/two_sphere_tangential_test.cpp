@@ -7,10 +7,10 @@
 
 #include "test_scenes.hpp"
 
+namespace two_sphere_tangential_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace two_sphere_tangential_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 constexpr double kRadius = 1e-3, kEc = 50e9, kRatio = 0.3;

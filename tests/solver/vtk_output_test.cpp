@@ -35,10 +35,10 @@
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
 
+namespace vtk_output_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using tbmdem::InputError;
-
-namespace vtk_output_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace fs = std::filesystem;
 
 namespace {

@@ -9,10 +9,10 @@
 #include "tbmdem/dem/boundary.hpp"
 #include "test_scenes.hpp"
 
+namespace wall_friction_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace wall_friction_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 constexpr double kRadius = 0.01;  // m

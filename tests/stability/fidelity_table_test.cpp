@@ -10,9 +10,9 @@
 #include "tbmdem/dem/fidelity_table.hpp"
 #include "tbmdem/models/validation.hpp"
 
-using namespace tbmdem::dem;
-
 namespace fidelity_table_test {  // each suite in its own namespace: the suites are compiled in batches
+
+using namespace tbmdem::dem;
 
 namespace {
 // The wall times run the other way round from the CPU times (a run beside other jobs):

@@ -10,10 +10,10 @@
 #include "solver/test_scenes.hpp"
 #include "tbmdem/dem/boundary.hpp"
 
+namespace material_extremes_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace material_extremes_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 

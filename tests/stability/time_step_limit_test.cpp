@@ -12,10 +12,10 @@
 #include "solver/test_scenes.hpp"
 #include "tbmdem/models/validation.hpp"
 
+namespace time_step_limit_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace time_step_limit_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 

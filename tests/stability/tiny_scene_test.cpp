@@ -11,10 +11,10 @@
 
 #include "solver/test_scenes.hpp"
 
+namespace tiny_scene_test {  // each suite in its own namespace: the suites are compiled in batches
+
 using namespace tbmdem::dem;
 using namespace tbmdem::dem::test;
-
-namespace tiny_scene_test {  // each suite in its own namespace: the suites are compiled in batches
 
 namespace {
 

@@ -15,8 +15,8 @@
 #                                                               arm's table once its 3 are in) here
 #
 # Cost (CPU s of one thread, from the unrelieved runs ×2): A ~4,300, B ~2,450, C ~1,200 per
-# packing, ~24,000 in all: one worker makes A (it waits for the paper-case study's workers
-# to end first), the other B and C in turn, then whichever A run is not yet taken (~3.3 h). Each run is a single-threaded
+# packing, ~24,000 in all: two workers take the runs longest first, each the next one no
+# worker has locked (worker A waits for the paper-case study's workers to end first): ~3.3 h. Each run is a single-threaded
 # `tbm study fidelity --knobs '' --seeds 3 --runs K` at the lowest priority with the
 # paper-case study's frozen program and data (fidelity-paper/run.sh builds them in
 # $TBMDEM_STUDY_DIR), so the arms are cut by the engine and the material files of the table
@@ -32,6 +32,7 @@ REPO="$(cd "$HERE/../../.." && pwd)"
 PAPER_WORK="$(realpath -m "${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}")"
 WORK="$(realpath -m "${TBMDEM_RELIEVED_STUDY_DIR:-$(dirname "$PAPER_WORK")/fidelity-paper-relieved}")"
 ARMS="A B C"
+JOBS="A:1 A:2 A:3 B:1 B:2 B:3 C:1 C:2 C:3"  # every run, the longest (A) first
 
 say() { echo "run.sh: $*" >&2; }
 source "$HERE/../runs_left.sh"
@@ -77,7 +78,9 @@ worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has i
     arm=${job%:*} k=${job#*:}
     [[ " $(missing "$arm" | tr '\n' ' ') " == *" $k "* ]] || continue
     # Both workers list every run: the first to lock it makes it, the other goes on to its
-    # next (a lock dies with its holder, so a stopped session leaves none behind).
+    # next. The run's tbm holds the lock too, so it outlives a killed worker while that run
+    # goes on, and dies with it (a stopped session leaves none behind). A run that fails, or
+    # whose arm tbm could not read, is left to the next `start`.
     exec {lock}> "$WORK/$arm/run-$k.lock"
     if ! flock -n "$lock" || [[ " $(missing "$arm" | tr '\n' ' ') " != *" $k "* ]]; then
       exec {lock}>&-; continue
@@ -102,8 +105,9 @@ case "${1:-status}" in
   start)
     prepare
     if workers_running; then say "workers are running already (run.sh status)."; exit 2; fi
-    (setsid bash "$HERE/run.sh" worker A A:1 A:2 A:3 B:3 C:3 B:2 C:2 B:1 C:1 >> "$WORK/worker-A.log" 2>&1 &)
-    (setsid bash "$HERE/run.sh" worker BC B:1 C:1 B:2 C:2 B:3 C:3 A:3 A:2 A:1 >> "$WORK/worker-BC.log" 2>&1 &)
+    # One list, longest runs first: each worker takes the next run no worker has locked.
+    (setsid bash "$HERE/run.sh" worker A $JOBS >> "$WORK/worker-A.log" 2>&1 &)
+    (setsid bash "$HERE/run.sh" worker BC $JOBS >> "$WORK/worker-BC.log" 2>&1 &)
     say "started: worker A (after the paper-case study's workers) and worker BC; logs in $WORK" ;;
   worker) shift; worker "$@" ;;
   status)
