@@ -69,6 +69,7 @@ missing() {
   said=$(study "$1" --runs none 2>&1 > /dev/null) || { say "tbm refused to read arm $1: $said"; exit 2; }
   runs_still_to_make "$said"
 }
+still_missing() { [[ " $(missing "$1" | tr '\n' ' ') " == *" $2 "* ]]; }  # still_missing ARM K
 
 worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has its run already
   echo 19 > /proc/self/autogroup 2> /dev/null || true
@@ -76,13 +77,12 @@ worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has i
   local name=$1 job arm k rc lock waited=""; shift
   for job in "$@"; do
     arm=${job%:*} k=${job#*:}
-    [[ " $(missing "$arm" | tr '\n' ' ') " == *" $k "* ]] || continue
-    # Both workers list every run: the first to lock it makes it, the other goes on to its
-    # next. The run's tbm holds the lock too, so it outlives a killed worker while that run
-    # goes on, and dies with it (a stopped session leaves none behind). A run that fails, or
-    # whose arm tbm could not read, is left to the next `start`.
+    # Both workers list every run: the first to lock it makes it, unless tbm has it already;
+    # the other goes on to its next. The run's tbm holds the lock too, so it outlives a killed
+    # worker while that run goes on, and dies with it (a stopped session leaves none behind).
+    # A run that fails, or whose arm tbm could not read, is left to the next `start`.
     exec {lock}> "$WORK/$arm/run-$k.lock"
-    if ! flock -n "$lock" || [[ " $(missing "$arm" | tr '\n' ' ') " != *" $k "* ]]; then
+    if ! flock -n "$lock" || ! still_missing "$arm" "$k"; then
       exec {lock}>&-; continue
     fi
     while [ "$name" = A ] && [ -z "$waited" ] && pgrep -f "fidelity-paper/run.sh worker" > /dev/null; do
