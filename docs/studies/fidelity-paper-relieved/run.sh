@@ -13,6 +13,8 @@
 #   bash docs/studies/fidelity-paper-relieved/run.sh status    what is in, running, left
 #   bash docs/studies/fidelity-paper-relieved/run.sh harvest   copy the finished runs (and each
 #                                                               arm's table once its 3 are in) here
+#   bash docs/studies/fidelity-paper-relieved/run.sh compare   the arms' means against each other,
+#                                                               from the run files here (compare.awk)
 #
 # Cost (CPU s of one thread, from the unrelieved runs ×2): A ~4,300, B ~2,450, C ~1,200 per
 # packing, ~24,000 in all: two workers take the runs longest first, each the next one no
@@ -126,5 +128,6 @@ case "${1:-status}" in
       done
     done
     say "$(ls "$HERE"/runs-?/*.json 2> /dev/null | wc -l) of 9 run files in $HERE/runs-A, -B, -C" ;;
-  *) say "usage: run.sh start | status | harvest"; exit 2 ;;
+  compare) awk -f "$HERE/compare.awk" "$HERE"/runs-?/fidelity-*.json ;;
+  *) say "usage: run.sh start | status | harvest | compare"; exit 2 ;;
 esac

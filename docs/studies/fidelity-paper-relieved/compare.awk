@@ -1,0 +1,49 @@
+# The relieved-pass check's arms compared (run.sh compare): reads every committed run file
+# runs-ARM/fidelity-K.json given on the command line and prints, per arm, the packings' mean
+# and sample standard deviation of F_N, F_R, SE and CPU seconds, then each arm X against each
+# arm Y before it (B - A, C - A, C - B): the difference of the means in per cent of Y's and in
+# standard errors of that difference, s.e. = sqrt(sd_Y^2/n_Y + sd_X^2/n_X) (the arms cut blocks of different sizes,
+# so their seed k are different packings: no pairing). With one packing in an arm its sd is
+# unknown and the s.e. is not printed.
+function arm_of(path,   parts, n) {  # runs-B/fidelity-1.json -> B
+  n = split(path, parts, "/")
+  sub(/^runs-/, "", parts[n - 1])
+  return parts[n - 1]
+}
+FNR == 1 { arm = arm_of(FILENAME); n[arm]++; k = n[arm]; in_values = 0; arms[arm] = 1 }
+/"cpu_seconds":/ { v = $2; sub(/,$/, "", v); cpu[arm, k] = v + 0 }
+/"values": \[/ { in_values = 1; m = 0; next }
+in_values && /\]/ { in_values = 0; next }
+in_values { v = $1; sub(/,$/, "", v); val[arm, k, ++m] = v + 0 }
+function mean(a, j,   s, i) { s = 0; for (i = 1; i <= n[a]; i++) s += (j ? val[a, i, j] : cpu[a, i]); return s / n[a] }
+function sd(a, j,   s, i, d, mu) {
+  if (n[a] < 2) return -1
+  mu = mean(a, j); s = 0
+  for (i = 1; i <= n[a]; i++) { d = (j ? val[a, i, j] : cpu[a, i]) - mu; s += d * d }
+  return sqrt(s / (n[a] - 1))
+}
+END {
+  name[1] = "F_N kN"; name[2] = "F_R kN"; name[3] = "SE kWh/m3"
+  # the arms in order of their names, A first (awk has no sort: the letters in turn)
+  printf "%-4s %-3s %-22s %-22s %-22s %s\n", "arm", "n", name[1] " mean±sd", name[2] " mean±sd", name[3] " mean±sd", "CPU s"
+  for (c = 65; c <= 90; c++) {
+    a = sprintf("%c", c); if (!(a in arms)) continue
+    line = sprintf("%-4s %-3d", a, n[a])
+    for (j = 1; j <= 3; j++)
+      line = line sprintf(" %-22s", sd(a, j) < 0 ? sprintf("%.3f", mean(a, j)) : sprintf("%.3f ± %.3f (%.1f %%)", mean(a, j), sd(a, j), 100 * sd(a, j) / mean(a, j)))
+    print line sprintf(" %.0f", mean(a, 0))
+  }
+  for (c = 66; c <= 90; c++) {
+    a = sprintf("%c", c); if (!(a in arms)) continue
+    for (r = 65; r < c; r++) {
+      b = sprintf("%c", r); if (!(b in arms)) continue
+      line = sprintf("%s - %s:", a, b)
+      for (j = 1; j <= 3; j++) {
+        d = mean(a, j) - mean(b, j)
+        se = (sd(a, j) < 0 || sd(b, j) < 0) ? -1 : sqrt(sd(b, j)^2 / n[b] + sd(a, j)^2 / n[a])
+        line = line sprintf("  %s %+.1f %%%s", name[j], 100 * d / mean(b, j), se > 0 ? sprintf(" (%.2f s.e.)", d / se) : "")
+      }
+      print line sprintf("  CPU %.2fx", mean(a, 0) / mean(b, 0))
+    }
+  }
+}
