@@ -103,10 +103,7 @@ int run_cut(const std::vector<std::string>& args) {
       ("material", po::value(&material_file)->default_value(material_file), "DEM material file or preset name (data/materials)")
       ("spacing-mm", po::value(&spacing_mm)->required(), "spacing S between the two grooves, mm (required)")
       ("penetration-mm", po::value(&penetration_mm)->required(), "penetration p, mm (required)")
-      ("preset", po::value(&preset_name)->default_value(preset_name),
-       "fidelity: coarse (4 mm spheres, 5 m/s: a minute, forces overstated), paper (the material's radius at the "
-       "quasi-static 0.27 v*, dt 0.8 dt_crit: 29 min at S 80, p 6 with a 30 mm base on two cores, ~40 min with the "
-       "default 45 mm) or fine (2 mm spheres, 0.27 v*)")
+      ("preset", po::value(&preset_name)->default_value(preset_name), ("fidelity: " + cutting_presets_help()).c_str())
       ("speed-m-s", po::value(&speed), "cutter speed, m/s (default: the preset's)")
       ("block", po::value(&block)->default_value(block), "auto (sized from the scene) or paper (0.4 x 0.2 x 0.05 m)")
       ("steady-mm", po::value(&steady_mm), "steady length of each pass, mm (auto block; default: the preset's)")

@@ -36,7 +36,7 @@ void add_design_options(po::options_description& options, DesignFlags& flags, co
        "granite-initial until it exists)")
       ("fidelity", po::value(&flags.fidelity)->default_value(flags.fidelity), fidelity_help.c_str())
       ("preset", po::value(&flags.preset)->default_value(flags.preset),
-       "cutting preset of --fidelity dem: coarse, paper or fine")
+       ("cutting preset of --fidelity dem: " + dem::cutting_presets_help()).c_str())
       ("radius-mm", po::value(&flags.radius_mm), "DEM: mean sphere radius, mm (default: the preset's)")
       ("speed-m-s", po::value(&flags.speed_m_s), "DEM: cutter speed, m/s (default: the preset's)")
       ("steady-mm", po::value(&flags.steady_mm), "DEM: steady length of each pass, mm (default: the preset's)")

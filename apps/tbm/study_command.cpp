@@ -478,7 +478,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   // clang-format off
   options.add_options()
       ("case", po::value(&case_text)->default_value(case_text), "S,p: spacing and penetration, mm")
-      ("preset", po::value(&preset_name)->default_value(preset_name), "the reference: coarse, paper or fine")
+      ("preset", po::value(&preset_name)->default_value(preset_name),
+       ("the reference: " + cutting_presets_help()).c_str())
       ("material", po::value(&material_file)->default_value(material_file),
        "material for resolutions without a calibrated one (file or name in data/materials)")
       ("calibrated", po::value(&calibrated)->default_value(calibrated),
@@ -493,8 +494,8 @@ int run_fidelity(const std::vector<std::string>& args) {
       ("steady-mm", po::value(&steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
       ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
       ("reference-steady-mm", po::value(&steady_mm), "the reference's steady length, mm (default: the preset's)")
-      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40), x0.5 at paper with --single-pass)")
-      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45), x0.5 at paper with --single-pass)")
+      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40))")
+      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45))")
       ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
       ("out", po::value(&out_dir),

@@ -21,24 +21,38 @@ const std::vector<CuttingPreset>& cutting_presets() {
   // 2.7 mm, 0.27 v*, 120 mm steady, margins ×1, Δt 0.8 against three packings. Its rule
   // allows two knobs, each in scatter on F_N, F_R and SE: the steady part 60 mm (run 15,
   // 54 % of the reference's CPU) and the margins ×0.5 (run 12: side 40, below 22.5 mm at
-  // S 80, p 6; 45 %). Both together were cut on three packings of their own (docs/fidelity.md
-  // "The presets"). The table is of the unrelieved pass (--single-pass): the half margins
-  // apply to that cut alone, because a shallow base props the relieved pass (30 mm: +14 %,
-  // docs/cut-shortcuts.md "Block size") and no relieved-pass table exists yet. Speed ×2
+  // S 80, p 6; 45 %). The table is of the unrelieved pass; the relieved-pass check (session
+  // 14, docs/fidelity.md "The presets": both passes, three packings an arm) kept the first and
+  // not the second: 60 mm with full margins reads the relieved pass within the 120 mm cut's
+  // scatter and its standard error (F_N +4 %, F_R −10 %, at 52 % of the CPU); 60 mm with half
+  // margins reads it F_N −22 % (beyond the ±17 % scatter band) and F_R −25 %, 2.5 standard
+  // errors low, as the same blocks' unrelieved pass read −20 % and −18 % (1.65 and 1.0 s.e.).
+  // Low on both passes: every preset cuts the full default margins. Speed ×2
   // and Δt 0.95 were beyond the scatter, and a finer Δt or a slower cutter moved nothing
   // beyond it: the speed and Δt stay. fine keeps the table's reference settings at 2 mm:
-  // it is what errors are measured against.
+  // the resolution check (run 5: one packing +17 %, +11 %, +11 % on the 2.7 mm packings'
+  // mean, at 3.4× the CPU); the table's errors are against the 2.7 mm reference.
   static const std::vector<CuttingPreset> presets = {
-      {"coarse", 4.0e-3, 5.0, 0.0, 0.03, 1.0, 0.5,
-       "quick look and tests: 4 mm spheres, 5 m/s (not quasi-static: forces high), about a minute on two cores"},
-      {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.06, 0.5, 0.8,
-       "the paper's resolution (the material's radius, 2.7 mm for granite) at the quasi-static cutter speed, "
-       "60 mm steady (half margins for the unrelieved pass alone): within three packings' scatter of the 120 mm, "
-       "full-margin cut"},
-      {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, 1.0, 0.8,
-       "reference for error estimates: 2 mm spheres, quasi-static, 120 mm steady, full margins"},
+      {"coarse", 4.0e-3, 5.0, 0.0, 0.03, 0.5,
+       "4 mm spheres at 5 m/s, 30 mm steady, dt 0.5 dt_crit: the quick look and the tests; not quasi-static, so its "
+       "forces are upper bounds, the relieved F_N about 2.7x the quasi-static"},
+      {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.06, 0.8,
+       "the paper's resolution, the material's radius, 2.7 mm for granite, at the quasi-static 0.27 v*, dt 0.8 "
+       "dt_crit, 60 mm steady: within three packings' scatter of the 120 mm cut at half its CPU; both passes at "
+       "S 80, p 6 about 2,600 CPU-s"},
+      {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, 0.8,
+       "2 mm spheres at the quasi-static 0.27 v*, dt 0.8 dt_crit, 120 mm steady: the resolution check, "
+       "3.4x the CPU of the 2.7 mm, 120 mm cut"},
   };
   return presets;
+}
+
+std::string cutting_presets_help() {
+  const auto& presets = cutting_presets();
+  std::string help;
+  for (std::size_t i = 0; i < presets.size(); ++i)
+    help += (i == 0 ? "" : i + 1 == presets.size() ? " or " : ", ") + presets[i].name + " (" + presets[i].purpose + ")";
+  return help;
 }
 
 const CuttingPreset& cutting_preset(const std::string& name) {
@@ -61,7 +75,6 @@ void apply_cutting_preset(const CuttingPreset& preset, const models::DemMaterial
                           LinearCuttingOptions& options) {
   options.speed = preset_cutter_speed(preset, material);
   options.margins.steady_length = preset.steady_length;
-  options.margins.single_pass_scale = preset.single_pass_margin_scale;
   options.safety_factor = preset.safety_factor;
 }
 

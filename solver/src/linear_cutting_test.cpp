@@ -82,9 +82,9 @@ std::string scene_tag(const LabMaterial& m, const models::DiscCutter& c, const L
     << m.assembly.bond_range << ' ' << m.assembly.density << ' ' << m.local_damping << " | " << c.diameter << ' '
     << c.tip_width << ' ' << c.tip_fillet_radius << ' ' << c.flank_half_angle << " | " << o.spacing << ' '
     << o.penetration << ' ' << o.speed << ' ' << o.paper_block << ' ' << o.margins.steady_length << ' '
-    << o.margins.exit << ' ' << o.margins.side << ' ' << o.margins.below << ' ' << o.margins.single_pass_scale << ' '
-    << o.cutter_youngs_modulus << ' ' << o.cutter_friction << ' ' << o.gravity << ' ' << o.local_damping << ' '
-    << o.sleeping << ' ' << o.second_pass << ' ' << o.sample_every << ' ' << o.seed << ' ' << o.safety_factor;
+    << o.margins.exit << ' ' << o.margins.side << ' ' << o.margins.below << ' ' << o.cutter_youngs_modulus << ' '
+    << o.cutter_friction << ' ' << o.gravity << ' ' << o.local_damping << ' ' << o.sleeping << ' ' << o.second_pass
+    << ' ' << o.sample_every << ' ' << o.seed << ' ' << o.safety_factor;
   return t.str();
 }
 
@@ -166,7 +166,6 @@ void BlockMargins::validate() const {
   require_in_range("exit margin (m)", exit, 0.0, 10.0);
   require_in_range("side margin (m)", side, 0.0, 10.0);
   require_in_range("margin below the cut (m)", below, 0.0, 10.0);
-  require_in_range("scale of the default side and below margins of a single-pass cut", single_pass_scale, 0.1, 10.0);
 }
 
 void LinearCuttingOptions::validate(const models::DiscCutter& cutter) const {
@@ -195,10 +194,9 @@ BlockMargins effective_margins(const LinearCuttingOptions& o, const models::Disc
   const double R = DiscCutterTool::profile_from(cutter).max_radius(), p = o.penetration;
   const double chord = std::sqrt(2.0 * R * p - p * p);  // contact length at depth p
   BlockMargins m = o.margins;
-  const double scale = o.second_pass ? 1.0 : m.single_pass_scale;  // measured on the unrelieved pass only
-  if (!(m.side > 0.0)) m.side = scale * std::max(o.spacing, kDefaultSideMargin);
+  if (!(m.side > 0.0)) m.side = std::max(o.spacing, kDefaultSideMargin);
   if (!(m.exit > 0.0)) m.exit = 0.5 * chord;
-  if (!(m.below > 0.0)) m.below = scale * std::max(kDefaultDepthFactor * p, kDefaultDepthMargin);
+  if (!(m.below > 0.0)) m.below = std::max(kDefaultDepthFactor * p, kDefaultDepthMargin);
   return m;
 }
 

@@ -84,26 +84,22 @@ TEST(CuttingSpeed, QuasiStaticPresetsStepAtEightTenthsOfTheCriticalStep) {
   }
 }
 
-// The presets' blocks (docs/fidelity.md "The presets"): `paper` takes the two settings the
-// paper-case table allowed, a 60 mm steady part and half the default margins (these for
-// the unrelieved pass alone, the table's pass: BlockMargins tests); `fine` keeps
-// the table's reference (120 mm, full margins) and `coarse` its quick-look 30 mm, full
-// margins. apply_cutting_preset puts them into the cut's options.
-TEST(CuttingPresets, PaperTakesTheTablesSixtyMillimetreSteadyPartAndHalfMargins) {
+// The presets' blocks (docs/fidelity.md "The presets"): `paper` takes the 60 mm steady part
+// the paper-case table allowed and the relieved-pass check confirmed, with the default
+// margins (the half margins the table allowed read both passes about a fifth low); `fine`
+// keeps the table's reference (120 mm) and `coarse` its quick-look 30 mm. apply_cutting_preset
+// puts them into the cut's options and leaves the margins to their defaults.
+TEST(CuttingPresets, PaperTakesTheTablesSixtyMillimetreSteadyPartWithTheDefaultMargins) {
   EXPECT_EQ(cutting_preset("paper").steady_length, 0.06);
-  EXPECT_EQ(cutting_preset("paper").single_pass_margin_scale, 0.5);
   EXPECT_EQ(cutting_preset("fine").steady_length, 0.12);
-  EXPECT_EQ(cutting_preset("fine").single_pass_margin_scale, 1.0);
   EXPECT_EQ(cutting_preset("coarse").steady_length, 0.03);
-  EXPECT_EQ(cutting_preset("coarse").single_pass_margin_scale, 1.0);
   const models::DemMaterial m =
       models::load_dem_material(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data/materials/granite-initial.toml");
   for (const auto& p : cutting_presets()) {
     LinearCuttingOptions o;
     apply_cutting_preset(p, m, o);
     EXPECT_EQ(o.margins.steady_length, p.steady_length) << p.name;
-    EXPECT_EQ(o.margins.single_pass_scale, p.single_pass_margin_scale) << p.name;
-    EXPECT_EQ(o.margins.side, 0.0) << p.name;  // the default, scaled
+    EXPECT_EQ(o.margins.side, 0.0) << p.name;  // the defaults
     EXPECT_EQ(o.margins.below, 0.0) << p.name;
     EXPECT_NO_THROW(o.margins.validate()) << p.name;
   }

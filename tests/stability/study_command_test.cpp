@@ -205,39 +205,39 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   fs::remove_all(dir);
 }
 
-// The `paper` preset halves the default side and below margins of an unrelieved cut
-// (BlockMargins::single_pass_scale, from the paper-case table), and the study says which
-// margins its reference cut with: in the JSON and in the table's title. A margin given in
-// millimetres is taken as given. The smallest cut that shows it: 4 mm spheres, a 100 mm
-// disc, S 30, p 2, steady 10 mm, one packing (about 150 spheres, 2-3 s). The two-pass cut
-// keeping the full margins is BlockMargins' unit test (a two-pass study here takes 17 s).
-TEST(StudyCommand, PaperPresetStudyReportsTheHalvedMarginsOfItsUnrelievedReference) {
+// The study says which margins its reference cut with, in the JSON and in the table's
+// title: at `paper`, the unrelieved pass alone too, the full defaults (the half margins the
+// paper-case table allowed read both passes about a fifth low, docs/fidelity.md "The presets").
+// A margin given in millimetres is taken as given. The smallest cut that shows it: 4 mm
+// spheres, a 100 mm disc, S 30, p 2, steady 10 mm, one packing (a few hundred spheres, 2-3 s;
+// a two-pass study here takes 17 s: the same block, BlockMargins' unit test).
+TEST(StudyCommand, PaperPresetStudyReportsTheDefaultMarginsOfItsUnrelievedReference) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_margins_" + std::to_string(::getpid()));
   const std::string study = "study fidelity --preset paper --material granite-coarse --calibrated granite-coarse "
                             "--case 30,2 --disc-diameter-mm 100 --single-pass --knobs '' --seeds 1 "
                             "--reference-steady-mm 10 --threads 2 --json";
-  const auto halved = tbm(study + " --out '" + (dir / "halved").string() + "'");
-  ASSERT_EQ(halved.exit_code, 0) << halved.err;
-  const auto j = nlohmann::json::parse(halved.out);
+  const auto defaults = tbm(study + " --out '" + (dir / "defaults").string() + "'");
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  const auto j = nlohmann::json::parse(defaults.out);
   EXPECT_EQ(j["pass"], 1);
   EXPECT_NEAR(j["reference_steady_mm"].get<double>(), 10.0, 1e-9);
-  // Defaults max(S, 40 mm) = 40 and max(5p, 45 mm) = 45, halved (to the rounding of mm -> m -> mm).
-  EXPECT_NEAR(j["reference_side_margin_mm"].get<double>(), 20.0, 1e-9);
-  EXPECT_NEAR(j["reference_below_margin_mm"].get<double>(), 22.5, 1e-9);
+  // The defaults max(S, 40 mm) = 40 and max(5p, 45 mm) = 45 (to the rounding of mm -> m -> mm).
+  EXPECT_NEAR(j["reference_side_margin_mm"].get<double>(), 40.0, 1e-9);
+  EXPECT_NEAR(j["reference_below_margin_mm"].get<double>(), 45.0, 1e-9);
   ASSERT_EQ(j["runs"].size(), 1u);
   EXPECT_GT(j["runs"][0]["values"][0].get<double>(), 0.0);  // F_N of a real cut
   expect_finite_numbers(j["runs"][0]["values"]);
-  const std::string table = slurp(dir / "halved" / "fidelity.md");
+  const std::string table = slurp(dir / "defaults" / "fidelity.md");
   EXPECT_NE(table.find("reference preset paper (4 mm spheres, "), std::string::npos) << table;
-  EXPECT_NE(table.find("steady 10 mm, side 20 / below 22.5 mm), unrelieved pass"), std::string::npos) << table;
+  EXPECT_NE(table.find("steady 10 mm, side 40 / below 45 mm), unrelieved pass"), std::string::npos) << table;
 
-  const auto given = tbm(study + " --reference-side-margin-mm 30");  // in millimetres: not halved
+  const auto given = tbm(study + " --reference-side-margin-mm 20");  // in millimetres: taken as given
   ASSERT_EQ(given.exit_code, 0) << given.err;
   const auto g = nlohmann::json::parse(given.out);
-  EXPECT_NEAR(g["reference_side_margin_mm"].get<double>(), 30.0, 1e-9);
-  EXPECT_NEAR(g["reference_below_margin_mm"].get<double>(), 22.5, 1e-9);
-  // A wider block: more spheres than the halved one's.
-  EXPECT_GT(g["runs"][0]["particles"].get<int>(), j["runs"][0]["particles"].get<int>());
+  EXPECT_NEAR(g["reference_side_margin_mm"].get<double>(), 20.0, 1e-9);
+  EXPECT_NEAR(g["reference_below_margin_mm"].get<double>(), 45.0, 1e-9);
+  // A narrower block: fewer spheres than the default one's.
+  EXPECT_LT(g["runs"][0]["particles"].get<int>(), j["runs"][0]["particles"].get<int>());
   fs::remove_all(dir);
 }
 

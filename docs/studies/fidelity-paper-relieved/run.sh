@@ -16,9 +16,10 @@
 #   bash docs/studies/fidelity-paper-relieved/run.sh compare   the arms' means against each other,
 #                                                               from the run files here (compare.awk)
 #
-# Cost (CPU s of one thread, from the unrelieved runs ×2): A ~4,300, B ~2,450, C ~1,200 per
-# packing, ~24,000 in all: two workers take the runs longest first, each the next one no
-# worker has locked (worker A waits for the paper-case study's workers to end first): ~3.3 h. Each run is a single-threaded
+# Cost (CPU s of one thread, measured, sessions 12-14): A 4,739-5,102, B 2,390-2,669, C 1,136-1,329
+# per packing, 26,200 in all: two workers take the runs longest first, each the next one no
+# worker has locked (worker A waits for the paper-case study's workers to end first): ~3.7 h
+# on two idle cores. The reading and the rule: docs/fidelity.md "The presets". Each run is a single-threaded
 # `tbm study fidelity --knobs '' --seeds 3 --runs K` at the lowest priority with the
 # paper-case study's frozen program and data (fidelity-paper/run.sh builds them in
 # $TBMDEM_STUDY_DIR), so the arms are cut by the engine and the material files of the table

@@ -10,7 +10,6 @@ nlohmann::ordered_json cutting_scene_json(const dem::LinearCuttingOptions& o) {
   s["exit_margin_m"] = o.margins.exit;
   s["side_margin_m"] = o.margins.side;
   s["below_margin_m"] = o.margins.below;
-  s["margin_single_pass_scale"] = o.margins.single_pass_scale;
   s["paper_block_m"] = {o.paper.length, o.paper.width, o.paper.depth};
   s["cutter_youngs_modulus_Pa"] = o.cutter_youngs_modulus;
   s["cutter_friction"] = o.cutter_friction;

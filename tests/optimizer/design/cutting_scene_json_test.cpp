@@ -17,8 +17,7 @@ TEST(CuttingSceneJson, NamesEverySettingInAFixedOrder) {
   std::vector<std::string> keys;
   for (const auto& item : j.items()) keys.push_back(item.key());
   const std::vector<std::string> expected = {"speed_m_s", "paper_block", "steady_length_m", "exit_margin_m",
-                                             "side_margin_m", "below_margin_m", "margin_single_pass_scale",
-                                             "paper_block_m", "cutter_youngs_modulus_Pa", "cutter_friction", "gravity",
+                                             "side_margin_m", "below_margin_m", "paper_block_m", "cutter_youngs_modulus_Pa", "cutter_friction", "gravity",
                                              "local_damping", "sleeping", "second_pass", "sample_every", "seed",
                                              "safety_factor"};
   EXPECT_EQ(keys, expected);
@@ -35,7 +34,6 @@ TEST(CuttingSceneJson, EveryResultDecidingSettingChangesTheText) {
       {"exit margin", [](auto& o) { o.margins.exit = 0.01; }},
       {"side margin", [](auto& o) { o.margins.side = 0.05; }},
       {"below margin", [](auto& o) { o.margins.below = 0.05; }},
-      {"margin scale", [](auto& o) { o.margins.single_pass_scale = 0.5; }},
       {"paper block size", [](auto& o) { o.paper.depth = 0.06; }},
       {"cutter modulus", [](auto& o) { o.cutter_youngs_modulus = 200e9; }},
       {"cutter friction", [](auto& o) { o.cutter_friction = 0.1; }},

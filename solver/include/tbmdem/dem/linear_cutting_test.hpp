@@ -31,14 +31,11 @@ namespace tbmdem::dem {
 struct BlockMargins {
   double steady_length = 0.12;  ///< length of each pass's steady part
   double exit = 0.0;            ///< beyond the steady part; default: half the contact chord
-  double side = 0.0;            ///< beyond each outer groove edge; default max(S, 40 mm) (× single_pass_scale)
-  double below = 0.0;           ///< below the cut's depth p; default max(5p, 45 mm) (× single_pass_scale)
-  /// The side and below defaults × this when the cut is the unrelieved pass alone
-  /// (LinearCuttingOptions::second_pass false): a preset's, `paper` 0.5, which the
-  /// paper-case fidelity table measured on that pass only (docs/fidelity.md "The presets").
-  /// A relieved cut keeps the full defaults: a 30 mm base once propped the relieved pass by
-  /// +14 % (docs/cut-shortcuts.md, "Block size"). A margin given in metres is taken as it is.
-  double single_pass_scale = 1.0;
+  double side = 0.0;            ///< beyond each outer groove edge; default max(S, 40 mm)
+  double below = 0.0;           ///< below the cut's depth p; default max(5p, 45 mm)
+  // Every preset cuts the full defaults: half of them (side S/2, below 3.75 p at S 80, p 6)
+  // read the relieved pass 22–25 % low (F_N beyond its packing scatter) and the unrelieved
+  // pass 18–20 % low (docs/fidelity.md "The presets", the relieved-pass check of session 14).
   void validate() const;
 };
 

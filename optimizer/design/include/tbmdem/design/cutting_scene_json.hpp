@@ -10,8 +10,7 @@
 
 namespace tbmdem::design {
 
-/// speed_m_s, paper_block, steady_length_m, exit/side/below_margin_m,
-/// margin_single_pass_scale, paper_block_m,
+/// speed_m_s, paper_block, steady_length_m, exit/side/below_margin_m, paper_block_m,
 /// cutter_youngs_modulus_Pa, cutter_friction, gravity, local_damping, sleeping,
 /// second_pass, sample_every, seed, safety_factor: in this order (keys hash the text).
 nlohmann::ordered_json cutting_scene_json(const dem::LinearCuttingOptions& options);
