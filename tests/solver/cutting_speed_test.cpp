@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "tbmdem/dem/cutting_presets.hpp"
 #include "tbmdem/dem/cutting_speed.hpp"
@@ -103,6 +104,17 @@ TEST(CuttingPresets, PaperTakesTheTablesSixtyMillimetreSteadyPartWithTheDefaultM
     EXPECT_EQ(o.margins.below, 0.0) << p.name;
     EXPECT_NO_THROW(o.margins.validate()) << p.name;
   }
+}
+
+// `--preset`'s help in tbm cut, design and study: every preset by name with its purpose,
+// in the presets' order, joined "coarse (…), paper (…) or fine (…)".
+TEST(CuttingPresets, HelpNamesEveryPresetWithItsPurposeInOrder) {
+  const auto& presets = cutting_presets();
+  ASSERT_EQ(presets.size(), 3u);
+  for (const auto& p : presets) EXPECT_FALSE(p.purpose.empty()) << p.name;
+  const std::string expected = "coarse (" + presets[0].purpose + "), paper (" + presets[1].purpose + ") or fine (" +
+                               presets[2].purpose + ")";
+  EXPECT_EQ(cutting_presets_help(), expected);
 }
 
 }  // namespace

@@ -185,7 +185,9 @@ TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
 // TBMDEM_SLOW_BASE_M_S for another default speed, TBMDEM_SLOW_SEEDS=1,2,3 for the
 // slow cut's mean over those packings instead of seed 1 alone, TBMDEM_SLOW_CHECKPOINT_DIR
 // for cuts that checkpoint there every 5 minutes and resume when started again: the 100×
-// cut is hours per packing, longer than a sitting).
+// cut is hours per packing, longer than a sitting; a finished cut keeps its last checkpoint,
+// so a later start, e.g. for the three slow packings' mean, makes at most 5 minutes of it again;
+// TBMDEM_SLOW_THREADS, 2 by default, for one packing per core in separate runs — same bits).
 TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatter) {
   const char* env = std::getenv("TBMDEM_SLOW_FACTOR");
   const double factor = env ? std::atof(env) : 100.0;
@@ -197,6 +199,9 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
   o.second_pass = false;
   o.margins.steady_length = 0.02;
   const char* checkpoints = std::getenv("TBMDEM_SLOW_CHECKPOINT_DIR");
+  const char* threads_env = std::getenv("TBMDEM_SLOW_THREADS");
+  const int threads = threads_env && *threads_env ? std::atoi(threads_env) : 2;
+  ASSERT_GE(threads, 1) << "TBMDEM_SLOW_THREADS = " << threads_env;
   const auto cut_seed = [&](std::uint64_t seed) {  // the cut of o at this seed, checkpointed when asked
     o.seed = seed;
     if (checkpoints && *checkpoints) {
@@ -205,9 +210,7 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
       o.checkpoint.file = std::filesystem::path(checkpoints) / name;
       o.checkpoint.resume = true;
     }
-    const auto r = cut(rock(), o);
-    if (!o.checkpoint.file.empty()) std::filesystem::remove(o.checkpoint.file);  // the cut is done
-    return r;
+    return cut(rock(), o, threads);  // its last checkpoint stays: started again, the cut resumes from it
   };
   double sum_n = 0.0, sum_r = 0.0, sq_n = 0.0, sq_r = 0.0, wall = 0.0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {

@@ -206,38 +206,40 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
 }
 
 // The study says which margins its reference cut with, in the JSON and in the table's
-// title: at `paper`, the unrelieved pass alone too, the full defaults (the half margins the
-// paper-case table allowed read both passes about a fifth low, docs/fidelity.md "The presets").
-// A margin given in millimetres is taken as given. The smallest cut that shows it: 4 mm
-// spheres, a 100 mm disc, S 30, p 2, steady 10 mm, one packing (a few hundred spheres, 2-3 s;
-// a two-pass study here takes 17 s: the same block, BlockMargins' unit test).
-TEST(StudyCommand, PaperPresetStudyReportsTheDefaultMarginsOfItsUnrelievedReference) {
+// title: a margin given in millimetres as given, one not given as the block's default, for
+// the unrelieved pass alone too (no preset halves it since session 14: the half margins the
+// paper-case table allowed read both passes about a fifth low, docs/fidelity.md "The
+// presets"; that `paper` leaves the margins to the defaults, and that a single-pass block is
+// the two-pass one, are CuttingPresets' and BlockMargins' unit tests). The smallest cuts that
+// show it, at `coarse`'s 5 m/s (at `paper`'s quasi-static speed they take 15 s): 4 mm spheres,
+// a 100 mm disc, S 30, p 2, steady 10 mm, one packing; side 20 mm and 22.5 mm below (1.3 s),
+// then the default 45 mm below (2.5 s).
+TEST(StudyCommand, StudyReportsTheMarginsItsReferenceCutWithGivenOrDefault) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_margins_" + std::to_string(::getpid()));
-  const std::string study = "study fidelity --preset paper --material granite-coarse --calibrated granite-coarse "
+  const std::string study = "study fidelity --preset coarse --material granite-coarse --calibrated granite-coarse "
                             "--case 30,2 --disc-diameter-mm 100 --single-pass --knobs '' --seeds 1 "
-                            "--reference-steady-mm 10 --threads 2 --json";
-  const auto defaults = tbm(study + " --out '" + (dir / "defaults").string() + "'");
-  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
-  const auto j = nlohmann::json::parse(defaults.out);
+                            "--reference-steady-mm 10 --reference-side-margin-mm 20 --threads 2 --json";
+  const auto given = tbm(study + " --reference-depth-margin-mm 22.5 --out '" + (dir / "given").string() + "'");
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  const auto j = nlohmann::json::parse(given.out);
   EXPECT_EQ(j["pass"], 1);
-  EXPECT_NEAR(j["reference_steady_mm"].get<double>(), 10.0, 1e-9);
-  // The defaults max(S, 40 mm) = 40 and max(5p, 45 mm) = 45 (to the rounding of mm -> m -> mm).
-  EXPECT_NEAR(j["reference_side_margin_mm"].get<double>(), 40.0, 1e-9);
-  EXPECT_NEAR(j["reference_below_margin_mm"].get<double>(), 45.0, 1e-9);
+  EXPECT_NEAR(j["reference_steady_mm"].get<double>(), 10.0, 1e-9);  // to the rounding of mm -> m -> mm
+  EXPECT_NEAR(j["reference_side_margin_mm"].get<double>(), 20.0, 1e-9);
+  EXPECT_NEAR(j["reference_below_margin_mm"].get<double>(), 22.5, 1e-9);
   ASSERT_EQ(j["runs"].size(), 1u);
   EXPECT_GT(j["runs"][0]["values"][0].get<double>(), 0.0);  // F_N of a real cut
   expect_finite_numbers(j["runs"][0]["values"]);
-  const std::string table = slurp(dir / "defaults" / "fidelity.md");
-  EXPECT_NE(table.find("reference preset paper (4 mm spheres, "), std::string::npos) << table;
-  EXPECT_NE(table.find("steady 10 mm, side 40 / below 45 mm), unrelieved pass"), std::string::npos) << table;
+  const std::string table = slurp(dir / "given" / "fidelity.md");
+  EXPECT_NE(table.find("reference preset coarse (4 mm spheres, "), std::string::npos) << table;
+  EXPECT_NE(table.find("steady 10 mm, side 20 / below 22.5 mm), unrelieved pass"), std::string::npos) << table;
 
-  const auto given = tbm(study + " --reference-side-margin-mm 20");  // in millimetres: taken as given
-  ASSERT_EQ(given.exit_code, 0) << given.err;
-  const auto g = nlohmann::json::parse(given.out);
-  EXPECT_NEAR(g["reference_side_margin_mm"].get<double>(), 20.0, 1e-9);
-  EXPECT_NEAR(g["reference_below_margin_mm"].get<double>(), 45.0, 1e-9);
-  // A narrower block: fewer spheres than the default one's.
-  EXPECT_LT(g["runs"][0]["particles"].get<int>(), j["runs"][0]["particles"].get<int>());
+  const auto deeper = tbm(study);  // the rock below not given: the default max(5p, 45 mm) = 45 mm, not halved
+  ASSERT_EQ(deeper.exit_code, 0) << deeper.err;
+  const auto d = nlohmann::json::parse(deeper.out);
+  EXPECT_NEAR(d["reference_side_margin_mm"].get<double>(), 20.0, 1e-9);
+  EXPECT_NEAR(d["reference_below_margin_mm"].get<double>(), 45.0, 1e-9);
+  // A deeper block: more spheres than the given one's.
+  EXPECT_GT(d["runs"][0]["particles"].get<int>(), j["runs"][0]["particles"].get<int>());
   fs::remove_all(dir);
 }
 

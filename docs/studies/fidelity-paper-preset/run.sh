@@ -11,10 +11,10 @@
 # in its work folder, $TBMDEM_STUDY_DIR), so that the runs are cut by the same engine, from
 # the same material files, as the table they are compared with; the finished runs are
 # committed in runs/ beside this script and read back (a run file is taken only by the
-# inputs that made it). The reference flags spell out what the preset now does by itself:
-# `tbm study fidelity --preset paper --case 80,6 --single-pass --material granite-paper
-# --knobs '' --seeds 3` with today's program cuts the same blocks (steady 60 mm, side
-# 0.5·max(S, 40 mm), below 0.5·max(5p, 45 mm): the half margins of a single-pass cut).
+# inputs that made it). The reference flags spell out session 11's `paper` preset for a
+# single-pass cut (steady 60 mm, side 0.5·max(S, 40 mm), below 0.5·max(5p, 45 mm)); since
+# session 14 the preset cuts the full default margins (the relieved-pass check,
+# docs/fidelity.md "The presets"), and these flags still cut the blocks below.
 set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

@@ -59,7 +59,7 @@ END {
         se = -1
         if (sd(a, j) >= 0 && sd(b, j) >= 0) {
           va = sd(a, j)^2 / n[a]; vb = sd(b, j)^2 / n[b]; se = sqrt(va + vb)
-          df = (va + vb)^2 / (va^2 / (n[a] - 1) + vb^2 / (n[b] - 1))
+          if (se > 0) df = (va + vb)^2 / (va^2 / (n[a] - 1) + vb^2 / (n[b] - 1))  # both sd 0: no s.e.
         }
         line = line sprintf("  %s %+.1f %%", name[j], 100 * d / mean(b, j))
         if (se > 0)

@@ -5,9 +5,11 @@
 # the first groove). Three arms, both passes, three packings each (docs/fidelity.md "The presets"):
 #
 #   A  the reference: steady 120 mm, full margins (side 80, below 45 mm at S 80, p 6)
-#   B  the `paper` preset as a two-pass cut takes it: steady 60 mm, full margins
-#   C  steady 60 mm and the half margins (side 40, below 22.5 mm), which the preset takes for
-#      an unrelieved cut alone: may a two-pass cut take them too?
+#   B  the `paper` preset as a two-pass cut took it: steady 60 mm, full margins (it passed:
+#      the preset since session 14, for every cut)
+#   C  steady 60 mm and the half margins (side 40, below 22.5 mm), which session 11's preset
+#      took for an unrelieved cut alone: may a two-pass cut take them too? (No: it failed, and
+#      session 14 dropped them from every cut.)
 #
 #   bash docs/studies/fidelity-paper-relieved/run.sh start     two workers in the background
 #   bash docs/studies/fidelity-paper-relieved/run.sh status    what is in, running, left

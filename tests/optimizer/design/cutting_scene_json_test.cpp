@@ -17,7 +17,8 @@ TEST(CuttingSceneJson, NamesEverySettingInAFixedOrder) {
   std::vector<std::string> keys;
   for (const auto& item : j.items()) keys.push_back(item.key());
   const std::vector<std::string> expected = {"speed_m_s", "paper_block", "steady_length_m", "exit_margin_m",
-                                             "side_margin_m", "below_margin_m", "paper_block_m", "cutter_youngs_modulus_Pa", "cutter_friction", "gravity",
+                                             "side_margin_m", "below_margin_m", "paper_block_m",
+                                             "cutter_youngs_modulus_Pa", "cutter_friction", "gravity",
                                              "local_damping", "sleeping", "second_pass", "sample_every", "seed",
                                              "safety_factor"};
   EXPECT_EQ(keys, expected);

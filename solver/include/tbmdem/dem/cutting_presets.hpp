@@ -46,8 +46,8 @@ double preset_cutter_speed(const CuttingPreset& preset, const models::DemMateria
 
 struct LinearCuttingOptions;
 /// Puts the preset's cut settings into `options`: its cutter speed for this material,
-/// its steady length and its time step. (Its radius re-sizes the material, which the caller does.) Callers override these
-/// with their own flags afterwards.
+/// its steady length and its time step. (Its radius re-sizes the material, which the
+/// caller does.) Callers override these with their own flags afterwards.
 void apply_cutting_preset(const CuttingPreset& preset, const models::DemMaterial& material,
                           LinearCuttingOptions& options);
 
