@@ -11,7 +11,8 @@
 # then all checkpoints in one folder and SEEDS 1,2,3 for the check — the same bits on any count)
 # Cost: the slow cut takes FACTOR times the steps of one default cut (~0.74 M steps at
 # 0.627 m/s, ~1 min on two cores): factor 10 took 7.5 M steps and 21 min on two cores
-# (2026-12-13), factor 100 is ~75 M steps, ~3.5 h.
+# (2026-12-13), factor 100 is ~74 M steps: ~1.5 h per packing on one thread (13,300 steps/s
+# once it cuts, 2026-12-14), so THREADS 1 with one packing per core is the cheaper way.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 TBMDEM_SLOW_FACTOR=${1:-100} TBMDEM_SLOW_BASE_M_S=${2:-} TBMDEM_SLOW_SEEDS=${3:-} \
