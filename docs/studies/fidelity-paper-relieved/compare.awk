@@ -7,13 +7,14 @@
 # freedom of that s.e. and the two-sided 5 % point of Student's t at them (linear between whole
 # df, a little above the exact point: conservative); a difference is significant at 5 % when |d|/s.e. exceeds it ("*").
 # With one packing in an arm its sd is unknown and none of these is printed.
+BEGIN { CPU = 4 }  # val[arm, k, 1..3]: F_N, F_R, SE; 4: CPU seconds
 function arm_of(path,   parts, n) {  # runs-B/fidelity-1.json -> B
   n = split(path, parts, "/")
   sub(/^runs-/, "", parts[n - 1])
   return parts[n - 1]
 }
 FNR == 1 { arm = arm_of(FILENAME); n[arm]++; k = n[arm]; in_values = 0; arms[arm] = 1 }
-/"cpu_seconds":/ { v = $2; sub(/,$/, "", v); cpu[arm, k] = v + 0 }
+/"cpu_seconds":/ { v = $2; sub(/,$/, "", v); val[arm, k, CPU] = v + 0 }  # metric 4, after F_N, F_R, SE
 /"values": \[/ { in_values = 1; m = 0; next }
 in_values && /\]/ { in_values = 0; next }
 in_values {
@@ -30,11 +31,11 @@ function t975(df,   t, k) {  # Student's t, two-sided 5 %, at df degrees of free
   k = int(df)
   return t[k] + (df - k) * (t[k + 1] - t[k])
 }
-function mean(a, j,   s, i) { s = 0; for (i = 1; i <= n[a]; i++) s += (j ? val[a, i, j] : cpu[a, i]); return s / n[a] }
+function mean(a, j,   s, i) { s = 0; for (i = 1; i <= n[a]; i++) s += val[a, i, j]; return s / n[a] }
 function sd(a, j,   s, i, d, mu) {
   if (n[a] < 2) return -1
   mu = mean(a, j); s = 0
-  for (i = 1; i <= n[a]; i++) { d = (j ? val[a, i, j] : cpu[a, i]) - mu; s += d * d }
+  for (i = 1; i <= n[a]; i++) { d = val[a, i, j] - mu; s += d * d }
   return sqrt(s / (n[a] - 1))
 }
 END {
@@ -47,7 +48,7 @@ END {
     line = sprintf("%-4s %-3d", a, n[a])
     for (j = 1; j <= 3; j++)
       line = line sprintf(" %-24s", sd(a, j) < 0 ? sprintf("%.3f", mean(a, j)) : sprintf("%.3f sd %.3f (%.1f %%)", mean(a, j), sd(a, j), 100 * sd(a, j) / mean(a, j)))
-    print line sprintf(" %.0f", mean(a, 0))
+    print line sprintf(" %.0f", mean(a, CPU))
   }
   for (c = 66; c <= 90; c++) {
     a = sprintf("%c", c); if (!(a in arms)) continue
@@ -65,7 +66,7 @@ END {
         if (se > 0)
           line = line sprintf(" (%.2f s.e., df %.1f, t5%% %.2f%s)", d / se, df, t975(df), (d < 0 ? -d : d) / se > t975(df) ? " *" : "")
       }
-      print line sprintf("  CPU %.2fx", mean(a, 0) / mean(b, 0))
+      print line sprintf("  CPU %.2fx", mean(a, CPU) / mean(b, CPU))
     }
   }
 }
