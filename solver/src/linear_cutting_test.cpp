@@ -235,14 +235,30 @@ std::pair<std::size_t, std::size_t> find_steady_part(const std::vector<ForceSamp
                                                      double block_length) {
   const std::size_t n = samples.size();
   if (n < 3) return {0, n};
-  // Moving average of F_N over one contact chord of travel (centred).
+  // Moving average of F_N over one contact chord of travel (centred): sample q is in sample
+  // k's window when |x_q - x_k| <= chord/2. In the order of x (a pass's samples already are
+  // in it; any other order is sorted, stably) every window is one run of samples, found by
+  // binary search with that same predicate (the rounded x_q - x_k grows with x_q), and summed
+  // from prefix sums: O(n log n). The direct double loop it replaces was O(n^2): the 3.7 M
+  // samples of the 100x slow cut (docs/fidelity.md "A slower cutter") took hours in it.
+  // Prefix sums in long double: the difference of two sums of up to millions of forces keeps
+  // about the precision of a direct sum.
+  const double half_chord = 0.5 * chord;
+  std::vector<std::size_t> by_x(n);
+  std::iota(by_x.begin(), by_x.end(), std::size_t{0});
+  const auto x_less = [&](std::size_t a, std::size_t b) { return samples[a].cutter_x < samples[b].cutter_x; };
+  if (!std::is_sorted(by_x.begin(), by_x.end(), x_less)) std::stable_sort(by_x.begin(), by_x.end(), x_less);
+  std::vector<long double> prefix(n + 1, 0.0L);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + samples[by_x[i]].normal;
   std::vector<double> average(n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
-    double sum = 0.0;
-    std::size_t count = 0;
-    for (std::size_t q = 0; q < n; ++q)
-      if (std::abs(samples[q].cutter_x - samples[k].cutter_x) <= 0.5 * chord) sum += samples[q].normal, ++count;
-    average[k] = sum / double(count);
+    const double x = samples[k].cutter_x;
+    const auto lo = std::partition_point(by_x.begin(), by_x.end(),
+                                         [&](std::size_t q) { return samples[q].cutter_x - x < -half_chord; });
+    const auto hi =
+        std::partition_point(lo, by_x.end(), [&](std::size_t q) { return samples[q].cutter_x - x <= half_chord; });
+    const std::size_t a = std::size_t(lo - by_x.begin()), b = std::size_t(hi - by_x.begin());  // k is in [a, b)
+    average[k] = double((prefix[b] - prefix[a]) / (long double)(b - a));
   }
   // The cutter is wholly in the block while its lowest point is past x = 0 and its
   // front (a chord ahead) short of the far end.
