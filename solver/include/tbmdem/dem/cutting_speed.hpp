@@ -29,6 +29,9 @@ double cutting_speed_number(double speed, const models::DemMaterial& material);
 /// 0.27 to 0.135 v* only 4 % of its work and 5 % of F_N (seeds 1–2; F_R still lost 15 %
 /// and the unrelieved F_N 20 %, so the bound is provisional). The virtual laboratory is stricter: UCS rises 5 % between 0.047 and 0.093 v*
 /// of platen closing speed (docs/fidelity.md), where the whole specimen must equilibrate.
+/// Nor is 0.27 v* quasi-static on every scene: on stability_cut_tests' small scene (0.67 sphere
+/// diameters deep) a cutter 100× slower reads F_N and F_R a third lower over three packings
+/// (docs/fidelity.md "A slower cutter"), so forces cut at this bound are upper bounds.
 inline constexpr double kQuasiStaticSpeedNumber = 0.27;
 
 }  // namespace tbmdem::dem
