@@ -220,6 +220,7 @@ int run_cut(const std::vector<std::string>& args) {
   j["speed_m_s"] = o.speed;
   j["strength_wave_speed_m_s"] = bond_strength_wave_speed(dem);  // v* = σ_b/√(ρ E_c)
   j["cutting_speed_number"] = speed_number;                       // v/v*
+  // At or below the presets' bound 0.27 v*: not proof of rate-free forces (docs/fidelity.md "A slower cutter").
   j["quasi_static"] = speed_number <= kQuasiStaticSpeedNumber;
   j["sleeping"] = o.sleeping;
   j["gravity"] = o.gravity;
@@ -276,7 +277,7 @@ int run_cut(const std::vector<std::string>& args) {
   out << "tbm cut: linear cutting test, " << material.law->name() << " material " << dem.name << " ("
       << table_number(dem.radius_mean * 1e3, 3) << " mm spheres, preset " << preset.name << "), S "
       << table_number(spacing_mm) << " mm, p " << table_number(penetration_mm) << " mm, v " << table_number(o.speed)
-      << " m/s (" << table_number(speed_number, 3) << " v*; the presets cut at "
+      << " m/s (" << table_number(speed_number, 3) << " v*; paper and fine cut at "
       << table_number(kQuasiStaticSpeedNumber, 3) << " v*, where forces may still read high)\n  block " << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
       << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, "
       << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n\n";

@@ -37,9 +37,10 @@ const std::vector<CuttingPreset>& cutting_presets() {
        "4 mm spheres; 5 m/s; 30 mm steady; dt 0.5 dt_crit; the quick look and the tests; not quasi-static, so its "
        "forces are upper bounds, the relieved F_N about 2.7x the 0.27 v* cut's"},
       {"paper", 0.0, 0.0, kQuasiStaticSpeedNumber, 0.06, 0.8,
-       "the paper's resolution: the material's radius, 2.7 mm for granite; 0.27 v*, converged at the paper case "
-       "(a small scene 100x slower read a third less); dt 0.8 dt_crit; 60 mm steady; within three packings' "
-       "scatter of the 120 mm cut at half its CPU; both passes at S 80, p 6 about 2,600 CPU-s"},
+       "the paper's resolution: the material's radius, 2.7 mm for granite; 0.27 v*, within the paper case's "
+       "scatter of half that speed (on a small scene F_N and F_R read a third less 100x slower); dt 0.8 dt_crit; "
+       "60 mm steady; within three packings' scatter of the 120 mm cut at half its CPU; both passes at S 80, p 6 "
+       "about 2,600 CPU-s"},
       {"fine", 2.0e-3, 0.0, kQuasiStaticSpeedNumber, 0.12, 0.8,
        "2 mm spheres; 0.27 v*; dt 0.8 dt_crit; 120 mm steady; the resolution check, "
        "3.4x the CPU of the 2.7 mm, 120 mm cut"},

@@ -61,6 +61,7 @@ struct Plateau {
   double dx;
   std::vector<ForceSample> samples() const {
     std::vector<ForceSample> s;
+    s.reserve(std::size_t(k_end + 2 * h + 1));
     for (long k = -2 * h; k <= k_end; ++k) s.push_back(sample_at(double(k) * dx, k >= p0 && k <= p1 ? 1000.0 : 0.0));
     return s;
   }
@@ -83,40 +84,55 @@ TEST(SteadyPart, PlateauMatchesTheClosedForm) {
   const Plateau cut_off{8, 10, 200, 220, 128, std::ldexp(1.0, -10)};
   EXPECT_EQ(cut_off.closed_form(), (std::pair<std::size_t, std::size_t>{31, 129}));
   EXPECT_EQ(find_steady_part(cut_off.samples(), cut_off.chord(), cut_off.block_length()), cut_off.closed_form());
-  // Too few samples for a steady part, and no sample inside the block.
+  // Fewer than three samples: the whole history is returned; no sample inside the block: none.
   EXPECT_EQ(find_steady_part({sample_at(0.0, 1.0), sample_at(0.1, 1.0)}, 0.01, 1.0),
             (std::pair<std::size_t, std::size_t>{0, 2}));
   EXPECT_EQ(find_steady_part({sample_at(-0.3, 1.0), sample_at(-0.2, 1.0), sample_at(-0.1, 1.0)}, 0.01, 1.0),
             (std::pair<std::size_t, std::size_t>{0, 0}));
 }
 
-// Noisy histories with uneven spacing, in the cutter's order and shuffled: the same range
-// as the definition's.
+// Noisy histories with uneven spacing, in the cutter's order, reversed, with neighbours
+// swapped, with every position taken twice (ties in x) and shuffled: the same range as the
+// definition's. Reversed, the range is the mirror of the ordered one's, which a search that
+// ignored the order would not find.
 TEST(SteadyPart, NoisyAndUnorderedHistoriesAgreeWithTheDefinition) {
   std::mt19937_64 random(20261214);
   std::uniform_real_distribution<double> step(0.2e-3, 1.8e-3), noise(-400.0, 400.0);
-  for (int history = 0; history < 6; ++history) {
+  std::bernoulli_distribution coin(0.5);
+  for (int history = 0; history < 10; ++history) {
+    const int order = history % 5;  // 0 ordered, 1 reversed, 2 neighbours swapped, 3 ties, 4 shuffled
     std::vector<ForceSample> s;
     double x = -0.03;
     for (int k = 0; k < 1500; ++k) {
       const double load = x < 0.0 ? 0.0 : std::min(1.0, x / 0.02) * (x > 0.9 ? 0.3 : 1.0);  // entry ramp, exit drop
       s.push_back(sample_at(x, 2000.0 * load + noise(random)));
+      if (order == 3) s.push_back(sample_at(x, 2000.0 * load + noise(random)));
       x += step(random);
     }
-    if (history % 2 == 1) std::shuffle(s.begin(), s.end(), random);
     const double chord = 0.015 + 0.005 * history, length = 1.0;
+    const auto ordered = steady_part_by_definition(s, chord, length);
+    if (order == 1) std::reverse(s.begin(), s.end());
+    if (order == 2) {
+      for (std::size_t k = 0; k + 1 < s.size(); k += 2)
+        if (coin(random)) std::swap(s[k], s[k + 1]);
+    }
+    if (order == 4) std::shuffle(s.begin(), s.end(), random);
     const auto expected = steady_part_by_definition(s, chord, length);
-    EXPECT_LT(expected.first, expected.second) << history;
+    ASSERT_LT(expected.first, expected.second) << history;
+    if (order == 1) {
+      EXPECT_EQ(expected, (std::pair{s.size() - ordered.second, s.size() - ordered.first}));
+    }
     EXPECT_EQ(find_steady_part(s, chord, length), expected) << "history " << history;
   }
 }
 
 // A 100x slow cut's pass has millions of samples (74 M steps / 20): the search must not
-// grow with their square (the direct definition would take about 10^11 operations here).
-TEST(SteadyPart, MillionsOfSamplesWithWideWindows) {
-  const Plateau slow{5000, 10, 1'500'000, 2'000'000, 1'900'000, std::ldexp(1.0, -24)};  // 10,001-sample window
-  const auto samples = slow.samples();
-  EXPECT_EQ(find_steady_part(samples, slow.chord(), slow.block_length()), slow.closed_form());
+// grow with their square (the direct definition would take about 10^12 operations here).
+TEST(SteadyPart, AMillionSamplesWithWideWindows) {
+  const Plateau slow{5000, 10, 750'000, 1'000'000, 950'000, std::ldexp(1.0, -24)};  // 10,001-sample window
+  // c = 8,001: steady from k = 3,010 to k = 747,000, indices from k = -10,000.
+  EXPECT_EQ(slow.closed_form(), (std::pair<std::size_t, std::size_t>{13'010, 757'001}));
+  EXPECT_EQ(find_steady_part(slow.samples(), slow.chord(), slow.block_length()), slow.closed_form());
 }
 
 }  // namespace

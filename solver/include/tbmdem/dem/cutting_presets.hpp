@@ -7,8 +7,9 @@
 // fidelity table allows and the relieved-pass check confirms (docs/fidelity.md "The presets", issue 8).
 // A preset's cutter speed is either fixed in m/s or a cutting speed number v/v* that
 // the material turns into m/s (cutting_speed.hpp): `paper` and `fine` cut at the
-// quasi-static bound for any rock; `coarse` is the quick look at a fixed 5 m/s, whose
-// speed error is measured (docs/cut-shortcuts.md, "Cutter speed").
+// speed-number bound 0.27 v* for any rock (converged at the paper case, not quasi-static on
+// every scene); `coarse` is the quick look at a fixed 5 m/s, whose speed error is measured
+// (docs/cut-shortcuts.md, "Cutter speed").
 
 #include <string>
 #include <vector>

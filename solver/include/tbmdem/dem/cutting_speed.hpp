@@ -31,7 +31,7 @@ double cutting_speed_number(double speed, const models::DemMaterial& material);
 /// of platen closing speed (docs/fidelity.md), where the whole specimen must equilibrate.
 /// Nor is 0.27 v* quasi-static on every scene: on stability_cut_tests' small scene (0.67 sphere
 /// diameters deep) a cutter 100× slower reads F_N and F_R a third lower over three packings
-/// (docs/fidelity.md "A slower cutter"), so forces cut at this bound are upper bounds.
+/// (docs/fidelity.md "A slower cutter"), so forces cut at this bound probably read high.
 inline constexpr double kQuasiStaticSpeedNumber = 0.27;
 
 }  // namespace tbmdem::dem
