@@ -278,7 +278,8 @@ int run_cut(const std::vector<std::string>& args) {
       << table_number(dem.radius_mean * 1e3, 3) << " mm spheres, preset " << preset.name << "), S "
       << table_number(spacing_mm) << " mm, p " << table_number(penetration_mm) << " mm, v " << table_number(o.speed)
       << " m/s (" << table_number(speed_number, 3) << " v*; paper and fine cut at "
-      << table_number(kQuasiStaticSpeedNumber, 3) << " v*, where forces may still read high)\n  block " << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
+      << table_number(kQuasiStaticSpeedNumber, 3) << " v*, where forces may still read high)\n  block "
+      << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
       << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, "
       << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n\n";
   out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";
