@@ -23,6 +23,7 @@ add_library(tbmdem_solver
   src/diametral_compression.cpp
   src/material.cpp
   src/lab_properties.cpp
+  src/cutting_block.cpp
   src/linear_cutting_test.cpp
   src/cutting_presets.cpp
   src/cutting_speed.cpp

@@ -70,6 +70,7 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
   j["detached_particles"] = r.detached_particles;
   j["broken_bonds_tension"] = r.broken_bonds_tension;
   j["broken_bonds_shear"] = r.broken_bonds_shear;
+  j["broken_bonds_outside_band"] = r.broken_bonds_outside_band;
   j["steady_from_mm"] = r.steady_from * 1e3;
   j["steady_to_mm"] = r.steady_to * 1e3;
   j["steady_samples"] = r.steady_samples;
@@ -84,7 +85,9 @@ int run_cut(const std::vector<std::string>& args) {
   RockFlags rock_flags;
   CutterFlags cutter_flags;
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
-  double time_step_safety = 0.0;
+  double time_step_safety = 0.0, local_damping = 0.0;
+  double fine_radius_mm = 0.0, coarse_radius_mm = 0.0, band_depth_mm = 0.0, fine_diameters = 3.0;
+  bool graded = false, free_disc = false;
   double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
@@ -110,6 +113,21 @@ int run_cut(const std::vector<std::string>& args) {
       ("side-margin-mm", po::value(&side_mm), "rock beyond each outer groove edge, mm (default max(S, 40))")
       ("depth-margin-mm", po::value(&below_mm), "rock below the cut, mm (default max(5p, 45))")
       ("no-sleep", po::bool_switch(&no_sleep), "integrate every sphere every step (sleeping off)")
+      ("local-damping", po::value(&local_damping),
+       "Cundall local damping in the cut, in [0, 1) (default: the material's, that of its lab tests)")
+      ("free-disc", po::bool_switch(&free_disc),
+       "the disc turns freely on its bearing, spun by the rock (bearing_rolling_resistance of the cutter file), "
+       "instead of the prescribed rolling spin v/R")
+      ("graded", po::bool_switch(&graded),
+       "a graded block: fine spheres only in the cutting band (both grooves and the ridge, p beyond them, down "
+       "to the band depth), growing to the coarse radius away from it")
+      ("fine-radius-mm", po::value(&fine_radius_mm), "graded: mean sphere radius in the band, mm (default p / (2 x "
+       "--fine-diameters-per-p))")
+      ("fine-diameters-per-p", po::value(&fine_diameters)->default_value(fine_diameters),
+       "graded: p over the fine sphere diameter when --fine-radius-mm is not given, in [0.5, 10]")
+      ("coarse-radius-mm", po::value(&coarse_radius_mm), "graded: mean sphere radius far from the band, mm "
+       "(default: the material's, or the preset's)")
+      ("band-depth-mm", po::value(&band_depth_mm), "graded: the band's depth below the top face, mm (default 3 p)")
       ("no-gravity", po::bool_switch(&no_gravity), "a scene without gravity (to study what settles the debris)")
       ("seed", po::value(&seed)->default_value(seed), "packing seed")
       ("threads", po::value(&threads)->default_value(threads), "TBB threads")
@@ -151,6 +169,33 @@ int run_cut(const std::vector<std::string>& args) {
   if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(side_mm);
   if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
   o.sleeping = !no_sleep;
+  if (vm.count("local-damping")) {
+    require_in_range("--local-damping", local_damping, 0.0, 1.0, true, false);
+    o.local_damping = local_damping;
+  }
+  if (free_disc) o.spin = DiscSpin::Free;
+  const bool graded_flags = vm.count("fine-radius-mm") || vm.count("coarse-radius-mm") || vm.count("band-depth-mm") ||
+                            !vm["fine-diameters-per-p"].defaulted();
+  if (graded_flags && !graded)
+    throw InputError("--fine-radius-mm, --coarse-radius-mm, --band-depth-mm and --fine-diameters-per-p shape a "
+                     "graded block: give --graded with them.");
+  if (graded) {
+    o.graded.enabled = true;
+    if (vm.count("fine-radius-mm")) {
+      require_positive("--fine-radius-mm", fine_radius_mm);
+      o.graded.fine_radius = models::units::from_mm(fine_radius_mm);
+    }
+    require_in_range("--fine-diameters-per-p", fine_diameters, 0.5, 10.0);
+    o.graded.penetration_diameters = fine_diameters;
+    if (vm.count("coarse-radius-mm")) {
+      require_positive("--coarse-radius-mm", coarse_radius_mm);
+      o.graded.coarse_radius = models::units::from_mm(coarse_radius_mm);
+    }
+    if (vm.count("band-depth-mm")) {
+      require_positive("--band-depth-mm", band_depth_mm);
+      o.graded.band_depth = models::units::from_mm(band_depth_mm);
+    }
+  }
   if (vm.count("time-step-safety")) {
     require_in_range("--time-step-safety", time_step_safety, 0.0, 1.0, false, true);
     o.safety_factor = time_step_safety;
@@ -224,6 +269,15 @@ int run_cut(const std::vector<std::string>& args) {
   j["quasi_static"] = speed_number <= kQuasiStaticSpeedNumber;
   j["sleeping"] = o.sleeping;
   j["gravity"] = o.gravity;
+  j["local_damping"] = o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
+  j["free_disc"] = o.spin == DiscSpin::Free;
+  j["graded"] = o.graded.enabled;
+  j["zones"] = {{"fine", r.zones.fine},
+                {"graded", r.zones.graded},
+                {"coarse", r.zones.coarse},
+                {"fine_radius_mm", r.zones.fine_radius * 1e3},
+                {"coarse_radius_mm", r.zones.coarse_radius * 1e3}};
+  j["loose_spheres_left_out"] = r.loose_removed;
   j["awake_fraction"] = r.awake_fraction;
   j["broken_bonds"] = r.broken_bonds.size();
   j["bonds"] = r.bonds;
@@ -281,7 +335,13 @@ int run_cut(const std::vector<std::string>& args) {
       << table_number(kQuasiStaticSpeedNumber, 3) << " v*, where forces may still read high)\n  block "
       << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
       << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, "
-      << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n\n";
+      << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n";
+  if (o.graded.enabled)
+    out << "  graded: " << r.zones.fine << " fine (" << table_number(r.zones.fine_radius * 1e3, 3) << " mm), "
+        << r.zones.graded << " graded, " << r.zones.coarse << " coarse (" << table_number(r.zones.coarse_radius * 1e3, 3)
+        << " mm) spheres\n";
+  out << "  local damping " << table_number(o.local_damping >= 0.0 ? o.local_damping : material.local_damping, 3)
+      << ", disc " << (o.spin == DiscSpin::Free ? "turning freely on its bearing" : "spin prescribed (v/R)") << "\n\n";
   out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";
   auto line = [&](const std::string& name, double a, double b, double c_value, const std::string& unit) {
     auto cell = [](double v) { return std::isnan(v) ? std::string("—") : table_number(v); };  // — : undefined
@@ -305,6 +365,8 @@ int run_cut(const std::vector<std::string>& args) {
        r.pass2.specific_energy_by_volume / kJoulesPerKwh, none, "kWh/m³");
   line("broken bonds", double(r.pass1.broken_bonds_tension + r.pass1.broken_bonds_shear),
        double(r.pass2.broken_bonds_tension + r.pass2.broken_bonds_shear), none, "");
+  line("broken outside the band", double(r.pass1.broken_bonds_outside_band), double(r.pass2.broken_bonds_outside_band),
+       none, "");
   line("detached spheres", double(r.pass1.detached_particles), double(r.pass2.detached_particles), none, "");
   line("steady part from", r.pass1.steady_from * 1e3, r.pass2.steady_from * 1e3, none, "mm");
   line("steady part to", r.pass1.steady_to * 1e3, r.pass2.steady_to * 1e3, none, "mm");

@@ -10,7 +10,7 @@ namespace {
 // Ranges cover every disc cutter in use (6.5-inch, 165 mm, to 20-inch, 508 mm,
 // with margin) and catch a wrong unit (a diameter typed in inches or metres).
 // Closed lower bounds above zero keep every model result finite.
-const std::array<QuantityField<DiscCutter>, 6> kDiscCutterFields{{
+const std::array<QuantityField<DiscCutter>, 7> kDiscCutterFields{{
     {"diameter_mm", "disc diameter", &DiscCutter::diameter, units::from_mm, units::to_mm, 100.0, 700.0, true, true},
     {"tip_width_mm", "tip width", &DiscCutter::tip_width, units::from_mm, units::to_mm, 1.0, 50.0, true, true},
     {"tip_fillet_radius_mm", "tip fillet radius", &DiscCutter::tip_fillet_radius, units::from_mm, units::to_mm, 0.0,
@@ -21,6 +21,9 @@ const std::array<QuantityField<DiscCutter>, 6> kDiscCutterFields{{
      true},
     {"max_rim_speed_m_min", "maximum rim speed", &DiscCutter::max_rim_speed, units::from_m_per_min, units::to_m_per_min,
      10.0, 600.0, true, true},
+    {"bearing_rolling_resistance", "bearing rolling-resistance coefficient T_b/(F R)",
+     &DiscCutter::bearing_rolling_resistance, units::identity, units::identity, 0.0, 0.05, true, true, true,
+     DiscCutter::kDefaultBearingRollingResistance},
 }};
 
 const std::array<TextField<DiscCutter>, 2> kDiscCutterTextFields{{

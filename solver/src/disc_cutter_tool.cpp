@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "tbmdem/models/validation.hpp"
+
 namespace tbmdem::dem {
 
 namespace {
@@ -45,6 +47,37 @@ bool DiscCutterTool::may_touch(const Eigen::Vector3d& c, double radius, double r
   // is a lower bound on the distance to the solid: far spheres stop here.
   if (profile_.distance_lower_bound(rho, r.y()) >= reach) return false;
   return profile_.closest(rho, r.y()).distance < reach + kMayTouchSlack * profile_.max_radius();
+}
+
+void DiscCutterTool::set_free_spin(double inertia, double bearing_coefficient) {
+  require_positive("disc spin inertia (kg m^2)", inertia);
+  require_in_range("bearing rolling-resistance coefficient", bearing_coefficient, 0.0, 1.0);
+  spin_inertia_ = inertia;
+  bearing_coefficient_ = bearing_coefficient;
+}
+
+void DiscCutterTool::advance(double dt) {
+  Boundary::advance(dt);
+  if (!free_spin()) return;
+  // Semi-implicit like the spheres: the moment of this step's forces, then the
+  // bearing's Coulomb-like drag, which brings the spin to rest but never reverses it.
+  double w = angular_velocity().y() + dt * loads().torque.y() / spin_inertia_;
+  const double drag = dt * bearing_torque() / spin_inertia_;
+  w = std::abs(w) <= drag ? 0.0 : w - std::copysign(drag, w);
+  set_angular_velocity(Eigen::Vector3d(0.0, w, 0.0));
+}
+
+double DiscCutterTool::ring_inertia(const DiscCutterProfile& profile) {
+  constexpr double kSteelDensity = 7850.0;  // kg/m³
+  constexpr int kSlices = 400;
+  const double R = profile.max_radius(), hub = profile.hub_depth();
+  double inertia = 0.0;
+  for (int k = 0; k < kSlices; ++k) {  // midpoint rule over rings of radius ρ
+    const double depth = (k + 0.5) * hub / kSlices, rho = R - depth;
+    const double width = 2.0 * profile.half_width_at(depth);
+    inertia += 2.0 * kPi * rho * rho * rho * width * (hub / kSlices);
+  }
+  return kSteelDensity * inertia;
 }
 
 void DiscCutterTool::set_rolling(const Eigen::Vector3d& velocity) {

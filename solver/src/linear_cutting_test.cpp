@@ -46,7 +46,7 @@ struct CuttingState {
   bool pass_started = false;
   std::uint64_t step0 = 0;
   double work0 = 0.0;
-  std::size_t bonds0_tension = 0, bonds0_shear = 0, detached0 = 0;
+  std::size_t bonds0_tension = 0, bonds0_shear = 0, detached0 = 0, outside0 = 0;
   double volume0 = 0.0;
   std::size_t first_sample = 0;
   double next_frame = 0.0;
@@ -57,7 +57,7 @@ struct CuttingState {
 };
 
 constexpr char kCutCheckpointMagic[8] = {'T', 'B', 'M', 'C', 'U', 'T', 'C', 'K'};
-constexpr std::uint32_t kCutCheckpointVersion = 3;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent; 3: CPU time
+constexpr std::uint32_t kCutCheckpointVersion = 4;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent; 3: CPU time; 4: free disc, damage outside the band
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -84,7 +84,11 @@ std::string scene_tag(const LabMaterial& m, const models::DiscCutter& c, const L
     << o.penetration << ' ' << o.speed << ' ' << o.paper_block << ' ' << o.margins.steady_length << ' '
     << o.margins.exit << ' ' << o.margins.side << ' ' << o.margins.below << ' ' << o.cutter_youngs_modulus << ' '
     << o.cutter_friction << ' ' << o.gravity << ' ' << o.local_damping << ' ' << o.sleeping << ' ' << o.second_pass
-    << ' ' << o.sample_every << ' ' << o.seed << ' ' << o.safety_factor;
+    << ' ' << o.sample_every << ' ' << o.seed << ' ' << o.safety_factor << " | revision " << kCuttingSceneRevision;
+  if (o.graded.enabled)
+    t << " | graded " << o.graded.fine_radius << ' ' << o.graded.penetration_diameters << ' ' << o.graded.coarse_radius
+      << ' ' << o.graded.band_depth << ' ' << o.graded.band_side << ' ' << o.graded.gradient;
+  if (o.spin == DiscSpin::Free) t << " | free spin " << o.spin_inertia << ' ' << c.bearing_rolling_resistance;
   return t.str();
 }
 
@@ -104,6 +108,7 @@ void for_each_scalar_field(State& st, Visit&& visit) {
   visit(st.pass_wall);
   visit(st.wall);
   visit(st.cpu);
+  visit(st.outside0);
   visit(st.pass1);
 }
 
@@ -180,6 +185,8 @@ void LinearCuttingOptions::validate(const models::DiscCutter& cutter) const {
   require_non_negative("frame every (m)", frame_every);
   if (local_damping >= 0.0) require_in_range("local damping", local_damping, 0.0, 1.0, true, false);
   margins.validate();
+  graded.validate();
+  require_non_negative("disc spin inertia (kg m^2)", spin_inertia);
   if (paper_block) {
     require_positive("block length (m)", paper.length);
     require_positive("block width (m)", paper.width);
@@ -293,63 +300,23 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
   auto body = [&] {
     const DiscCutterProfile profile = DiscCutterTool::profile_from(cutter);
     const double R = profile.max_radius(), p = o.penetration, S = o.spacing;
-    const double r_mean = material.assembly.radii.mean;
-    const double chord = std::sqrt(2.0 * R * p - p * p);  // contact length at depth p
-    const double groove = profile.half_width_at(p);        // half the groove's width at the surface
 
-    // The block and the two cut lines.
-    double L, W, H, y1, y2;
-    if (o.paper_block) {
-      L = o.paper.length;
-      W = o.paper.width;
-      H = o.paper.depth;
-      y1 = 0.5 * (W - S);
-      y2 = y1 + S;
-    } else {
-      const BlockMargins m = effective_margins(o, cutter);
-      L = chord + m.steady_length + m.exit;
-      W = 2.0 * (m.side + groove) + S;
-      H = p + m.below;
-      y1 = m.side + groove;
-      y2 = y1 + S;
-    }
+    // The block (packed, carved, loose grains left out, base fixed) and the two cut lines.
+    const CuttingBlock block = make_cutting_block(material, cutter, o);
+    const CuttingBlockGeometry& geometry = block.geometry;
+    const double L = geometry.length, chord = geometry.chord;
+    const double y1 = geometry.first_cut_y, y2 = geometry.second_cut_y;
+    result.geometry = geometry;
     result.block_length = L;
-    result.block_width = W;
-    result.block_depth = H;
+    result.block_width = geometry.width;
+    result.block_depth = geometry.depth;
     result.first_cut_y = y1;
     result.second_cut_y = y2;
+    result.packing_seconds = block.packing_seconds;
+    result.zones = block.zones;
+    result.loose_removed = block.loose_removed;
 
-    // Pack a box a little taller than the block and cut its top at z = 0 (centres
-    // below it): the cutter meets bulk-like rock, not a wall-ordered skin.
-    PackingOptions po;
-    po.radii = material.assembly.radii;
-    po.porosity = material.assembly.porosity;
-    po.seed = o.seed;
-    const Packing box = generate_packing(
-        BoxContainer(Eigen::Vector3d(0, 0, -H), Eigen::Vector3d(L, W, kCarveLayers * r_mean)), po);
-    result.packing_seconds = box.seconds;
-    Packing block;
-    for (std::size_t k = 0; k < box.size(); ++k)
-      if (box.centres[k].z() <= 0.0) block.centres.push_back(box.centres[k]), block.radii.push_back(box.radii[k]);
-    std::vector<SphereSpec> spheres = make_spheres(block, material.assembly.density);
-    double z_low = INFINITY;
-    for (const auto& s : spheres) z_low = std::min(z_low, s.position.z());
-    for (auto& s : spheres)
-      if (s.position.z() < z_low + r_mean) s.motion = Motion::Fixed;  // the base
-
-    SimulationOptions so;
-    so.safety_factor = o.safety_factor;
-    so.local_damping = o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
-    if (o.gravity) so.gravity = Eigen::Vector3d(0, 0, -kGravity);
-    // Chips flung further than this from the block stop mattering: they are held still.
-    const double reach = kEjectionMargin * R;
-    so.domain_lower = Eigen::Vector3d(-reach, -reach, -H - reach);
-    so.domain_upper = Eigen::Vector3d(L + reach, W + reach, reach);
-    // Sleeping: spheres far from the cutter and at rest are not integrated.
-    so.sleep.enabled = o.sleeping;
-    so.sleep.sleep_speed = kSleepSpeedFraction * o.speed;
-    so.sleep.wake_distance = kWakeChords * chord;
-    Simulation sim(spheres, material.law, so);
+    Simulation sim(block.spheres, material.law, cutting_simulation_options(material, cutter, o, geometry));
     result.bonds = material.law->can_bond() ? sim.bond_pairs_within(material.assembly.bond_range) : 0;  // sand: none
     result.particles = sim.size();
 
@@ -375,17 +342,22 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         }
       return n;
     };
+    // Broken bonds outside the cutting band, counted over the whole damage list.
+    auto broken_outside_band = [&] {
+      std::size_t n = 0;
+      for (const auto& bb : sim.broken_bonds()) n += geometry.in_band(bb.position) ? 0 : 1;
+      return n;
+    };
 
-    // The cutter: its own stiffness and friction, rolling at ω = v/R.
-    const PairStiffness bond = material.law->stiffness(1.0, 1.0, true);
-    const double cutter_modulus = o.cutter_youngs_modulus > 0.0 ? o.cutter_youngs_modulus : bond.normal / kPi;
-    const auto cutter_law = make_frictional_contact_law(
-        CoulombContact{cutter_modulus, bond.tangential / bond.normal, o.cutter_friction},
-        NormalViscousDamping{material.law->damping_ratio()});
-    const double x_start = -chord - kClearance * r_mean, x_end = L + kClearance * r_mean;
+    // The cutter: its own stiffness and friction, rolling at ω = v/R, or turning freely.
+    const PassTravel travel = cutting_pass_travel(cutter, o, block);
+    const double x_start = travel.start, x_end = travel.end;
     auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(std::make_unique<DiscCutterTool>(
-        "cutter", cutter_law, Eigen::Vector3d(x_start, y1, R - p), profile)));
+        "cutter", make_cutter_contact_law(material, o), Eigen::Vector3d(x_start, y1, R - p), profile)));
     tool.set_rolling(Eigen::Vector3d(o.speed, 0, 0));
+    if (o.spin == DiscSpin::Free)
+      tool.set_free_spin(o.spin_inertia > 0.0 ? o.spin_inertia : DiscCutterTool::ring_inertia(profile),
+                         cutter.bearing_rolling_resistance);
     if (o.frame) o.frame(sim, tool, 0);
 
     const std::size_t cutter_index = sim.boundary_count() - 1;
@@ -413,6 +385,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         state.work0 = tool.loads().work;
         state.bonds0_tension = sim.bond_counts().broken_tension;
         state.bonds0_shear = sim.bond_counts().broken_shear;
+        state.outside0 = broken_outside_band();
         state.detached0 = detached(state.volume0);
         state.first_sample = state.history.size();
         state.next_frame = x_start + o.frame_every;
@@ -421,11 +394,12 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       std::size_t since_progress = 0;
       while (tool.lowest_point().x() < x_end) {
         Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-        double weight = 0.0, spin_torque = 0.0;
+        double weight = 0.0, spin_torque = 0.0, spin = 0.0;
         std::size_t contacts = 0;
         sim.run(o.sample_every, [&](const Simulation& s) {
           force += tool.loads().force;
           spin_torque += tool.loads().torque.y();
+          spin += tool.angular_velocity().y();
           contacts = tool.loads().contacts;
           // Where the cutter touches: contact points weighted by their force.
           const auto& bp = s.boundary_pairs();
@@ -439,12 +413,13 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         });
         force /= double(o.sample_every);
         spin_torque /= double(o.sample_every);
+        spin /= double(o.sample_every);
         const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
         const BondCounts b = sim.bond_counts();
         state.history.push_back({pass, sim.time(),
                                  tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() * double(o.sample_every),
                                  force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z(),
-                                 spin_torque});
+                                 spin_torque, spin});
         since_progress += o.sample_every;
         if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= state.next_frame) {
           o.frame(sim, tool, pass);
@@ -487,7 +462,9 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         fn.push_back(samples[k].normal);
         fr.push_back(samples[k].rolling);
         fs.push_back(samples[k].side);
-        fe.push_back(samples[k].rolling - samples[k].spin_torque / tool.radius());  // ω = v/R
+        // The moment's share of the work, T_y·ω per v of travel: ω = v/R when prescribed.
+        fe.push_back(tool.free_spin() ? samples[k].rolling - samples[k].spin_torque * samples[k].spin / o.speed
+                                      : samples[k].rolling - samples[k].spin_torque / tool.radius());
       }
       // Samples per standard-error batch: a quarter chord of travel (samples are evenly spaced).
       std::size_t batch = 1;
@@ -514,6 +491,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       const BondCounts bonds1 = sim.bond_counts();
       r.broken_bonds_tension = bonds1.broken_tension - state.bonds0_tension;
       r.broken_bonds_shear = bonds1.broken_shear - state.bonds0_shear;
+      r.broken_bonds_outside_band = broken_outside_band() - state.outside0;
       r.steps = std::size_t(sim.step() - state.step0);
       r.wall_seconds = state.pass_wall + seconds_since(pass_clock);
       state.pass_started = false;

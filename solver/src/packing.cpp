@@ -24,8 +24,14 @@ void RadiusDistribution::validate() const {
   require_in_range("radius relative spread", relative_spread, 0.0, 0.9);
 }
 
+void RadiusField::validate() const {
+  require_positive("radius field: smallest mean radius (m)", smallest);
+  require_in_range("radius field: largest mean radius (m)", largest, smallest, 20.0 * smallest);
+}
+
 void PackingOptions::validate() const {
   radii.validate();
+  if (!field.empty()) field.validate();
   require_in_range("porosity", porosity, 0.3, 0.9);
   require_in_range("overlap tolerance (fraction of the mean radius)", overlap_tolerance, 1e-6, 0.1);
   require_in_range("max sweeps", double(max_sweeps), 1.0, 1e8);
@@ -99,35 +105,60 @@ Packing generate_packing(const Container& container, const PackingOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Random random(o.seed);
   const double volume = container.volume();
-  const double r_mean = o.radii.mean, spread = o.radii.relative_spread;
-  const double r_largest = r_mean * (1.0 + spread);
+  const bool graded = !o.field.empty();
+  // The yardstick of overlaps, skins and growth: the mean radius, or a graded
+  // packing's smallest (its tolerances then hold for its finest spheres).
+  const double r_mean = graded ? o.field.smallest : o.radii.mean, spread = o.radii.relative_spread;
+  const double r_largest = (graded ? o.field.largest : r_mean) * (1.0 + spread);
   const Eigen::Vector3d extent = container.upper() - container.lower();
-  if (extent.minCoeff() < 4.0 * r_largest)
+  if (extent.minCoeff() < 4.0 * (graded ? o.field.smallest * (1.0 + spread) : r_largest))
     throw InputError("the " + container.describe() + " is too small for spheres of mean radius " +
                      format_number(r_mean) + " m: every side must be at least 2 sphere diameters.");
   const double solid_target = (1.0 - o.porosity) * volume;
-  const double expected = solid_target / (4.0 / 3.0 * kPi * r_mean * r_mean * r_mean);
-  if (expected > 5e7)
+  const double expected = solid_target / (4.0 / 3.0 * kPi * r_mean * r_mean * r_mean);  // an upper bound if graded
+  if (!graded && expected > 5e7)
     throw InputError("the packing would hold about " + format_number(std::round(expected)) +
                      " spheres: at most 50 million are allowed.");
 
-  // Radii until the solid volume reaches the target.
-  std::vector<double> R;
-  R.reserve(std::size_t(expected * 1.05) + 16);
+  // Radii (and, graded, their places) until the solid volume reaches the target.
+  std::vector<double> R, x, y, z;
   double solid = 0.0;
-  while (solid < solid_target) {
-    const double r = r_mean * (1.0 + spread * random.uniform(-1.0, 1.0));
-    R.push_back(r);
-    solid += 4.0 / 3.0 * kPi * r * r * r;
+  if (!graded) {
+    R.reserve(std::size_t(expected * 1.05) + 16);
+    while (solid < solid_target) {
+      const double r = r_mean * (1.0 + spread * random.uniform(-1.0, 1.0));
+      R.push_back(r);
+      solid += 4.0 / 3.0 * kPi * r * r * r;
+    }
+    for (std::size_t i = 0; i < R.size(); ++i) {
+      const Eigen::Vector3d c = container.sample(random);
+      x.push_back(c.x());
+      y.push_back(c.y());
+      z.push_back(c.z());
+    }
+  } else {
+    // Rejection: a uniform point is kept with probability (r_smallest/r(x))³, so the
+    // number density goes as 1/r³ and every region fills to the same solid fraction.
+    while (solid < solid_target) {
+      const Eigen::Vector3d c = container.sample(random);
+      const double local = o.field.mean_at(c);
+      if (!(local >= o.field.smallest * (1.0 - 1e-9) && local <= o.field.largest * (1.0 + 1e-9)))
+        throw InputError("the radius field gives " + format_number(local) + " m inside the container: it must stay in [" +
+                         format_number(o.field.smallest) + ", " + format_number(o.field.largest) + "] m.");
+      const double keep = std::pow(o.field.smallest / local, 3);
+      if (random.uniform(0.0, 1.0) >= keep) continue;
+      const double r = local * (1.0 + spread * random.uniform(-1.0, 1.0));
+      R.push_back(r);
+      x.push_back(c.x());
+      y.push_back(c.y());
+      z.push_back(c.z());
+      solid += 4.0 / 3.0 * kPi * r * r * r;
+      if (R.size() > std::size_t(5e7))
+        throw InputError("the graded packing would hold more than 50 million spheres: coarsen its radius field.");
+    }
   }
   const std::size_t n = R.size();
-  std::vector<double> x(n), y(n), z(n), nx(n), ny(n), nz(n), xb(n), yb(n), zb(n), ux(n, 0.0), uy(n, 0.0), uz(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d c = container.sample(random);
-    x[i] = c.x();
-    y[i] = c.y();
-    z[i] = c.z();
-  }
+  std::vector<double> nx(n), ny(n), nz(n), xb(n), yb(n), zb(n), ux(n, 0.0), uy(n, 0.0), uz(n, 0.0);
 
   double scale = std::cbrt(kStartSolidFraction / (1.0 - o.porosity));
   NeighbourLists lists;

@@ -4,6 +4,7 @@ namespace tbmdem::design {
 
 nlohmann::ordered_json cutting_scene_json(const dem::LinearCuttingOptions& o) {
   nlohmann::ordered_json s;
+  s["scene_revision"] = dem::kCuttingSceneRevision;
   s["speed_m_s"] = o.speed;
   s["paper_block"] = o.paper_block;
   s["steady_length_m"] = o.margins.steady_length;
@@ -20,6 +21,14 @@ nlohmann::ordered_json cutting_scene_json(const dem::LinearCuttingOptions& o) {
   s["sample_every"] = o.sample_every;
   s["seed"] = o.seed;
   s["safety_factor"] = o.safety_factor;
+  if (o.graded.enabled)  // absent when off: the keys of ungraded cuts stay what they were
+    s["graded_block"] = {{"fine_radius_m", o.graded.fine_radius},
+                         {"penetration_diameters", o.graded.penetration_diameters},
+                         {"coarse_radius_m", o.graded.coarse_radius},
+                         {"band_depth_m", o.graded.band_depth},
+                         {"band_side_m", o.graded.band_side},
+                         {"gradient", o.graded.gradient}};
+  if (o.spin == dem::DiscSpin::Free) s["free_spin_inertia_kg_m2"] = o.spin_inertia;
   return s;
 }
 

@@ -58,11 +58,11 @@ std::string force_history_csv(const std::vector<dem::ForceSample>& history) {
   std::ostringstream out;
   out << std::setprecision(8)
       << "pass,time_s,cutter_x_mm,normal_kN,rolling_kN,side_kN,broken_bonds,contacts,contact_dx_mm,contact_z_mm,"
-         "spin_torque_kNm\n";
+         "spin_torque_kNm,spin_rad_s\n";
   for (const auto& s : history)
     out << s.pass << ',' << s.time << ',' << s.cutter_x * 1e3 << ',' << s.normal / 1e3 << ',' << s.rolling / 1e3
         << ',' << s.side / 1e3 << ',' << s.broken_bonds << ',' << s.contacts << ',' << s.contact_dx * 1e3 << ','
-        << s.contact_z * 1e3 << ',' << s.spin_torque / 1e3 << '\n';
+        << s.contact_z * 1e3 << ',' << s.spin_torque / 1e3 << ',' << s.spin << '\n';
   return out.str();
 }
 

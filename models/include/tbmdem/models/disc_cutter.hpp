@@ -25,6 +25,12 @@ struct DiscCutter {
                                    ///< (half the ring's included edge angle; 0 = straight sides)
   double rated_load = 0.0;         ///< maximum normal load per cutter (bearing rating), N
   double max_rim_speed = 0.0;      ///< maximum rolling speed of the ring (bearing limit), m/s
+  /// Bearing and seal drag as a rolling-resistance coefficient c_b = T_b/(F R), dimensionless:
+  /// the torque that resists a free disc's spin on a linear cutting machine.
+  double bearing_rolling_resistance = kDefaultBearingRollingResistance;
+  /// Tapered roller bearings run near μ 0.002 on a bore radius of ~50 mm: T_b ≈ 0.002·F·0.05 m,
+  /// plus the seals' drag; 0.002·F·R is ~90 N·m at 200 kN on a 17-inch disc.
+  static constexpr double kDefaultBearingRollingResistance = 0.002;
 
   double radius() const { return 0.5 * diameter; }  ///< R, m
 

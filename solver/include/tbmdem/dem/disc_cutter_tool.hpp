@@ -18,6 +18,13 @@
 // p = pivot − R ẑ must be at rest: v_x x̂ + ω_y ŷ × (−R ẑ) = (v_x − R ω_y) x̂ = 0,
 // so ω_y = +v_x/R (ω along +y for a cut along +x: the top of the disc moves
 // forward, the bottom backwards). set_rolling() sets both.
+//
+// A linear cutting machine's disc is not driven: it turns freely on its bearing, the
+// rock's friction spinning it. set_free_spin() makes ω_y a degree of freedom,
+//   I dω_y/dt = T_y − T_b,   T_b = c_b·|F|·R opposing the spin,
+// T_y the rock's moment on the disc about its axle, |F| the rock's force on it, c_b the
+// bearing's rolling-resistance coefficient: Coulomb-like, the bearing holds the disc
+// still while |T_y| ≤ T_b and never reverses its spin (advance()).
 
 #include "tbmdem/dem/boundary.hpp"
 #include "tbmdem/dem/disc_cutter_profile.hpp"
@@ -53,11 +60,28 @@ class DiscCutterTool final : public Boundary {
   /// Spin ω_y that makes the lowest point roll without slip at translation speed
   /// v_x (m/s) along +x: ω_y = v_x/R, rad/s.
   double rolling_spin(double speed_x) const { return speed_x / radius(); }
-  /// Sets the pivot's velocity (m/s) and the rolling spin ω = (0, v_x/R, 0).
+  /// Sets the pivot's velocity (m/s) and the rolling spin ω = (0, v_x/R, 0) (the
+  /// start of a free disc's spin too).
   void set_rolling(const Eigen::Vector3d& velocity);
+
+  /// The spin about the axle becomes free: `inertia` kg·m² about the axle (> 0), the
+  /// bearing's rolling-resistance coefficient c_b = T_b/(|F| R) (≥ 0).
+  void set_free_spin(double inertia, double bearing_coefficient);
+  bool free_spin() const { return spin_inertia_ > 0.0; }
+  double spin_inertia() const { return spin_inertia_; }
+  /// The bearing's torque for the rock's present load, N·m (T_b = c_b·|F|·R).
+  double bearing_torque() const { return bearing_coefficient_ * loads().force.norm() * radius(); }
+  /// Moves the pivot; a free disc's spin follows the rock's moment and the bearing.
+  void advance(double dt) override;
+
+  /// I of the ring about its axle, kg·m²: the profile's solid of revolution from the
+  /// hub to the rim in steel (7850 kg/m³); the hub and bearing are left out.
+  static double ring_inertia(const DiscCutterProfile& profile);
 
  private:
   DiscCutterProfile profile_;
+  double spin_inertia_ = 0.0;  // kg·m²; 0: the spin is prescribed
+  double bearing_coefficient_ = 0.0;
 };
 
 }  // namespace tbmdem::dem

@@ -21,11 +21,17 @@
 #include <string>
 #include <vector>
 
+#include "tbmdem/dem/cutting_block.hpp"
 #include "tbmdem/dem/platen_loading.hpp"
 #include "tbmdem/dem/simulation.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
 
 namespace tbmdem::dem {
+
+/// Changes whenever the same options make a different cut (part of every cut's identity,
+/// so no checkpoint or cached result of an older scene is ever taken for a new one).
+/// 2: loose grains left out of the block; each pass starts with the rim clear of the tallest sphere.
+inline constexpr int kCuttingSceneRevision = 2;
 
 /// Margins of the scene-sized block, m (0 picks the default named beside it).
 struct BlockMargins {
@@ -58,6 +64,12 @@ struct CuttingCheckpointing {
   std::uint64_t stop_after_step = 0; ///< tests: checkpoint and stop at the first sample past this step (0: never)
 };
 
+/// How the disc turns about its axle.
+enum class DiscSpin {
+  Prescribed,  ///< ω = v/R: rolling without slip, whatever the rock does (the moment that holds it is reported)
+  Free,        ///< on its bearing, spun by the rock's friction against the bearing's drag (a linear cutting machine)
+};
+
 struct LinearCuttingOptions {
   double spacing = 0.08;        ///< S, m
   double penetration = 0.006;   ///< p, m
@@ -65,6 +77,9 @@ struct LinearCuttingOptions {
   bool paper_block = false;     ///< the paper's fixed 0.4 × 0.2 × 0.05 m block instead of a scene-sized one
   BlockMargins margins{};
   FixedBlock paper{};
+  GradedBlock graded{};         ///< fine spheres only in the cutting band (off: the material's radius throughout)
+  DiscSpin spin = DiscSpin::Prescribed;
+  double spin_inertia = 0.0;    ///< free spin: kg·m² about the axle; 0: the steel ring of the cutter's profile
   double cutter_youngs_modulus = 0.0;  ///< cutter–sphere contact E, Pa; 0: the rock's bond E_c
   double cutter_friction = 0.3;        ///< cutter–sphere friction (steel on rock)
   bool gravity = true;
@@ -106,15 +121,17 @@ struct ForceSample {
   double contact_dx;    ///< force-weighted mean contact point, x relative to the lowest point, m
   double contact_z;     ///< its height, m (the rock's top is z = 0)
   /// T_y, N·m: the rock's moment on the disc about its axle (mean over the sample's steps).
-  /// The spin is prescribed (ω = v/R), so this is what holds it there; a free disc has none.
+  /// A prescribed spin (ω = v/R) is held there by it; a free disc's balances its bearing and inertia.
   double spin_torque;
+  double spin;          ///< ω_y, rad/s (mean over the sample's steps): v/R when prescribed
 };
 
 struct PassResult {
   ForceStatistics normal, rolling, side;
-  /// F_R − T_y/R, N: the rolling force that alone would do the cutter's work, i.e. with the
-  /// prescribed spin's share (T_y·ω = T_y·v/R) added — what a free-rolling disc's load cell
-  /// would read if the rock responded alike. Its integral over a pass is the cutter's work.
+  /// F_R − T_y·ω/v, N: the rolling force that alone would do the cutter's work, i.e. with the
+  /// spin's share (T_y·ω; ω = v/R when prescribed) added — for a prescribed spin, what a
+  /// free-rolling disc's load cell would read if the rock responded alike. Its integral over
+  /// a pass is the cutter's work.
   ForceStatistics rolling_equivalent;
   double steady_from = 0.0, steady_to = 0.0;  ///< x of the cutter's lowest point, m
   std::size_t steady_samples = 0;
@@ -123,6 +140,10 @@ struct PassResult {
   double excavated_volume = 0.0;       ///< m³ of spheres that lost their last bond during the pass
   double specific_energy_by_volume = 0.0;  ///< work / excavated volume, J/m³
   std::size_t broken_bonds_tension = 0, broken_bonds_shear = 0;
+  /// Bonds the pass broke outside the cutting band (both grooves and the ridge, widened by
+  /// the band's side margin, down to its depth; CuttingBlockGeometry::in_band): damage
+  /// the cut should not reach.
+  std::size_t broken_bonds_outside_band = 0;
   std::size_t detached_particles = 0;
   std::size_t steps = 0;
   double wall_seconds = 0.0;
@@ -142,6 +163,9 @@ struct LinearCuttingResult {
   std::size_t particles = 0, bonds = 0, steps = 0;
   double block_length = 0.0, block_width = 0.0, block_depth = 0.0;  ///< m
   double first_cut_y = 0.0, second_cut_y = 0.0;                        ///< m
+  CuttingBlockGeometry geometry;  ///< the block, its cut lines and cutting band
+  BlockZones zones;               ///< sphere counts by radius zone (graded blocks)
+  std::size_t loose_removed = 0;  ///< spheres no bond would hold, left out of the block
   double time_step = 0.0, wall_seconds = 0.0, packing_seconds = 0.0;
   /// Process CPU seconds of the run, all threads (cpu_time.hpp); a resumed run counts the
   /// time before its checkpoint too. Meaningful when nothing else runs in the process.

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,12 +29,26 @@ struct RadiusDistribution {
   void validate() const;
 };
 
+/// A mean radius that varies through the container (a graded packing: fine spheres
+/// where a scene needs detail, coarse ones elsewhere). Centres are drawn with a number
+/// density ∝ 1/r(x)³, so the solid fraction is the same everywhere, and each sphere
+/// takes r(x)·(1 ± spread) at the place it was drawn; the field should change slowly
+/// (|∇r| well below 1) so that neighbours differ little in size.
+struct RadiusField {
+  std::function<double(const Eigen::Vector3d&)> mean_at;  ///< m, at a point of the container
+  double smallest = 0.0;  ///< the least value of mean_at in the container, m
+  double largest = 0.0;   ///< the greatest, m
+  bool empty() const { return !mean_at; }
+  void validate() const;
+};
+
 struct PackingOptions {
-  RadiusDistribution radii;
+  RadiusDistribution radii;      ///< mean and spread; with a field, only the spread is used
   double porosity = 0.40;        ///< target 1 − V_spheres/V_container, in [0.3, 0.9]
   std::uint64_t seed = 1;
   double overlap_tolerance = 1e-3;  ///< relax until max overlap < this × mean radius, then scale it away
   std::size_t max_sweeps = 60000;   ///< Jacobi sweeps at most
+  RadiusField field;                ///< set: a graded packing (radii.mean is then unused)
   void validate() const;
 };
 
