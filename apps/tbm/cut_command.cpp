@@ -87,7 +87,7 @@ int run_cut(const std::vector<std::string>& args) {
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   double time_step_safety = 0.0, local_damping = 0.0;
   double fine_radius_mm = 0.0, coarse_radius_mm = 0.0, band_depth_mm = 0.0, fine_diameters = 3.0;
-  bool graded = false, free_disc = false;
+  bool graded = false, free_disc = false, at_rest = false;
   double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
@@ -118,6 +118,9 @@ int run_cut(const std::vector<std::string>& args) {
       ("free-disc", po::bool_switch(&free_disc),
        "the disc turns freely on its bearing, spun by the rock (bearing_rolling_resistance of the cutter file), "
        "instead of the prescribed rolling spin v/R")
+      ("at-rest", po::bool_switch(&at_rest),
+       "no cut: build the block as the cut would, bond it and leave it without the cutter, with the cut's damping "
+       "and gravity, for the time both passes take; report broken bonds, ejected spheres and the fastest sphere")
       ("graded", po::bool_switch(&graded),
        "a graded block: fine spheres only in the cutting band (both grooves and the ridge, p beyond them, down "
        "to the band depth), growing to the coarse radius away from it")
@@ -235,6 +238,49 @@ int run_cut(const std::vector<std::string>& args) {
                  "above %.2f v* the forces grow with the speed (docs/cut-shortcuts.md), so they overstate the "
                  "quasi-static forces.\n",
                  o.speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(), kQuasiStaticSpeedNumber);
+
+  if (at_rest) {
+    if (resume || vm.count("vtk-every-mm"))
+      throw InputError("--at-rest runs no cut: it takes neither --resume nor --vtk-every-mm.");
+    o.checkpoint = {};
+    tbb::task_arena arena(threads);
+    BlockAtRest rest;
+    arena.execute([&] { rest = run_block_at_rest(material, cutter.value, o); });
+    nlohmann::ordered_json j;
+    j["material"] = dem.name;
+    j["preset"] = preset.name;
+    j["spacing_mm"] = spacing_mm;
+    j["penetration_mm"] = penetration_mm;
+    j["local_damping"] = o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
+    j["graded"] = o.graded.enabled;
+    j["particles"] = rest.spheres;
+    j["bonds"] = rest.bonds;
+    j["simulated_seconds"] = rest.simulated_seconds;
+    j["steps"] = rest.steps;
+    j["broken_bonds"] = rest.broken_bonds;
+    j["ejected_particles"] = rest.ejected;
+    j["max_speed_m_s"] = rest.max_speed;
+    j["kinetic_energy_J"] = rest.kinetic_energy;
+    j["fastest_bonds"] = rest.fastest_bonds;
+    j["stands"] = rest.broken_bonds == 0 && rest.ejected == 0;
+    if (!out_dir.empty()) {
+      std::filesystem::create_directories(out_dir);
+      write_file_atomically(std::filesystem::path(out_dir) / "at_rest.json", j.dump(2) + "\n");
+    }
+    if (json) {
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "tbm cut --at-rest: " << material.law->name() << " material " << dem.name << ", block of S "
+                << table_number(spacing_mm) << " / p " << table_number(penetration_mm) << " mm, " << rest.spheres
+                << " spheres, " << rest.bonds << " bonds, left " << table_number(rest.simulated_seconds, 3)
+                << " s without the cutter (" << rest.steps << " steps, local damping "
+                << table_number(o.local_damping >= 0.0 ? o.local_damping : material.local_damping, 3) << "): "
+                << rest.broken_bonds << " bonds broken, " << rest.ejected << " spheres ejected, fastest sphere "
+                << table_number(rest.max_speed * 1e3, 3) << " mm/s (" << rest.fastest_bonds << " bonds) — "
+                << (rest.broken_bonds == 0 && rest.ejected == 0 ? "it stands" : "it does NOT stand") << "\n";
+    }
+    return rest.broken_bonds == 0 && rest.ejected == 0 ? kExitOk : kExitSimulation;
+  }
 
   // The CSM model for the same case (the zero-cost cross-check).
   models::CuttingGeometry geometry;

@@ -11,7 +11,7 @@ constexpr double from_GPa(double GPa) { return GPa * 1e9; }
 constexpr double to_GPa(double Pa) { return Pa / 1e9; }
 
 // Ranges: wide enough for any rock model, narrow enough to catch a wrong unit.
-const std::array<QuantityField<DemMaterial>, 15> kFields{{
+const std::array<QuantityField<DemMaterial>, 16> kFields{{
     {"bond_youngs_modulus_GPa", "bond modulus E_c", &DemMaterial::bond_youngs_modulus, from_GPa, to_GPa, 0.01,
      2000.0, true, true},
     {"stiffness_ratio", "bond stiffness ratio k_t/k_n", &DemMaterial::stiffness_ratio, units::identity,
@@ -28,6 +28,8 @@ const std::array<QuantityField<DemMaterial>, 15> kFields{{
      &DemMaterial::bond_moment_factor, units::identity, units::identity, 0.0, 1.0, true, true, true, 1.0},
     {"friction", "contact friction coefficient μ", &DemMaterial::friction, units::identity, units::identity, 0.0,
      10.0, true, true},
+    {"rolling_friction", "rolling-resistance coefficient μ_r of unbonded contacts (parallel-bond law)",
+     &DemMaterial::rolling_friction, units::identity, units::identity, 0.0, 1.0, true, true, true, 0.0},
     {"density_kg_m3", "sphere density", &DemMaterial::density, units::identity, units::identity, 100.0, 30000.0,
      true, true},
     {"damping_ratio", "contact damping (fraction of critical)", &DemMaterial::damping_ratio, units::identity,

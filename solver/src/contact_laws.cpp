@@ -40,6 +40,7 @@ void CoulombContact::validate(const std::string& prefix) const {
   require_positive(prefix + "youngs_modulus (Pa)", youngs_modulus);
   require_in_range(prefix + "stiffness_ratio (k_t/k_n)", stiffness_ratio, 0.0, 1.0);
   require_in_range(prefix + "friction", friction, 0.0, 100.0);
+  require_in_range(prefix + "rolling_friction (rolling-resistance coefficient)", rolling_friction, 0.0, 1.0);
 }
 
 void NormalViscousDamping::validate(const std::string& prefix) const {
@@ -119,7 +120,8 @@ const std::map<std::string, Factory>& registry() {
                            r.get("tensile_strength_Pa"),    r.get("shear_strength_Pa"),
                            r.get_or("bond_friction_coefficient", 0.0), r.get_or("bond_radius_factor", 1.0),
                            r.get_or("bond_moment_factor", 1.0)};
-         const CoulombContact contact = read_contact(r, bond.youngs_modulus, bond.stiffness_ratio);
+         CoulombContact contact = read_contact(r, bond.youngs_modulus, bond.stiffness_ratio);
+         contact.rolling_friction = r.get_or("rolling_friction", 0.0);  // its pairs keep a rotation state
          const NormalViscousDamping damping{r.get_or("damping_ratio", 0.0)};
          r.finish();
          return make_validated("parallel-bond", ParallelBondKernel{bond, contact, damping});

@@ -49,8 +49,10 @@ double distance_from_band(const CuttingBlockGeometry& b, const Eigen::Vector3d& 
   return std::sqrt(dy * dy + dz * dz);
 }
 
-/// Spheres with at least one neighbour within the bond range (they will carry a bond).
-std::vector<bool> reached_by_a_bond(const Packing& packing, double range) {
+/// The spheres that keep at least `fewest` bonds among themselves: every sphere with
+/// fewer neighbours within the bond range is left out, which can leave a neighbour short
+/// in turn, so they are peeled until none is (the k-core of the bond graph).
+std::vector<bool> held_by_bonds(const Packing& packing, double range, std::uint32_t fewest) {
   const std::size_t n = packing.size();
   std::vector<double> x(n), y(n), z(n);
   double r_max = 0.0;
@@ -60,18 +62,30 @@ std::vector<bool> reached_by_a_bond(const Packing& packing, double range) {
     z[i] = packing.centres[i].z();
     r_max = std::max(r_max, packing.radii[i]);
   }
-  std::vector<bool> bonded(n, false);
-  if (n == 0) return bonded;
+  std::vector<bool> held(n, true);
+  if (n == 0) return held;
   CellGrid grid;
   grid.build(x.data(), y.data(), z.data(), n, 2.0 * range * r_max);
+  std::vector<std::vector<std::uint32_t>> neighbours(n);
   for (std::size_t i = 0; i < n; ++i)
     grid.for_each_near(grid.cell_of_particle(std::uint32_t(i)), [&](std::uint32_t j) {
-      if (j == i || bonded[i]) return;
+      if (j == i) return;
       const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
       const double reach = range * (packing.radii[i] + packing.radii[j]);
-      if (dx * dx + dy * dy + dz * dz < reach * reach) bonded[i] = true;
+      if (dx * dx + dy * dy + dz * dz < reach * reach) neighbours[i].push_back(j);
     });
-  return bonded;
+  std::vector<std::uint32_t> bonds(n), short_of_bonds;
+  for (std::size_t i = 0; i < n; ++i) {
+    bonds[i] = std::uint32_t(neighbours[i].size());
+    if (bonds[i] < fewest) short_of_bonds.push_back(std::uint32_t(i)), held[i] = false;
+  }
+  while (!short_of_bonds.empty()) {  // the order of peeling does not change the core
+    const std::uint32_t i = short_of_bonds.back();
+    short_of_bonds.pop_back();
+    for (const std::uint32_t j : neighbours[i])
+      if (held[j] && --bonds[j] < fewest) held[j] = false, short_of_bonds.push_back(j);
+  }
+  return held;
 }
 }  // namespace
 
@@ -142,7 +156,11 @@ CuttingBlock make_cutting_block(const LabMaterial& material, const models::DiscC
   for (std::size_t k = 0; k < box.size(); ++k)
     if (box.centres[k].z() <= 0.0) carved.centres.push_back(box.centres[k]), carved.radii.push_back(box.radii[k]);
   if (material.law->can_bond()) {
-    const std::vector<bool> held = reached_by_a_bond(carved, material.assembly.bond_range);
+    // A bond without moments holds a sphere at one point: with one or two bonds it rolls
+    // about them (about the contact, or the line through both) with no spring stretched,
+    // and under gravity it rolls off. Three hold it; a moment-carrying bond holds it alone.
+    const std::uint32_t fewest = material.law->carries_moments() ? 1u : 3u;
+    const std::vector<bool> held = held_by_bonds(carved, material.assembly.bond_range, fewest);
     Packing kept;
     for (std::size_t k = 0; k < carved.size(); ++k) {
       if (held[k]) {
@@ -238,10 +256,19 @@ BlockAtRest run_block_at_rest(const LabMaterial& material, const models::DiscCut
   r.steps = sim.step();
   r.broken_bonds = sim.bond_counts().broken();
   r.ejected = sim.statistics().ejected;
+  std::vector<std::uint32_t> bonds(sim.size(), 0);
+  const auto& pairs = sim.pairs();
+  const auto& id = sim.particles().id;
+  for (std::size_t q = 0; q < pairs.size(); ++q)
+    if (pairs.bonded[q]) ++bonds[id[pairs.i[q]]], ++bonds[id[pairs.j[q]]];
   for (std::size_t i = 0; i < sim.size(); ++i) {
     if (sim.motion(i) != Motion::Free) continue;
     const double v = sim.velocity(i).norm();
-    r.max_speed = std::max(r.max_speed, v);
+    if (v > r.max_speed) {
+      r.max_speed = v;
+      r.fastest_position = sim.position(i);
+      r.fastest_bonds = bonds[i];
+    }
     r.kinetic_energy += 0.5 * sim.mass(i) * v * v;
   }
   return r;

@@ -19,6 +19,9 @@ ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   if (!parallel && m.bond_moment_factor != 1.0)
     throw InputError(name + ": bond_moment_factor = " + format_number(m.bond_moment_factor) +
                      " is not allowed with law " + m.law + ": it must be 1 unless the law is parallel-bond.");
+  if (!parallel && m.rolling_friction != 0.0)
+    throw InputError(name + ": rolling_friction = " + format_number(m.rolling_friction) + " is not allowed with law " +
+                     m.law + ": it must be 0 unless the law is parallel-bond (whose pairs keep a rotation state).");
   LawParameters parameters{{"youngs_modulus_Pa", m.bond_youngs_modulus},
                            {"stiffness_ratio", m.stiffness_ratio},
                            {"friction", m.friction},
@@ -31,6 +34,7 @@ ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   if (parallel) {
     parameters["bond_radius_factor"] = m.bond_radius_factor;
     parameters["bond_moment_factor"] = m.bond_moment_factor;
+    parameters["rolling_friction"] = m.rolling_friction;
   }
   return tbmdem::dem::make_contact_law(m.law, parameters);
 }

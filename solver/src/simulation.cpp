@@ -710,7 +710,21 @@ void Simulation::check_divergence() const {
   const double critical = stats_.min_critical_time_step > 0.0 ? stats_.min_critical_time_step : dt_critical_;
   std::ostringstream m;
   m << "the simulation diverged at step " << step_ + 1 << " (t = " << format_number(time_ + dt_) << " s): sphere "
-    << sphere << ' ' << what.str() << ". Likely cause: ";
+    << sphere << ' ' << what.str();
+  {  // where it is and what it touches, to find the cause
+    const std::uint32_t i = slot_of_sphere_[sphere];
+    m << " (at " << format_number(p.x[i]) << ", " << format_number(p.y[i]) << ", " << format_number(p.z[i])
+      << " m";
+    for (std::size_t q = 0; q < boundary_pairs_.size(); ++q)
+      if (boundary_pairs_.particle[q] == i)
+        m << "; near boundary " << boundaries_[boundary_pairs_.boundary[q]]->name() << ", force "
+          << format_number(std::sqrt(boundary_pairs_.fx[q] * boundary_pairs_.fx[q] +
+                                     boundary_pairs_.fy[q] * boundary_pairs_.fy[q] +
+                                     boundary_pairs_.fz[q] * boundary_pairs_.fz[q]))
+          << " N";
+    m << ")";
+  }
+  m << ". Likely cause: ";
   if (dt_ > critical)
     m << "the time step " << format_number(dt_) << " s is above the critical step " << format_number(critical)
       << " s (safety factor " << format_number(dt_ / critical) << "): the safety factor must be at most 1.";

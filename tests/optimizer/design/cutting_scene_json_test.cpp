@@ -16,7 +16,7 @@ TEST(CuttingSceneJson, NamesEverySettingInAFixedOrder) {
   const auto j = cutting_scene_json(LinearCuttingOptions{});
   std::vector<std::string> keys;
   for (const auto& item : j.items()) keys.push_back(item.key());
-  const std::vector<std::string> expected = {"speed_m_s", "paper_block", "steady_length_m", "exit_margin_m",
+  const std::vector<std::string> expected = {"scene_revision", "speed_m_s", "paper_block", "steady_length_m", "exit_margin_m",
                                              "side_margin_m", "below_margin_m", "paper_block_m",
                                              "cutter_youngs_modulus_Pa", "cutter_friction", "gravity",
                                              "local_damping", "sleeping", "second_pass", "sample_every", "seed",
@@ -24,6 +24,7 @@ TEST(CuttingSceneJson, NamesEverySettingInAFixedOrder) {
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["speed_m_s"], LinearCuttingOptions{}.speed);
   EXPECT_EQ(j["paper_block_m"].size(), 3u);
+  EXPECT_EQ(j["scene_revision"], tbmdem::dem::kCuttingSceneRevision);
 }
 
 TEST(CuttingSceneJson, EveryResultDecidingSettingChangesTheText) {
@@ -45,9 +46,31 @@ TEST(CuttingSceneJson, EveryResultDecidingSettingChangesTheText) {
       {"sample every", [](auto& o) { o.sample_every = 10; }},
       {"seed", [](auto& o) { o.seed = 2; }},
       {"safety factor", [](auto& o) { o.safety_factor = 0.8; }},
+      {"graded block", [](auto& o) { o.graded.enabled = true; }},
+      {"free disc", [](auto& o) { o.spin = tbmdem::dem::DiscSpin::Free; }},
   };
   for (const auto& [name, change] : changes) {
     LinearCuttingOptions o;
+    change(o);
+    EXPECT_NE(cutting_scene_json(o).dump(), base) << name;
+  }
+}
+
+// Every setting of a graded block is part of its identity too.
+TEST(CuttingSceneJson, EveryGradedBlockSettingChangesTheText) {
+  LinearCuttingOptions graded;
+  graded.graded.enabled = true;
+  const std::string base = cutting_scene_json(graded).dump();
+  const std::vector<std::pair<const char*, std::function<void(LinearCuttingOptions&)>>> changes = {
+      {"fine radius", [](auto& o) { o.graded.fine_radius = 1e-3; }},
+      {"diameters per p", [](auto& o) { o.graded.penetration_diameters = 2.0; }},
+      {"coarse radius", [](auto& o) { o.graded.coarse_radius = 4e-3; }},
+      {"band depth", [](auto& o) { o.graded.band_depth = 0.02; }},
+      {"band side", [](auto& o) { o.graded.band_side = 0.01; }},
+      {"gradient", [](auto& o) { o.graded.gradient = 0.1; }},
+  };
+  for (const auto& [name, change] : changes) {
+    LinearCuttingOptions o = graded;
     change(o);
     EXPECT_NE(cutting_scene_json(o).dump(), base) << name;
   }

@@ -25,6 +25,7 @@ struct DemMaterial {
   double bond_radius_factor = 1.0;   ///< λ of a parallel-bond bond: bond radius λ·r_min (optional key, 1 otherwise)
   double bond_moment_factor = 1.0;   ///< β of a parallel-bond bond: share of its moments in the strength (optional, 1)
   double friction = 0.0;             ///< μ of unbonded contacts (eq. 17)
+  double rolling_friction = 0.0;     ///< μ_r of unbonded contacts: rolling resistance (parallel-bond law; optional, 0)
   double density = 0.0;              ///< sphere density, kg/m³
   double damping_ratio = 0.0;        ///< contact damping, fraction of critical
   double local_damping = 0.0;        ///< Cundall α of the quasi-static lab tests

@@ -89,6 +89,9 @@ struct ContactKernel {
     const double kt = (b ? bond.stiffness_ratio : contact.stiffness_ratio) * kn;
     if constexpr (kCarriesMoment) {
       if (b) return {kn, kt, Bond::bending_stiffness(kn, radius), Bond::twisting_stiffness(kt, radius)};
+      // An unbonded contact's rolling spring resists relative rotation like bending does.
+      if (contact.rolling_friction > 0.0)
+        return {kn, kt, contact.rolling_stiffness(kn, CoulombContact::rolling_radius(contact_radius, length)), 0.0};
     }
     return {kn, kt};
   }
@@ -147,16 +150,28 @@ struct ContactKernel {
 
     // A moment-carrying bond: bending θ_b follows the pair like u_t, twist θ_t is
     // about n; M on i = k_b·θ_b + k_tw·θ_t·n.
+    // An unbonded contact of such a law with rolling friction keeps θ_b as its rolling
+    // rotation θ_r: M_r = k_r θ_r, capped at μ_r R_r |F_n| (the cap rescales θ_r, as slip
+    // rescales u_t).
     double mbx = 0.0, mby = 0.0, mbz = 0.0, mt = 0.0, kb = 0.0, ktw = 0.0;
     if constexpr (kCarriesMoment) {
-      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded, dt, bx, by, bz);
+      const bool rolling = !bonded && touching && contact.rolling_friction > 0.0;
+      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded || rolling, dt, bx, by, bz);
       twist = bonded ? twist + w_n * dt : 0.0;
-      kb = Bond::bending_stiffness(kn, bond_radius);
+      const double r_r = CoulombContact::rolling_radius(in.contact_radius, in.radius_sum);
+      kb = bonded ? Bond::bending_stiffness(kn, bond_radius) : contact.rolling_stiffness(kn, r_r);
       ktw = Bond::twisting_stiffness(kt, bond_radius);
+      const double m2 = kb * kb * (bx * bx + by * by + bz * bz);
+      const double m_limit = contact.rolling_friction * r_r * std::max(-f_elastic, 0.0);
+      const bool capped = rolling && m2 > m_limit * m_limit;
+      const double keep = capped ? m_limit / std::max(std::sqrt(m2), kTinyForce) : 1.0;
+      bx *= keep;
+      by *= keep;
+      bz *= keep;
       mbx = kb * bx;
       mby = kb * by;
       mbz = kb * bz;
-      mt = ktw * twist;
+      mt = bonded ? ktw * twist : 0.0;
     }
     out.mx = mbx + mt * in.nx;
     out.my = mby + mt * in.ny;
@@ -199,8 +214,10 @@ struct ContactKernel {
     double springs = 0.5 * kt * (ux * ux + uy * uy + uz * uz);
     if constexpr (kCarriesMoment) {
       const double radius = area_radius(in.contact_radius, bonded);
-      springs += 0.5 * Bond::bending_stiffness(kn, radius) * (bx * bx + by * by + bz * bz) +
-                 0.5 * Bond::twisting_stiffness(kt, radius) * twist * twist;
+      const double kb = bonded ? Bond::bending_stiffness(kn, radius)
+                               : contact.rolling_stiffness(kn, CoulombContact::rolling_radius(in.contact_radius,
+                                                                                               in.radius_sum));
+      springs += 0.5 * kb * (bx * bx + by * by + bz * bz) + 0.5 * Bond::twisting_stiffness(kt, radius) * twist * twist;
     } else {
       (void)twist, (void)bx, (void)by, (void)bz;
     }

@@ -62,7 +62,7 @@ struct CuttingBlock {
   CuttingBlockGeometry geometry;
   std::vector<SphereSpec> spheres;  ///< base spheres Fixed, the rest Free
   BlockZones zones;
-  std::size_t loose_removed = 0;    ///< spheres the bonds would not hold (no neighbour within bond range), left out
+  std::size_t loose_removed = 0;    ///< spheres the bonds would not hold, left out (see make_cutting_block)
   double packing_seconds = 0.0;
   double surface_radius = 0.0;      ///< mean radius of the spheres the cutter meets, m
   double highest_cap = 0.0;         ///< top of the highest sphere above the top face z = 0, m
@@ -72,8 +72,10 @@ struct CuttingBlock {
 CuttingBlockGeometry cutting_block_geometry(const LinearCuttingOptions& options, const models::DiscCutter& cutter);
 
 /// Packs, carves and fixes the block's base. A bonding law's block leaves out the
-/// spheres that no bond would reach (loose grains in pores or on the surface: no rock
-/// holds them, and under gravity they roll off the block).
+/// spheres its bonds would not hold: with no bond (loose grains in pores or on the
+/// surface), or, for bonds without moments, fewer than three (a sphere bonded at one or
+/// two points rolls about them with no spring stretched). No rock holds them, and under
+/// gravity they roll off the block.
 CuttingBlock make_cutting_block(const LabMaterial& material, const models::DiscCutter& cutter,
                                 const LinearCuttingOptions& options);
 
@@ -101,6 +103,8 @@ struct BlockAtRest {
   std::size_t broken_bonds = 0;
   std::uint64_t ejected = 0;
   double max_speed = 0.0;        ///< the fastest free sphere at the end, m/s
+  Eigen::Vector3d fastest_position = Eigen::Vector3d::Zero();  ///< where it is, m
+  std::uint32_t fastest_bonds = 0;  ///< the bonds it still has
   double kinetic_energy = 0.0;   ///< J at the end
   double simulated_seconds = 0.0;
   std::uint64_t steps = 0;
