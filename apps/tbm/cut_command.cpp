@@ -87,7 +87,7 @@ int run_cut(const std::vector<std::string>& args) {
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   double time_step_safety = 0.0, local_damping = 0.0;
   double fine_radius_mm = 0.0, coarse_radius_mm = 0.0, band_depth_mm = 0.0, fine_diameters = 3.0;
-  bool graded = false, free_disc = false, at_rest = false;
+  bool graded = false, free_disc = false, at_rest = false, single_pass = false;
   double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
@@ -118,6 +118,8 @@ int run_cut(const std::vector<std::string>& args) {
       ("free-disc", po::bool_switch(&free_disc),
        "the disc turns freely on its bearing, spun by the rock (bearing_rolling_resistance of the cutter file), "
        "instead of the prescribed rolling spin v/R")
+      ("single-pass", po::bool_switch(&single_pass),
+       "the first (unrelieved) pass only: a quick screen; the relieved force at spacing S needs both passes")
       ("at-rest", po::bool_switch(&at_rest),
        "no cut: build the block as the cut would, bond it and leave it without the cutter, with the cut's damping "
        "and gravity, for the time both passes take; report broken bonds, ejected spheres and the fastest sphere")
@@ -177,6 +179,7 @@ int run_cut(const std::vector<std::string>& args) {
     o.local_damping = local_damping;
   }
   if (free_disc) o.spin = DiscSpin::Free;
+  o.second_pass = !single_pass;
   const bool graded_flags = vm.count("fine-radius-mm") || vm.count("coarse-radius-mm") || vm.count("band-depth-mm") ||
                             !vm["fine-diameters-per-p"].defaulted();
   if (graded_flags && !graded)
@@ -302,7 +305,9 @@ int run_cut(const std::vector<std::string>& args) {
   if (show_progress) std::fprintf(stderr, "\n");
   if (!checkpoint_file.empty()) std::filesystem::remove(checkpoint_file);  // the cut is complete
 
-  nlohmann::ordered_json j = pass_json(r.pass2);
+  // The reported pass: the relieved one (the force at spacing S), or the only one.
+  nlohmann::ordered_json j = pass_json(single_pass ? r.pass1 : r.pass2);
+  j["reported_pass"] = single_pass ? 1 : 2;
   j["pass1"] = pass_json(r.pass1);
   j["spacing_mm"] = spacing_mm;
   j["penetration_mm"] = penetration_mm;
@@ -317,6 +322,7 @@ int run_cut(const std::vector<std::string>& args) {
   j["gravity"] = o.gravity;
   j["local_damping"] = o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
   j["free_disc"] = o.spin == DiscSpin::Free;
+  j["single_pass"] = single_pass;
   j["graded"] = o.graded.enabled;
   j["zones"] = {{"fine", r.zones.fine},
                 {"graded", r.zones.graded},
@@ -391,6 +397,7 @@ int run_cut(const std::vector<std::string>& args) {
   out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";
   auto line = [&](const std::string& name, double a, double b, double c_value, const std::string& unit) {
     auto cell = [](double v) { return std::isnan(v) ? std::string("—") : table_number(v); };  // — : undefined
+    if (single_pass) b = std::nan("");  // no second pass was cut
     out << "  " << pad(name, 28) << pad(cell(a), 12, true) << pad(cell(b), 12, true)
         << pad(std::isnan(c_value) ? "" : table_number(c_value), 12, true) << "  " << unit << "\n";
   };

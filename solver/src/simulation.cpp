@@ -714,15 +714,20 @@ void Simulation::check_divergence() const {
   {  // where it is and what it touches, to find the cause
     const std::uint32_t i = slot_of_sphere_[sphere];
     m << " (at " << format_number(p.x[i]) << ", " << format_number(p.y[i]) << ", " << format_number(p.z[i])
-      << " m";
+      << " m, from " << format_number(p.x[i] - dt_ * p.vx[i]) << ", " << format_number(p.y[i] - dt_ * p.vy[i])
+      << ", " << format_number(p.z[i] - dt_ * p.vz[i]) << " m; force on it "
+      << format_number(std::sqrt(p.fx[i] * p.fx[i] + p.fy[i] * p.fy[i] + p.fz[i] * p.fz[i])) << " N";
     for (std::size_t q = 0; q < boundary_pairs_.size(); ++q)
       if (boundary_pairs_.particle[q] == i)
-        m << "; near boundary " << boundaries_[boundary_pairs_.boundary[q]]->name() << ", force "
+        m << "; near boundary " << boundaries_[boundary_pairs_.boundary[q]]->name() << ", its force "
           << format_number(std::sqrt(boundary_pairs_.fx[q] * boundary_pairs_.fx[q] +
                                      boundary_pairs_.fy[q] * boundary_pairs_.fy[q] +
                                      boundary_pairs_.fz[q] * boundary_pairs_.fz[q]))
-          << " N";
-    m << ")";
+          << " N at " << format_number(boundary_pairs_.cx[q]) << ", " << format_number(boundary_pairs_.cy[q]) << ", "
+          << format_number(boundary_pairs_.cz[q]) << " m";
+    std::size_t touching = 0;
+    for (std::size_t q = 0; q < pairs_.size(); ++q) touching += (pairs_.i[q] == i || pairs_.j[q] == i) ? 1 : 0;
+    m << "; " << touching << " listed sphere pairs)";
   }
   m << ". Likely cause: ";
   if (dt_ > critical)

@@ -18,10 +18,10 @@ namespace {
 constexpr double kEc = 60e9, kSigma = 30e6, kTau = 60e6, kFriction = 0.5, kDamping = 0.05;
 constexpr double kUnbreakable = 1e15;
 
-LabMaterial material(double ec, double ratio, double sigma, double tau) {
+LabMaterial material(double ec, double ratio, double sigma, double tau, double radius = 2.7e-3) {
   LabMaterial m;
   m.law = make_elastic_brittle_law({ec, ratio, sigma, tau}, {ec, ratio, kFriction}, {kDamping});
-  m.assembly.radii = {2.7e-3, 0.1};
+  m.assembly.radii = {radius, 0.1};
   m.local_damping = 0.7;
   return m;
 }
@@ -93,6 +93,29 @@ TEST(LabScaling, ElasticSpecimenGivesTheSameModulusInUcsAndBrazilianSetUps) {
   std::printf("E_ucs = %.3f GPa (nu %.4f), E_brazilian = %.3f GPa, ratio %.4f\n", u.youngs_modulus / 1e9,
               u.poisson_ratio, e_bz / 1e9, e_bz / u.youngs_modulus);
   EXPECT_NEAR(e_bz / u.youngs_modulus, 1.0, 0.05);
+}
+
+// One set of micro-parameters at every radius a graded cutting block uses: k_n = E_c·A/L0
+// and strengths σ_b·A with A = π r_min² make the law resolution-independent, so a specimen
+// of the same size in particle diameters gives the same E, UCS and BTS at the fine radius
+// (1 mm), the paper's (2.7 mm) and the coarse (4 mm): E and BTS within 3 %, UCS within 6 %
+// (measured +3.0 % and +4.2 %, not monotonic in r: the generator's packings at two scales
+// are not exact copies, and the UCS of an 8-across specimen moves by a few per cent from
+// one packing to the next; inertia, ∝ r² against the elastic forces at a fixed strain
+// rate, would grow with r).
+TEST(LabScaling, OneMaterialGivesTheSamePropertiesAtEveryRadius) {
+  const auto u27 = ucs(material(kEc, 0.3, kSigma, kTau, 2.7e-3), 8);
+  const auto b27 = brazilian(material(kEc, 0.3, kSigma, kTau, 2.7e-3), 10);
+  for (const double radius : {1.0e-3, 4.0e-3}) {
+    const auto u = ucs(material(kEc, 0.3, kSigma, kTau, radius), 8);
+    const auto b = brazilian(material(kEc, 0.3, kSigma, kTau, radius), 10);
+    std::printf("r %.1f mm: UCS %.2f MPa (2.7 mm: %.2f), E %.3f GPa (%.3f), BTS %.3f MPa (%.3f)\n", radius * 1e3,
+                u.ucs / 1e6, u27.ucs / 1e6, u.youngs_modulus / 1e9, u27.youngs_modulus / 1e9, b.bts / 1e6,
+                b27.bts / 1e6);
+    EXPECT_NEAR(u.ucs / u27.ucs, 1.0, 0.06) << radius;
+    EXPECT_NEAR(u.youngs_modulus / u27.youngs_modulus, 1.0, 0.03) << radius;
+    EXPECT_NEAR(b.bts / b27.bts, 1.0, 0.03) << radius;
+  }
 }
 
 // A specimen a handful of spheres across means nothing: refused with a sentence.

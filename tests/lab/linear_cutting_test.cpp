@@ -99,7 +99,6 @@ TEST(LinearCutting, ForcesPointAsTheFrameSaysAndTheContactIsAheadOfTheLowestPoin
   EXPECT_GT(z, -o.penetration - 0.001);  // not below the tip
 }
 
-// Deeper cuts need more force (paper Figs. 17–18).
 // Energy balance of the cutter. Its spin is prescribed (ω = v/R about +y), so the power
 // it puts into the rock is F_R·v − T_y·ω = (F_R − T_y/R)·v at every step; each force
 // sample is the mean over its steps, which advance the cutter v·Δt each, so
@@ -127,15 +126,25 @@ TEST(LinearCutting, EquivalentRollingForceTimesTravelIsTheCuttersWork) {
   }
 }
 
+// Deeper cuts need more force (paper Figs. 17–18). One packing of this small, fast scene
+// scatters by ±50 % (seeds 1-4 at p 2 mm: F_N 5.5-14.9 kN; the ratio p 5 / p 2 per packing
+// 1.15-2.4), so the rise is taken on three packings' means.
 TEST(LinearCutting, MeanForcesRiseWithPenetration) {
-  LinearCuttingOptions shallow = scene(0.002), deep = scene(0.005);
-  shallow.second_pass = deep.second_pass = false;
-  const auto a = cut(rock(true), shallow);
-  const auto b = cut(rock(true), deep);
-  std::printf("p = 2 mm: F_N %.2f F_R %.2f kN; p = 5 mm: F_N %.2f F_R %.2f kN\n", a.pass1.normal.mean / 1e3,
-              a.pass1.rolling.mean / 1e3, b.pass1.normal.mean / 1e3, b.pass1.rolling.mean / 1e3);
-  EXPECT_GT(b.pass1.normal.mean, 1.2 * a.pass1.normal.mean);
-  EXPECT_GT(b.pass1.rolling.mean, 1.2 * a.pass1.rolling.mean);
+  double shallow_fn = 0.0, shallow_fr = 0.0, deep_fn = 0.0, deep_fr = 0.0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    LinearCuttingOptions shallow = scene(0.002), deep = scene(0.005);
+    shallow.second_pass = deep.second_pass = false;
+    shallow.seed = deep.seed = seed;
+    const auto a = cut(rock(true), shallow);
+    const auto b = cut(rock(true), deep);
+    std::printf("seed %llu: p = 2 mm: F_N %.2f F_R %.2f kN; p = 5 mm: F_N %.2f F_R %.2f kN\n",
+                static_cast<unsigned long long>(seed), a.pass1.normal.mean / 1e3, a.pass1.rolling.mean / 1e3,
+                b.pass1.normal.mean / 1e3, b.pass1.rolling.mean / 1e3);
+    shallow_fn += a.pass1.normal.mean, shallow_fr += a.pass1.rolling.mean;
+    deep_fn += b.pass1.normal.mean, deep_fr += b.pass1.rolling.mean;
+  }
+  EXPECT_GT(deep_fn, 1.2 * shallow_fn);
+  EXPECT_GT(deep_fr, 1.2 * shallow_fr);
 }
 
 // A bed of the same spheres without bonds (sand) is far easier to cut than rock.

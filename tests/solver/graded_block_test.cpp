@@ -15,6 +15,7 @@
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/dem/packing.hpp"
 #include "tbmdem/models/preset_files.hpp"
+#include "common/small_cutting_scene.hpp"
 #include "test_scenes.hpp"
 
 namespace graded_block_test {  // each suite in its own namespace: the suites are compiled in batches
@@ -144,18 +145,8 @@ TEST(GradedPacking, SolidFractionAndCoordinationHaveNoDipAtTheZoneBorders) {
 }
 
 namespace {
-/// The small scene of the cutting tests (a 100 mm disc, S 30, p 4) with a graded block.
-models::DiscCutter small_disc() {
-  models::DiscCutter c;
-  c.name = "small";
-  c.diameter = 0.1;
-  c.tip_width = 0.01;
-  c.tip_fillet_radius = 0.002;
-  c.flank_half_angle = 20.0 * kPi / 180.0;
-  c.rated_load = 1e5;
-  c.max_rim_speed = 3.0;
-  return c;
-}
+/// The small scene of the cutting tests (a 100 mm disc, S 30, p 4).
+models::DiscCutter small_disc() { return tbmdem::test::small_cutter(); }
 
 LabMaterial shipped_material(const std::string& name) {
   return make_lab_material(

@@ -102,9 +102,11 @@ TEST(CuttingExtremes, SpacingEqualToTheTipWidth) {
 }
 
 // A spacing wider than the default block: the scene-sized block grows to hold both
-// grooves with their side margins (the second pass is then unrelieved: its force
-// matches the first's within 30 %); the paper's fixed block refuses it with a
-// sentence, and a spacing above the cutter's diameter is refused.
+// grooves with their side margins (the second pass is then unrelieved: it reads no less
+// than the first; on this fast scene it reads more — pass 2 / pass 1 F_N over packings
+// 1-4: 1.6, 1.1, 2.4, 1.1, and 1.3, 2.0, 1.9, 1.9 with the block before loose grains were
+// left out — the first pass's chips lie in its path); the paper's fixed block refuses it
+// with a sentence, and a spacing above the cutter's diameter is refused.
 TEST(CuttingExtremes, SpacingWiderThanTheBlockGrowsTheBlockOrIsRefused) {
   const double S = 0.09;  // wider than the 70 mm a 30 mm spacing gets
   LinearCuttingOptions o = scene(S, 0.003);
@@ -117,7 +119,7 @@ TEST(CuttingExtremes, SpacingWiderThanTheBlockGrowsTheBlockOrIsRefused) {
   EXPECT_GE(r.first_cut_y, o.margins.side);
   EXPECT_TRUE(finite_and_positive(r.pass1));
   EXPECT_TRUE(finite_and_positive(r.pass2));
-  EXPECT_NEAR(r.pass2.normal.mean / r.pass1.normal.mean, 1.0, 0.3);
+  EXPECT_GT(r.pass2.normal.mean, 0.9 * r.pass1.normal.mean);  // not relieved
   LinearCuttingOptions paper = o;
   paper.paper_block = true;
   paper.paper.width = 0.05;  // a narrow fixed block: S + T = 0.055 m does not fit
