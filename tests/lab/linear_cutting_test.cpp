@@ -14,25 +14,14 @@
 
 #include "tbmdem/dem/contact_laws.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
+#include "common/small_cutting_scene.hpp"
 #include "tbmdem/models/units.hpp"
 
 using namespace tbmdem::dem;
 
 namespace {
 
-/// A small disc (100 mm, 10 mm tip) so that a 3 mm-sphere block of a few hundred
-/// spheres holds a whole cut.
-tbmdem::models::DiscCutter small_cutter() {
-  tbmdem::models::DiscCutter c;
-  c.name = "test disc";
-  c.diameter = 0.100;
-  c.tip_width = 0.010;
-  c.tip_fillet_radius = 0.002;
-  c.flank_half_angle = 20.0 * kPi / 180.0;
-  c.rated_load = 100e3;
-  c.max_rim_speed = 165.0 / 60.0;
-  return c;
-}
+using tbmdem::test::small_cutter;  // a 100 mm disc, 10 mm tip: a 3 mm-sphere block of a few hundred spheres holds a cut
 
 LabMaterial rock(bool bonded) {
   LabMaterial m;

@@ -16,7 +16,6 @@
 #include "tbmdem/dem/packing.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "common/small_cutting_scene.hpp"
-#include "test_scenes.hpp"
 
 namespace graded_block_test {  // each suite in its own namespace: the suites are compiled in batches
 
@@ -148,6 +147,10 @@ namespace {
 /// The small scene of the cutting tests (a 100 mm disc, S 30, p 4).
 models::DiscCutter small_disc() { return tbmdem::test::small_cutter(); }
 
+/// Long enough for a hundred elastic waves across the block (~20 µs each) and for a loose
+/// sphere to show: free fall reaches 20 mm/s in 2 ms.
+constexpr double kAtRestSeconds = 0.002;
+
 LabMaterial shipped_material(const std::string& name) {
   return make_lab_material(
       models::load_dem_material(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data" / "materials" / (name + ".toml")));
@@ -167,7 +170,7 @@ LinearCuttingOptions small_cut() {
 }
 }  // namespace
 
-// The graded cutting block: fine spheres (p/2 across: 1 mm radius) fill the band, coarse
+// The graded cutting block: fine spheres (p/1.5 across: 1.33 mm radius) fill the band, coarse
 // ones (the material's 2.7 mm) the rest, the graded ones between; every fine
 // sphere lies in or near the band (drifting at most to where the field doubles); the base is
 // fixed and no sphere is loose.
@@ -176,7 +179,7 @@ TEST(GradedBlock, FineSpheresFillTheCuttingBandAndCoarsenAwayFromIt) {
   const models::DiscCutter disc = small_disc();
   LinearCuttingOptions o = small_cut();
   o.graded.enabled = true;
-  o.graded.penetration_diameters = 2.0;  // fine radius 1 mm
+  o.graded.penetration_diameters = 1.5;  // fine radius 1.33 mm
   o.margins.side = 0.02;                 // room for the radius to reach the coarse one
   o.margins.below = 0.025;
   const CuttingBlock block = make_cutting_block(material, disc, o);
@@ -184,7 +187,7 @@ TEST(GradedBlock, FineSpheresFillTheCuttingBandAndCoarsenAwayFromIt) {
   std::printf("graded block %.0f x %.0f x %.0f mm: %zu fine, %zu graded, %zu coarse, %zu loose left out\n",
               1e3 * g.length, 1e3 * g.width, 1e3 * g.depth, block.zones.fine, block.zones.graded, block.zones.coarse,
               block.loose_removed);
-  EXPECT_NEAR(block.zones.fine_radius, 1e-3, 1e-12);
+  EXPECT_NEAR(block.zones.fine_radius, 0.004 / 3.0, 1e-12);
   EXPECT_NEAR(block.zones.coarse_radius, 2.7e-3, 1e-12);
   EXPECT_GT(block.zones.fine, 1000u);
   EXPECT_GT(block.zones.graded, 100u);
@@ -192,11 +195,11 @@ TEST(GradedBlock, FineSpheresFillTheCuttingBandAndCoarsenAwayFromIt) {
   std::size_t fixed = 0, stray_fine = 0;
   for (const auto& s : block.spheres) {
     fixed += s.motion == Motion::Fixed ? 1 : 0;
-    if (s.radius < 1.15e-3) {
+    if (s.radius < 1.1 * 0.004 / 3.0) {
       const double dy = std::max({0.0, g.band_y_low - s.position.y(), s.position.y() - g.band_y_high});
       const double dz = std::max(0.0, -g.band_depth - s.position.z());
       // Drift from where it was drawn, at most to where the field is twice the fine radius.
-      stray_fine += std::hypot(dy, dz) > 1e-3 / o.graded.gradient ? 1 : 0;
+      stray_fine += std::hypot(dy, dz) > block.zones.fine_radius / o.graded.gradient ? 1 : 0;
     }
     EXPECT_LE(s.position.z(), 0.0);
   }
@@ -207,7 +210,7 @@ TEST(GradedBlock, FineSpheresFillTheCuttingBandAndCoarsenAwayFromIt) {
 // A block stands on its own: carved, bonded and left without a cutter under gravity with
 // the cut's contact damping and no local damping, every shipped material's block breaks
 // no bond, ejects no sphere and comes to rest (the loose grains are left out; a
-// pre-stressed packing would burst). 5 ms here: many wave transits across the block;
+// pre-stressed packing would burst). 2 ms here: a hundred wave transits across the block;
 // `tbm cut --at-rest` runs the whole duration of a cut.
 TEST(BlockAtRest, EveryShippedMaterialStandsWithoutLocalDamping) {
   for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data" / "materials")) {
@@ -215,7 +218,7 @@ TEST(BlockAtRest, EveryShippedMaterialStandsWithoutLocalDamping) {
     const std::string name = entry.path().stem().string();
     const LabMaterial material = shipped_material(name);
     LinearCuttingOptions o = small_cut();
-    const BlockAtRest r = run_block_at_rest(material, small_disc(), o, 0.005);
+    const BlockAtRest r = run_block_at_rest(material, small_disc(), o, kAtRestSeconds);
     std::printf("%-30s %5zu spheres %6zu bonds: %zu broken, %llu ejected, max speed %.2e m/s after %.3f s "
                 "(at %.1f %.1f %.1f mm, %u bonds)\n",
                 name.c_str(), r.spheres, r.bonds, r.broken_bonds, static_cast<unsigned long long>(r.ejected),
@@ -224,23 +227,23 @@ TEST(BlockAtRest, EveryShippedMaterialStandsWithoutLocalDamping) {
     EXPECT_GT(r.bonds, r.spheres) << name;
     EXPECT_EQ(r.broken_bonds, 0u) << name;
     EXPECT_EQ(r.ejected, 0u) << name;
-    EXPECT_LT(r.max_speed, 1e-2) << name;  // nothing falls: free fall would reach 0.05 m/s in 5 ms
+    EXPECT_LT(r.max_speed, 2e-3) << name;  // nothing falls: free fall would reach 0.02 m/s in 2 ms
   }
 }
 
-// The graded block too (fine and coarse spheres bonded across sizes), and at the cut's
-// full duration at the small scene's speed would be ~0.5 s: here 5 ms.
+// The graded block too (fine and coarse spheres bonded across sizes; the cut's full
+// duration at the small scene's speed would be ~0.5 s: here 2 ms).
 TEST(BlockAtRest, AGradedBlockStandsWithoutLocalDamping) {
   const LabMaterial material = shipped_material("granite-coarse-parallel-bond");
   LinearCuttingOptions o = small_cut();
   o.graded.enabled = true;
   o.graded.penetration_diameters = 1.0;  // fine radius 2 mm, coarse 4 mm: a small scene
-  const BlockAtRest r = run_block_at_rest(material, small_disc(), o, 0.005);
+  const BlockAtRest r = run_block_at_rest(material, small_disc(), o, kAtRestSeconds);
   std::printf("graded parallel-bond block: %zu spheres, %zu bonds: %zu broken, %llu ejected, max speed %.2e m/s\n",
               r.spheres, r.bonds, r.broken_bonds, static_cast<unsigned long long>(r.ejected), r.max_speed);
   EXPECT_EQ(r.broken_bonds, 0u);
   EXPECT_EQ(r.ejected, 0u);
-  EXPECT_LT(r.max_speed, 1e-2);
+  EXPECT_LT(r.max_speed, 2e-3);
 }
 
 }  // namespace graded_block_test
