@@ -71,6 +71,7 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
   j["broken_bonds_tension"] = r.broken_bonds_tension;
   j["broken_bonds_shear"] = r.broken_bonds_shear;
   j["broken_bonds_outside_band"] = r.broken_bonds_outside_band;
+  j["debris_cleared_before"] = r.debris_cleared;
   j["steady_from_mm"] = r.steady_from * 1e3;
   j["steady_to_mm"] = r.steady_to * 1e3;
   j["steady_samples"] = r.steady_samples;
@@ -420,6 +421,7 @@ int run_cut(const std::vector<std::string>& args) {
        double(r.pass2.broken_bonds_tension + r.pass2.broken_bonds_shear), none, "");
   line("broken outside the band", double(r.pass1.broken_bonds_outside_band), double(r.pass2.broken_bonds_outside_band),
        none, "");
+  line("debris cleared before it", 0.0, double(r.pass2.debris_cleared), none, "");
   line("detached spheres", double(r.pass1.detached_particles), double(r.pass2.detached_particles), none, "");
   line("steady part from", r.pass1.steady_from * 1e3, r.pass2.steady_from * 1e3, none, "mm");
   line("steady part to", r.pass1.steady_to * 1e3, r.pass2.steady_to * 1e3, none, "mm");

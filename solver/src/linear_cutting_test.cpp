@@ -47,6 +47,7 @@ struct CuttingState {
   std::uint64_t step0 = 0;
   double work0 = 0.0;
   std::size_t bonds0_tension = 0, bonds0_shear = 0, detached0 = 0, outside0 = 0;
+  std::size_t debris_cleared = 0;  // before the pass under way
   double volume0 = 0.0;
   std::size_t first_sample = 0;
   double next_frame = 0.0;
@@ -109,6 +110,7 @@ void for_each_scalar_field(State& st, Visit&& visit) {
   visit(st.wall);
   visit(st.cpu);
   visit(st.outside0);
+  visit(st.debris_cleared);
   visit(st.pass1);
 }
 
@@ -342,6 +344,31 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         }
       return n;
     };
+    // Debris: every free sphere its bonds no longer tie to the fixed base (chips, crushed
+    // grains, a loose sphere in flight), found by a walk over the bond graph from the base.
+    auto clear_debris = [&] {
+      const auto& pr = sim.pairs();
+      const auto& pa = sim.particles();
+      const std::size_t n = sim.size();
+      std::vector<std::vector<std::uint32_t>> bonded(n);
+      for (std::size_t q = 0; q < pr.size(); ++q)
+        if (pr.bonded[q]) bonded[pr.i[q]].push_back(pr.j[q]), bonded[pr.j[q]].push_back(pr.i[q]);
+      std::vector<std::uint8_t> tied(n, 0);
+      std::vector<std::uint32_t> front;
+      for (std::uint32_t k = 0; k < n; ++k)
+        if (pa.motion[k] == std::uint8_t(Motion::Fixed)) tied[k] = 1, front.push_back(k);
+      while (!front.empty()) {
+        const std::uint32_t k = front.back();
+        front.pop_back();
+        for (const std::uint32_t m : bonded[k])
+          if (!tied[m]) tied[m] = 1, front.push_back(m);
+      }
+      std::vector<std::size_t> debris;
+      for (std::uint32_t k = 0; k < n; ++k)
+        if (!tied[k] && pa.motion[k] == std::uint8_t(Motion::Free)) debris.push_back(pa.id[k]);
+      std::sort(debris.begin(), debris.end());
+      return sim.remove_spheres(debris);
+    };
     // Broken bonds outside the cutting band, counted over the whole damage list.
     auto broken_outside_band = [&] {
       std::size_t n = 0;
@@ -378,7 +405,13 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     for (int pass = state.pass; pass <= passes; ++pass) {
       const auto pass_clock = Clock::now();
       if (!state.pass_started) {  // set the pass up once, also across a resume
-        if (pass == 2) tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
+        if (pass == 2) {
+          // As on a linear cutting machine, the first pass's debris is cleared before the
+          // disc is set down for the second: it would lie in the second groove's path, and
+          // a chip in the air where the disc comes down would be inside it.
+          state.debris_cleared = clear_debris();
+          tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
+        }
         state.pass = pass;
         state.pass_started = true;
         state.step0 = sim.step();
@@ -492,6 +525,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       r.broken_bonds_tension = bonds1.broken_tension - state.bonds0_tension;
       r.broken_bonds_shear = bonds1.broken_shear - state.bonds0_shear;
       r.broken_bonds_outside_band = broken_outside_band() - state.outside0;
+      r.debris_cleared = pass == 2 ? state.debris_cleared : 0;
       r.steps = std::size_t(sim.step() - state.step0);
       r.wall_seconds = state.pass_wall + seconds_since(pass_clock);
       state.pass_started = false;

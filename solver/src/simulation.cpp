@@ -868,6 +868,25 @@ void Simulation::set_motion(std::size_t s, Motion m) {
   if (!dormant_particle_chunk_.empty()) update_sleep(false);
 }
 
+std::size_t Simulation::remove_spheres(const std::vector<std::size_t>& spheres) {
+  auto& p = particles_;
+  std::size_t removed = 0;
+  for (const std::size_t s : spheres) {
+    const std::uint32_t i = slot(s);
+    if (p.motion[i] != std::uint8_t(Motion::Free)) continue;
+    energy_.ejected_kinetic += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                               0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+    p.motion[i] = std::uint8_t(Motion::Removed);
+    p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+    ++removed;
+  }
+  if (removed > 0) {
+    needs_rebuild_ = true;
+    if (!dormant_particle_chunk_.empty()) update_sleep(false);
+  }
+  return removed;
+}
+
 BondCounts Simulation::bond_counts() const { return bonds_; }
 
 std::uint64_t Simulation::state_hash() const {

@@ -103,10 +103,11 @@ TEST(CuttingExtremes, SpacingEqualToTheTipWidth) {
 
 // A spacing wider than the default block: the scene-sized block grows to hold both
 // grooves with their side margins (the second pass is then unrelieved: it reads no less
-// than the first; on this fast scene it reads more — pass 2 / pass 1 F_N over packings
-// 1-4: 1.6, 1.1, 2.4, 1.1, and 1.3, 2.0, 1.9, 1.9 with the block before loose grains were
-// left out — the first pass's chips lie in its path); the paper's fixed block refuses it
-// with a sentence, and a spacing above the cutter's diameter is refused.
+// than the first; on this fast scene, 10 m/s, it reads more — pass 2 / pass 1 F_N over
+// packings 1-4: 1.59, 1.19, 1.65, 1.44; 1.11, 1.05, 1.77, 1.49 without sleeping; 1.3, 2.0,
+// 1.9, 1.9 with the block before loose grains were left out and debris cleared between
+// passes — a cause not yet found); the paper's fixed block refuses it with a sentence,
+// and a spacing above the cutter's diameter is refused.
 TEST(CuttingExtremes, SpacingWiderThanTheBlockGrowsTheBlockOrIsRefused) {
   const double S = 0.09;  // wider than the 70 mm a 30 mm spacing gets
   LinearCuttingOptions o = scene(S, 0.003);

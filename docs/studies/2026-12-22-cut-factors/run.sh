@@ -27,6 +27,8 @@ runs=(
   "C-free-disc|A with the disc turning on its bearing|granite-paper|--free-disc"
   "G-graded|A on a graded block: 1.5 mm spheres in the band (p/d 2), 2.7 mm outside|granite-paper|--graded --fine-radius-mm 1.5"
   "H-together|F, free disc, graded 1.5 mm band|$mat/granite-pb-2.7-rolling.toml|--local-damping 0 --free-disc --graded --fine-radius-mm 1.5"
+  "I-deeper-block|A with 90 mm of rock below the cut (default 45)|granite-paper|--depth-margin-mm 90"
+  "J-wider-block|A with 160 mm of rock beside each groove (default 80)|granite-paper|--side-margin-mm 160"
 )
 
 run_one() {

@@ -30,7 +30,8 @@ namespace tbmdem::dem {
 
 /// Changes whenever the same options make a different cut (part of every cut's identity,
 /// so no checkpoint or cached result of an older scene is ever taken for a new one).
-/// 2: loose grains left out of the block; each pass starts with the rim clear of the tallest sphere.
+/// 2: loose grains left out of the block; each pass starts with the rim clear of the tallest sphere;
+/// the first pass's debris cleared before the second.
 inline constexpr int kCuttingSceneRevision = 2;
 
 /// Margins of the scene-sized block, m (0 picks the default named beside it).
@@ -145,6 +146,10 @@ struct PassResult {
   /// the cut should not reach.
   std::size_t broken_bonds_outside_band = 0;
   std::size_t detached_particles = 0;
+  /// Spheres cleared before the pass as debris (free, and no longer tied to the base by
+  /// bonds): the earlier pass's chips and crushed grains, as a linear cutting machine's
+  /// operator sweeps them away. 0 for the first pass.
+  std::size_t debris_cleared = 0;
   std::size_t steps = 0;
   double wall_seconds = 0.0;
 };

@@ -176,6 +176,11 @@ class Simulation {
   void set_velocity(std::size_t sphere, const Eigen::Vector3d& v);
   void set_spin(std::size_t sphere, const Eigen::Vector3d& w);
   void set_motion(std::size_t sphere, Motion m);
+  /// Takes free spheres (user indices) out of the scene, as the domain does with an
+  /// ejected one: held still, in no pair, their kinetic energy booked as ejected, their
+  /// intact bonds counted as removed with them at the list rebuild this forces. Spheres
+  /// that are not free are left as they are. Returns how many were removed.
+  std::size_t remove_spheres(const std::vector<std::size_t>& spheres);
 
   const EnergyBudget& energy() const { return energy_; }
   BondCounts bond_counts() const;
