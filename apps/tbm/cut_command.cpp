@@ -154,6 +154,8 @@ int run_cut(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
+  if (at_rest && (resume || vm.count("vtk-every-mm")))
+    throw InputError("--at-rest runs no cut: it takes neither --resume nor --vtk-every-mm.");
   if (block != "auto" && block != "paper")
     throw InputError("--block = " + block + " is not allowed: it must be auto or paper.");
 
@@ -244,8 +246,6 @@ int run_cut(const std::vector<std::string>& args) {
                  o.speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(), kQuasiStaticSpeedNumber);
 
   if (at_rest) {
-    if (resume || vm.count("vtk-every-mm"))
-      throw InputError("--at-rest runs no cut: it takes neither --resume nor --vtk-every-mm.");
     o.checkpoint = {};
     tbb::task_arena arena(threads);
     BlockAtRest rest;

@@ -21,7 +21,6 @@ namespace tbmdem::dem {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-constexpr double kGravity = 9.81;             // m/s²
 constexpr double kDefaultSideMargin = 0.04;   // m, at least, beyond each outer groove edge
 constexpr double kDefaultDepthFactor = 5.0;   // default margin below the cut: 5 p ...
 // ... but at least 45 mm. The edge-effect check at the paper's case (2.7 mm spheres,
@@ -30,13 +29,8 @@ constexpr double kDefaultDepthFactor = 5.0;   // default margin below the cut: 5
 // with 44 mm (that block's depth under the cut) +3.5 % F_N and F_R, inside the means'
 // standard errors. At 4 mm spheres 30 to 80 mm moved nothing beyond the seed scatter.
 constexpr double kDefaultDepthMargin = 0.045;
-constexpr double kCarveLayers = 3.0;          // mean radii of packing above z = 0, cut away
-constexpr double kClearance = 2.0;            // mean radii between the cutter and the block at the start/end
 constexpr double kSteadyLevel = 0.8;          // steady part: moving average ≥ 80 % of its median
 constexpr std::size_t kProgressSteps = 2000;  // steps between progress reports
-constexpr double kSleepSpeedFraction = 2e-3;  // at rest: slower than 0.2 % of the cutter speed
-constexpr double kWakeChords = 1.0;           // spheres within one contact chord of the cutter stay awake
-constexpr double kEjectionMargin = 0.25;      // spheres beyond R/4 of the block (54 mm for a 17-inch disc) are ejected
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 

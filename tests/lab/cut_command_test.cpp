@@ -86,4 +86,31 @@ TEST(CutCommand, BadInputIsRefusedWithOneSentence) {
                  "tbm cut: --time-step-safety = 1.2 is not allowed");
   expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --time-step-safety 0"),
                  "tbm cut: --time-step-safety = 0 is not allowed");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --local-damping 1"),
+                 "tbm cut: --local-damping = 1 is not allowed: it must be in [0, 1).");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --fine-radius-mm 1"),
+                 "tbm cut: --fine-radius-mm, --coarse-radius-mm, --band-depth-mm and --fine-diameters-per-p");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --graded --fine-diameters-per-p 20"),
+                 "tbm cut: --fine-diameters-per-p = 20 is not allowed: it must be in [0.5, 10].");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --graded --fine-radius-mm -1"),
+                 "tbm cut: --fine-radius-mm = -1 is not allowed");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --at-rest --resume --out /nonexistent/x"),
+                 "tbm cut: --at-rest runs no cut");
+}
+
+// The block left alone for the time of the cut (no cutter): it stands, exit 0, and says so;
+// a single pass reports pass 1 and no second column.
+TEST(CutCommand, AtRestBlockStandsAndASinglePassReportsItsPass) {
+  const SmallCutScene scene;
+  const auto r = parse_json_allowing_warnings(tbm(scene.args("rest") + " --at-rest --local-damping 0"));
+  EXPECT_EQ(r["broken_bonds"], 0);
+  EXPECT_EQ(r["ejected_particles"], 0);
+  EXPECT_TRUE(r["stands"].get<bool>());
+  EXPECT_GT(r["simulated_seconds"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(scene.dir / "rest" / "at_rest.json"));
+  const auto j = parse_json_allowing_warnings(tbm(scene.args("one") + " --single-pass --free-disc"));
+  EXPECT_EQ(j["reported_pass"], 1);
+  EXPECT_TRUE(j["free_disc"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["normal_kN"].get<double>(), j["pass1"]["normal_kN"].get<double>());
+  EXPECT_GT(j["normal_kN"].get<double>(), 0.0);
 }

@@ -29,6 +29,7 @@ runs=(
   "H-together|F, free disc, graded 1.5 mm band|$mat/granite-pb-2.7-rolling.toml|--local-damping 0 --free-disc --graded --fine-radius-mm 1.5"
   "I-deeper-block|A with 90 mm of rock below the cut (default 45)|granite-paper|--depth-margin-mm 90"
   "J-wider-block|A with 160 mm of rock beside each groove (default 80)|granite-paper|--side-margin-mm 160"
+  "K-no-sleep|A with every sphere integrated every step (sleeping off)|granite-paper|--no-sleep"
 )
 
 run_one() {
