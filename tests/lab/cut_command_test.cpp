@@ -44,6 +44,10 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   EXPECT_GT(j["rolling_kN"].get<double>(), 0.0);
   EXPECT_GT(j["cfm"]["normal_kN"].get<double>(), 0.0);
   EXPECT_FALSE(j["resumed"].get<bool>());
+  // The first pass's debris is swept away before the second, none before the first.
+  EXPECT_GT(j["debris_cleared_before"].get<int>(), 0);
+  EXPECT_EQ(j["pass1"]["debris_cleared_before"].get<int>(), 0);
+  EXPECT_EQ(j["reported_pass"], 2);
   // The cutting speed number v/v*, v* = σ_b/√(ρ E_c) of granite-initial (the default
   // material): 10 m/s is far from quasi-static, and stderr says so.
   const double v_star = 33e6 / std::sqrt(2650.0 * 76.5e9);
