@@ -82,7 +82,7 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
 }
 
 int run_cut(const std::vector<std::string>& args) {
-  std::string material_file = kDefaultDemMaterial, preset_name = "paper", block = "auto", out_dir;
+  std::string material_file = kDefaultCutMaterial, preset_name = "paper", block = "auto", out_dir;
   RockFlags rock_flags;
   CutterFlags cutter_flags;
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;

@@ -20,6 +20,9 @@ inline constexpr const char* kDefaultMachine = "gripper_8m";
 /// The DEM material of tbm lab, cut and study, and the start of tbm calibrate: the
 /// paper's granite micro-parameters at 2.7 mm (data/materials/granite-initial.toml).
 inline constexpr const char* kDefaultDemMaterial = "granite-initial";
+/// `tbm cut`'s rock: the calibrated granite at the radius the paper preset cuts with
+/// (elastic-brittle, 2.7 mm; data/materials/granite-paper.toml), not the paper's start values.
+inline constexpr const char* kDefaultCutMaterial = "granite-paper";
 
 /// A value type loaded from a file, with the path it came from.
 template <class T>

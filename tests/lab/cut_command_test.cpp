@@ -48,13 +48,13 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   EXPECT_GT(j["debris_cleared_before"].get<int>(), 0);
   EXPECT_EQ(j["pass1"]["debris_cleared_before"].get<int>(), 0);
   EXPECT_EQ(j["reported_pass"], 2);
-  // The cutting speed number v/v*, v* = σ_b/√(ρ E_c) of granite-initial (the default
+  // The cutting speed number v/v*, v* = σ_b/√(ρ E_c) of granite-paper (the default
   // material): 10 m/s is far from quasi-static, and stderr says so.
-  const double v_star = 33e6 / std::sqrt(2650.0 * 76.5e9);
+  const double v_star = 34.216298258532035e6 / std::sqrt(2650.0 * 78.29243846211217e9);
   EXPECT_NEAR(j["strength_wave_speed_m_s"].get<double>(), v_star, 1e-9);
   EXPECT_NEAR(j["cutting_speed_number"].get<double>(), 10.0 / v_star, 1e-9);
   EXPECT_FALSE(j["quasi_static"].get<bool>());
-  EXPECT_NE(run.err.find("warning: the cutter speed 10 m/s is 4.31 v*"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("warning: the cutter speed 10 m/s is 4.21 v*"), std::string::npos) << run.err;
   // Δt: the coarse preset's 0.5 Δt_crit without --time-step-safety.
   EXPECT_EQ(j["time_step_safety"].get<double>(), 0.5);
   const nlohmann::json summary = nlohmann::json::parse(slurp(scene.dir / "run" / "summary.json"));

@@ -24,7 +24,10 @@
 //   I dω_y/dt = T_y − T_b,   T_b = c_b·|F|·R opposing the spin,
 // T_y the rock's moment on the disc about its axle, |F| the rock's force on it, c_b the
 // bearing's rolling-resistance coefficient: Coulomb-like, the bearing holds the disc
-// still while |T_y| ≤ T_b and never reverses its spin (advance()).
+// still while |T_y| ≤ T_b and never reverses its spin (advance()). The disc's own
+// rotational mode is left out of the time-step estimate: with the ring's inertia
+// (~0.4 kg·m² for a 17-inch ring) and even a hundred rock contacts on its rim, its
+// critical step (~1e-4 s) is about a thousand times the spheres' (~1e-7 s).
 
 #include "tbmdem/dem/boundary.hpp"
 #include "tbmdem/dem/disc_cutter_profile.hpp"
