@@ -39,4 +39,31 @@ TEST(BlockMargins, DefaultsFollowThePaperCaseEdgeEffectCheck) {
 }
 
 }  // namespace
+// Where a pass starts: the disc's rim, at the height of the tallest sphere cap h above
+// the top face, reaches √(2R(p + h) − (p + h)²) ahead of the lowest point; the pass
+// starts that far before x = 0 plus two sphere radii, so it begins in the air, and ends
+// two radii past the block. The cutting band spans both grooves and p beyond them, 3 p deep.
+TEST(BlockMargins, PassesStartWithTheRimClearOfTheTallestCap) {
+  const auto cutter =
+      models::load_disc_cutter(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data/cutters/ccs_17in_432mm.toml");
+  LinearCuttingOptions o;
+  o.spacing = 0.08;
+  o.penetration = 0.006;
+  CuttingBlock block;
+  block.geometry = cutting_block_geometry(o, cutter);
+  block.surface_radius = 2.7e-3;
+  block.highest_cap = 2.9e-3;
+  const PassTravel t = cutting_pass_travel(cutter, o, block);
+  const double R = 0.5 * cutter.diameter, h = o.penetration + block.highest_cap;
+  EXPECT_NEAR(t.start, -std::sqrt(2.0 * R * h - h * h) - 2.0 * 2.7e-3, 1e-12);
+  EXPECT_NEAR(t.end, block.geometry.length + 2.0 * 2.7e-3, 1e-12);
+  const CuttingBlockGeometry& g = block.geometry;
+  EXPECT_NEAR(g.band_y_low, g.first_cut_y - g.groove_half_width - o.penetration, 1e-12);
+  EXPECT_NEAR(g.band_y_high, g.second_cut_y + g.groove_half_width + o.penetration, 1e-12);
+  EXPECT_NEAR(g.band_depth, 3.0 * o.penetration, 1e-12);
+  EXPECT_TRUE(g.in_band(Eigen::Vector3d(0.05, 0.5 * (g.first_cut_y + g.second_cut_y), -0.01)));
+  EXPECT_FALSE(g.in_band(Eigen::Vector3d(0.05, g.band_y_low - 1e-3, -0.001)));
+  EXPECT_FALSE(g.in_band(Eigen::Vector3d(0.05, g.first_cut_y, -0.02)));
+}
+
 }  // namespace tbmdem::dem::block_margins_test
