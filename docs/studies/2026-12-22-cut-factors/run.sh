@@ -24,6 +24,8 @@ runs=(
   "D-parallel-bond|A on the parallel-bond granite (UCS 131 MPa in the lab)|$mat/granite-pb-2.7.toml|"
   "E-pb-no-local-damping|D without local damping|$mat/granite-pb-2.7.toml|--local-damping 0"
   "F-pb-rolling|E with rolling resistance 0.3 on unbonded contacts|$mat/granite-pb-2.7-rolling.toml|--local-damping 0"
+  "L-contact-damping|B with contact damping 0.3 (restitution 0.37, from 0.85)|$mat/granite-paper-damped.toml|--local-damping 0"
+  "M-pb-rolling-damped|F with contact damping 0.3|$mat/granite-pb-2.7-rolling-damped.toml|--local-damping 0"
   "C-free-disc|A with the disc turning on its bearing|granite-paper|--free-disc"
   "G-graded|A on a graded block: 1.5 mm spheres in the band (p/d 2), 2.7 mm outside|granite-paper|--graded --fine-radius-mm 1.5"
   "H-together|F, free disc, graded 1.5 mm band|$mat/granite-pb-2.7-rolling.toml|--local-damping 0 --free-disc --graded --fine-radius-mm 1.5"
