@@ -105,7 +105,7 @@ TEST(CfmCommand, BadInputIsRefusedWithOneSentence) {
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --rock basalt"),
                  "tbm cfm: rock file 'basalt' was not found: looked for basalt");
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --rock data/cutters/ccs_17in_432mm.toml"),
-                 "tbm cfm: data/cutters/ccs_17in_432mm.toml: 'diameter_mm' is not a key of a rock file");
+                 "tbm cfm: data/cutters/ccs_17in_432mm.toml: 'bearing_rolling_resistance' is not a key of a rock file");
   expect_refused(tbm("cfm --penetration-mm 6"), "tbm cfm: the option '--spacing-mm' is required but missing");
   expect_refused(tbm("cfm --spacing-mm eighty --penetration-mm 6"), "tbm cfm: the argument ('eighty')");
   expect_refused(tbm("cfm --spacing-mm 80 --penetration-mm 6 --json --colour red"), "tbm cfm: unrecognised option");

@@ -184,7 +184,7 @@ TEST(PresetFiles, RefusesAMissingFile) {
 
 TEST(PresetFiles, RefusesACutterFileGivenAsARock) {
   const std::string m = input_error([&] { load_rock(kData / "cutters" / "ccs_17in_432mm.toml"); });
-  EXPECT_NE(m.find("'diameter_mm' is not a key of a rock file"), std::string::npos) << m;
+  EXPECT_NE(m.find("'bearing_rolling_resistance' is not a key of a rock file"), std::string::npos) << m;
 }
 
 TEST(DataFiles, ResolvesPresetNamesAndPaths) {
