@@ -124,6 +124,8 @@ const std::map<std::string, Factory>& registry() {
          contact.rolling_friction = r.get_or("rolling_friction", 0.0);  // its pairs keep a rotation state
          const NormalViscousDamping damping{r.get_or("damping_ratio", 0.0)};
          r.finish();
+         if (contact.rolling_friction > 0.0)
+           return make_validated("parallel-bond", RollingParallelBondKernel{bond, contact, damping});
          return make_validated("parallel-bond", ParallelBondKernel{bond, contact, damping});
        }},
       {"frictional",

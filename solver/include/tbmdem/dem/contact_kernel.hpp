@@ -59,10 +59,15 @@ inline double advance_tangential(const PairInput& in, double rx, double ry, doub
   return r_n;
 }
 
-template <class Bond>
+/// `Rolling`: unbonded contacts resist rolling (CoulombContact::rolling_friction), for a
+/// Bond that carries moments (its pairs keep the rotation state). A separate
+/// instantiation, so that a law without rolling resistance runs the very same code, to
+/// the last bit, as before it existed.
+template <class Bond, bool Rolling = false>
 struct ContactKernel {
   static constexpr bool kCanBond = !std::is_same_v<Bond, NoBond>;
   static constexpr bool kCarriesMoment = carries_moment<Bond>();
+  static constexpr bool kRollingResistance = Rolling && kCarriesMoment;
 
   Bond bond{};
   CoulombContact contact{};
@@ -90,7 +95,7 @@ struct ContactKernel {
     if constexpr (kCarriesMoment) {
       if (b) return {kn, kt, Bond::bending_stiffness(kn, radius), Bond::twisting_stiffness(kt, radius)};
       // An unbonded contact's rolling spring resists relative rotation like bending does.
-      if (contact.rolling_friction > 0.0)
+      if constexpr (kRollingResistance)
         return {kn, kt, contact.rolling_stiffness(kn, CoulombContact::rolling_radius(contact_radius, length)), 0.0};
     }
     return {kn, kt};
@@ -154,7 +159,17 @@ struct ContactKernel {
     // rotation θ_r: M_r = k_r θ_r, capped at μ_r R_r |F_n| (the cap rescales θ_r, as slip
     // rescales u_t).
     double mbx = 0.0, mby = 0.0, mbz = 0.0, mt = 0.0, kb = 0.0, ktw = 0.0;
-    if constexpr (kCarriesMoment) {
+    if constexpr (kCarriesMoment && !kRollingResistance) {
+      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded, dt, bx, by, bz);
+      twist = bonded ? twist + w_n * dt : 0.0;
+      kb = Bond::bending_stiffness(kn, bond_radius);
+      ktw = Bond::twisting_stiffness(kt, bond_radius);
+      mbx = kb * bx;
+      mby = kb * by;
+      mbz = kb * bz;
+      mt = ktw * twist;
+    }
+    if constexpr (kRollingResistance) {
       const bool rolling = !bonded && touching && contact.rolling_friction > 0.0;
       const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded || rolling, dt, bx, by, bz);
       twist = bonded ? twist + w_n * dt : 0.0;
@@ -212,12 +227,16 @@ struct ContactKernel {
     const double kt = (bonded ? bond.stiffness_ratio : contact.stiffness_ratio) * kn;
     const double stretch = in.distance - (bonded ? rest_length : in.radius_sum);
     double springs = 0.5 * kt * (ux * ux + uy * uy + uz * uz);
-    if constexpr (kCarriesMoment) {
+    if constexpr (kRollingResistance) {
       const double radius = area_radius(in.contact_radius, bonded);
       const double kb = bonded ? Bond::bending_stiffness(kn, radius)
                                : contact.rolling_stiffness(kn, CoulombContact::rolling_radius(in.contact_radius,
                                                                                                in.radius_sum));
       springs += 0.5 * kb * (bx * bx + by * by + bz * bz) + 0.5 * Bond::twisting_stiffness(kt, radius) * twist * twist;
+    } else if constexpr (kCarriesMoment) {
+      const double radius = area_radius(in.contact_radius, bonded);
+      springs += 0.5 * Bond::bending_stiffness(kn, radius) * (bx * bx + by * by + bz * bz) +
+                 0.5 * Bond::twisting_stiffness(kt, radius) * twist * twist;
     } else {
       (void)twist, (void)bx, (void)by, (void)bz;
     }
@@ -231,6 +250,8 @@ using ElasticBrittleKernel = ContactKernel<ElasticBrittleBond>;
 using MohrCoulombKernel = ContactKernel<MohrCoulombBond>;
 /// Moment-carrying (parallel) bonds, then Coulomb contacts.
 using ParallelBondKernel = ContactKernel<ParallelBond>;
+/// Moment-carrying (parallel) bonds, then Coulomb contacts that resist rolling.
+using RollingParallelBondKernel = ContactKernel<ParallelBond, true>;
 /// Unbonded frictional contact only (boundaries, granular beds).
 using FrictionalContactKernel = ContactKernel<NoBond>;
 
