@@ -24,9 +24,10 @@ constexpr double kZoneTolerance = 0.05;       // a sphere's local mean radius wi
 constexpr double kDefaultBandDepthFactor = 3.0;  // graded band: 3 p below the top face ...
 constexpr double kDefaultBandSideFactor = 1.0;   // ... and p beyond each outer groove edge
 
-/// The graded block's parameters with every default filled in, m.
+/// The graded block's radii and gradient with every default filled in (the band's extent
+/// is CuttingBlockGeometry's), m.
 struct GradedField {
-  double fine, coarse, depth, side, gradient;
+  double fine, coarse, gradient;
 };
 
 GradedField graded_field(const LabMaterial& material, const LinearCuttingOptions& o) {
@@ -36,8 +37,6 @@ GradedField graded_field(const LabMaterial& material, const LinearCuttingOptions
   f.fine = g.fine_radius > 0.0 ? g.fine_radius : p / (2.0 * g.penetration_diameters);
   f.coarse = g.coarse_radius > 0.0 ? g.coarse_radius : material.assembly.radii.mean;
   f.coarse = std::max(f.coarse, f.fine);
-  f.depth = g.band_depth > 0.0 ? g.band_depth : kDefaultBandDepthFactor * p;
-  f.side = g.band_side > 0.0 ? g.band_side : kDefaultBandSideFactor * p;
   f.gradient = g.gradient;
   return f;
 }
@@ -224,6 +223,31 @@ PassTravel cutting_pass_travel(const models::DiscCutter& cutter, const LinearCut
   return {-ahead - clearance, block.geometry.length + clearance};
 }
 
+std::vector<std::size_t> debris_spheres(const Simulation& sim) {
+  const auto& pr = sim.pairs();
+  const auto& pa = sim.particles();
+  const std::size_t n = sim.size();
+  std::vector<std::vector<std::uint32_t>> bonded(n);
+  for (std::size_t q = 0; q < pr.size(); ++q)
+    if (pr.bonded[q]) bonded[pr.i[q]].push_back(pr.j[q]), bonded[pr.j[q]].push_back(pr.i[q]);
+  // A walk over the bond graph from the fixed base: what it reaches is rock.
+  std::vector<std::uint8_t> tied(n, 0);
+  std::vector<std::uint32_t> front;
+  for (std::uint32_t k = 0; k < n; ++k)
+    if (pa.motion[k] == std::uint8_t(Motion::Fixed)) tied[k] = 1, front.push_back(k);
+  while (!front.empty()) {
+    const std::uint32_t k = front.back();
+    front.pop_back();
+    for (const std::uint32_t m : bonded[k])
+      if (!tied[m]) tied[m] = 1, front.push_back(m);
+  }
+  std::vector<std::size_t> debris;
+  for (std::uint32_t k = 0; k < n; ++k)
+    if (!tied[k] && pa.motion[k] == std::uint8_t(Motion::Free)) debris.push_back(pa.id[k]);
+  std::sort(debris.begin(), debris.end());
+  return debris;
+}
+
 ContactLawPtr make_cutter_contact_law(const LabMaterial& material, const LinearCuttingOptions& o) {
   const PairStiffness bond = material.law->stiffness(1.0, 1.0, true);
   const double cutter_modulus = o.cutter_youngs_modulus > 0.0 ? o.cutter_youngs_modulus : bond.normal / kPi;
@@ -256,11 +280,7 @@ BlockAtRest run_block_at_rest(const LabMaterial& material, const models::DiscCut
   r.steps = sim.step();
   r.broken_bonds = sim.bond_counts().broken();
   r.ejected = sim.statistics().ejected;
-  std::vector<std::uint32_t> bonds(sim.size(), 0);
-  const auto& pairs = sim.pairs();
-  const auto& id = sim.particles().id;
-  for (std::size_t q = 0; q < pairs.size(); ++q)
-    if (pairs.bonded[q]) ++bonds[id[pairs.i[q]]], ++bonds[id[pairs.j[q]]];
+  const std::vector<std::uint32_t> bonds = sim.intact_bonds_per_sphere();
   for (std::size_t i = 0; i < sim.size(); ++i) {
     if (sim.motion(i) != Motion::Free) continue;
     const double v = sim.velocity(i).norm();

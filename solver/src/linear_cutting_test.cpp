@@ -317,18 +317,9 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
     result.particles = sim.size();
 
     // Bonds per sphere at the start, for detachment (a sphere that lost its last bond).
-    std::vector<std::uint32_t> initial_bonds(sim.size(), 0);
-    auto count_bonds = [&](std::vector<std::uint32_t>& per_sphere) {
-      std::fill(per_sphere.begin(), per_sphere.end(), 0u);
-      const auto& pr = sim.pairs();
-      const auto& id = sim.particles().id;
-      for (std::size_t q = 0; q < pr.size(); ++q)
-        if (pr.bonded[q]) ++per_sphere[id[pr.i[q]]], ++per_sphere[id[pr.j[q]]];
-    };
-    count_bonds(initial_bonds);
-    std::vector<std::uint32_t> bonds_now(sim.size(), 0);
+    const std::vector<std::uint32_t> initial_bonds = sim.intact_bonds_per_sphere();
     auto detached = [&](double& volume) {
-      count_bonds(bonds_now);
+      const std::vector<std::uint32_t> bonds_now = sim.intact_bonds_per_sphere();
       std::size_t n = 0;
       volume = 0.0;
       for (std::size_t k = 0; k < sim.size(); ++k)
@@ -337,31 +328,6 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
           volume += 4.0 / 3.0 * kPi * std::pow(sim.radius(k), 3);
         }
       return n;
-    };
-    // Debris: every free sphere its bonds no longer tie to the fixed base (chips, crushed
-    // grains, a loose sphere in flight), found by a walk over the bond graph from the base.
-    auto clear_debris = [&] {
-      const auto& pr = sim.pairs();
-      const auto& pa = sim.particles();
-      const std::size_t n = sim.size();
-      std::vector<std::vector<std::uint32_t>> bonded(n);
-      for (std::size_t q = 0; q < pr.size(); ++q)
-        if (pr.bonded[q]) bonded[pr.i[q]].push_back(pr.j[q]), bonded[pr.j[q]].push_back(pr.i[q]);
-      std::vector<std::uint8_t> tied(n, 0);
-      std::vector<std::uint32_t> front;
-      for (std::uint32_t k = 0; k < n; ++k)
-        if (pa.motion[k] == std::uint8_t(Motion::Fixed)) tied[k] = 1, front.push_back(k);
-      while (!front.empty()) {
-        const std::uint32_t k = front.back();
-        front.pop_back();
-        for (const std::uint32_t m : bonded[k])
-          if (!tied[m]) tied[m] = 1, front.push_back(m);
-      }
-      std::vector<std::size_t> debris;
-      for (std::uint32_t k = 0; k < n; ++k)
-        if (!tied[k] && pa.motion[k] == std::uint8_t(Motion::Free)) debris.push_back(pa.id[k]);
-      std::sort(debris.begin(), debris.end());
-      return sim.remove_spheres(debris);
     };
     // Broken bonds outside the cutting band, counted over the whole damage list.
     auto broken_outside_band = [&] {
@@ -403,7 +369,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
           // As on a linear cutting machine, the first pass's debris is cleared before the
           // disc is set down for the second: it would lie in the second groove's path, and
           // a chip in the air where the disc comes down would be inside it.
-          state.debris_cleared = clear_debris();
+          state.debris_cleared = sim.remove_spheres(debris_spheres(sim));
           tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
         }
         state.pass = pass;

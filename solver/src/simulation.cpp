@@ -889,6 +889,14 @@ std::size_t Simulation::remove_spheres(const std::vector<std::size_t>& spheres) 
 
 BondCounts Simulation::bond_counts() const { return bonds_; }
 
+std::vector<std::uint32_t> Simulation::intact_bonds_per_sphere() const {
+  std::vector<std::uint32_t> bonds(particles_.size(), 0);
+  const auto& id = particles_.id;
+  for (std::size_t q = 0; q < pairs_.size(); ++q)
+    if (pairs_.bonded[q]) ++bonds[id[pairs_.i[q]]], ++bonds[id[pairs_.j[q]]];
+  return bonds;
+}
+
 std::uint64_t Simulation::state_hash() const {
   std::uint64_t h = kEngineHashBasis;
   auto mix = [&h](const void* data, std::size_t bytes) { h = models::fnv1a_64(data, bytes, h); };

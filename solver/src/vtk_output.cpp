@@ -235,14 +235,7 @@ ParticleFieldsReference capture_particle_reference(const Simulation& sim) {
   const std::size_t n = sim.size();
   ref.initial_position.resize(n);
   for (std::size_t i = 0; i < n; ++i) ref.initial_position[i] = sim.position(i);
-  ref.initial_bonds.assign(n, 0);
-  const PairList& pairs = sim.pairs();
-  const auto& id = sim.particles().id;
-  for (std::size_t q = 0; q < pairs.size(); ++q) {
-    if (!pairs.bonded[q]) continue;
-    ++ref.initial_bonds[id[pairs.i[q]]];
-    ++ref.initial_bonds[id[pairs.j[q]]];
-  }
+  ref.initial_bonds = sim.intact_bonds_per_sphere();
   for (const BrokenBond& b : sim.broken_bonds()) {
     ++ref.initial_bonds[b.sphere_a];
     ++ref.initial_bonds[b.sphere_b];

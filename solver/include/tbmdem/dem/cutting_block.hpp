@@ -84,6 +84,10 @@ SimulationOptions cutting_simulation_options(const LabMaterial& material, const 
                                              const LinearCuttingOptions& options,
                                              const CuttingBlockGeometry& geometry);
 
+/// Debris: the free spheres (user indices, ascending) that bonds no longer tie to the
+/// block's fixed base — chips, crushed grains, a loose sphere in flight.
+std::vector<std::size_t> debris_spheres(const Simulation& sim);
+
 /// The cutter's contact law: unbonded, its own stiffness and friction (steel on rock),
 /// the material's contact damping.
 ContactLawPtr make_cutter_contact_law(const LabMaterial& material, const LinearCuttingOptions& options);
