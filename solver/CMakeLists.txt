@@ -20,6 +20,7 @@ add_library(tbmdem_solver
   src/platen_loading.cpp
   src/uniaxial_compression_test.cpp
   src/brazilian_test.cpp
+  src/triaxial_test.cpp
   src/diametral_compression.cpp
   src/material.cpp
   src/lab_properties.cpp

@@ -1,5 +1,5 @@
-// tbm lab: the virtual rock laboratory — UCS and Brazilian tests on bonded DEM
-// specimens of a material file (issue 4). `tbm lab all` runs both.
+// tbm lab: the virtual rock laboratory — UCS, Brazilian and triaxial tests on bonded
+// DEM specimens of a material file. `tbm lab all` runs the UCS and Brazilian tests.
 
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
@@ -15,6 +15,7 @@
 #include "model_inputs.hpp"
 #include "tbmdem/dem/brazilian_test.hpp"
 #include "tbmdem/dem/material.hpp"
+#include "tbmdem/dem/triaxial_test.hpp"
 #include "tbmdem/dem/uniaxial_compression_test.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
@@ -32,6 +33,7 @@ struct LabFlags {
   double particles_across = 10.0;
   std::uint64_t seed = 1;
   double strain_rate = PlatenLoadingOptions{}.strain_rate;
+  double confining_mpa = TriaxialTestOptions{}.confining_stress / 1e6;
   int threads = tbb::info::default_concurrency();
   std::string curve_file, cracks_file;
   bool json = false;
@@ -147,6 +149,65 @@ nlohmann::ordered_json run_brazilian(const LabMaterial& material, const LabFlags
   return j;
 }
 
+/// The triaxial check: an unconfined and a confined prism of the same packing, and the
+/// Mohr–Coulomb envelope through their peaks.
+nlohmann::ordered_json run_triaxial(const LabMaterial& material, const LabFlags& f, tbb::task_arena& arena) {
+  TriaxialTestOptions o;
+  o.shape.particles_across = f.particles_across;
+  o.seed = f.seed;
+  o.strain_rate = f.strain_rate;
+  o.confining_stress = f.confining_mpa * 1e6;
+  require_in_range("--confining-mpa", f.confining_mpa, 0.1, 500.0);
+  TriaxialTestOptions unconfined_options = o;
+  unconfined_options.confining_stress = 0.0;
+  const TriaxialTestResult unconfined = run_triaxial_test(material, unconfined_options, &arena);
+  const TriaxialTestResult confined = run_triaxial_test(material, o, &arena);
+  if (!f.curve_file.empty()) {
+    for (const auto* test : {&unconfined, &confined}) {
+      std::ostringstream csv;
+      csv << std::setprecision(9)
+          << "axial_strain,volumetric_strain,axial_stress_MPa,lateral_stress_MPa,broken_bonds_tension,"
+             "broken_bonds_shear\n";
+      for (const auto& p : test->curve)
+        csv << p.axial_strain << ',' << p.volumetric_strain << ',' << p.axial_stress / 1e6 << ','
+            << p.lateral_stress / 1e6 << ',' << p.broken_tension << ',' << p.broken_shear << '\n';
+      write_file_atomically(file_for(f.curve_file, test == &confined ? "confined" : "unconfined", true), csv.str());
+    }
+  }
+  const MohrCoulombEnvelope envelope =
+      mohr_coulomb_through(unconfined.peak_axial_stress, confined.peak_axial_stress, confined.lateral_stress_at_peak);
+  nlohmann::ordered_json j;
+  j["test"] = "triaxial";
+  j["confining_MPa"] = f.confining_mpa;
+  j["unconfined_peak_MPa"] = unconfined.peak_axial_stress / 1e6;
+  j["confined_peak_MPa"] = confined.peak_axial_stress / 1e6;
+  j["lateral_stress_at_peak_MPa"] = confined.lateral_stress_at_peak / 1e6;
+  j["friction_angle_deg"] = envelope.friction_angle * 180.0 / kPi;
+  j["cohesion_MPa"] = envelope.cohesion / 1e6;
+  j["passive_ratio"] = envelope.passive_ratio;
+  j["unconfined_modulus_GPa"] = unconfined.deviatoric_modulus / 1e9;
+  j["confined_modulus_GPa"] = confined.deviatoric_modulus / 1e9;
+  j["unconfined_peak_strain"] = unconfined.peak_strain;
+  j["confined_peak_strain"] = confined.peak_strain;
+  j["broken_bonds_tension"] = unconfined.broken_tension + confined.broken_tension;
+  j["broken_bonds_shear"] = unconfined.broken_shear + confined.broken_shear;
+  j["particles"] = confined.particles;
+  j["bonds"] = confined.bonds;
+  j["porosity"] = confined.porosity;
+  j["side_mm"] = confined.side * 1e3;
+  j["height_mm"] = confined.height * 1e3;
+  j["strain_rate_per_s"] = f.strain_rate;
+  j["consolidation_steps"] = confined.consolidation_steps;
+  j["steps"] = unconfined.steps + confined.steps;
+  j["time_step_s"] = confined.time_step;
+  j["wall_seconds"] = unconfined.wall_seconds + confined.wall_seconds;
+  if (!f.curve_file.empty()) {
+    j["unconfined_curve_file"] = file_for(f.curve_file, "unconfined", true);
+    j["confined_curve_file"] = file_for(f.curve_file, "confined", true);
+  }
+  return j;
+}
+
 void print_table(const nlohmann::ordered_json& j) {
   auto row = [](const std::string& name, const nlohmann::ordered_json& v, const std::string& unit) {
     std::ostringstream value;
@@ -156,6 +217,19 @@ void print_table(const nlohmann::ordered_json& j) {
       value << v;
     std::cout << "  " << std::left << std::setw(26) << name << std::setw(14) << value.str() << unit << "\n";
   };
+  if (j["test"] == "triaxial") {
+    std::cout << "Triaxial check (square prisms, " << j["particles"] << " spheres, " << std::setprecision(3)
+              << j["wall_seconds"].get<double>() << " s)\n";
+    row("unconfined peak", j["unconfined_peak_MPa"], "MPa");
+    row("confined peak", j["confined_peak_MPa"], "MPa");
+    row("lateral stress at peak", j["lateral_stress_at_peak_MPa"], "MPa");
+    row("friction angle", j["friction_angle_deg"], "deg (Mohr-Coulomb through both peaks)");
+    row("cohesion", j["cohesion_MPa"], "MPa");
+    row("deviatoric modulus", j["confined_modulus_GPa"], "GPa (confined)");
+    row("broken bonds (tension)", j["broken_bonds_tension"], "");
+    row("broken bonds (shear)", j["broken_bonds_shear"], "");
+    return;
+  }
   const bool both = j.contains("ucs");
   for (const auto* part : {"ucs", "brazilian"}) {
     if (both ? !j.contains(part) : j["test"] != part) continue;
@@ -184,17 +258,19 @@ void print_table(const nlohmann::ordered_json& j) {
 }
 
 int run_lab(const std::vector<std::string>& args) {
-  const std::string usage = "usage: tbm lab ucs|brazilian|all --material F [options]";
-  if (args.empty() || (args[0] != "ucs" && args[0] != "brazilian" && args[0] != "all" && args[0] != "--help" &&
-                       args[0] != "-h"))
+  const std::string usage = "usage: tbm lab ucs|brazilian|triaxial|all --material F [options]";
+  if (args.empty() || (args[0] != "ucs" && args[0] != "brazilian" && args[0] != "triaxial" && args[0] != "all" &&
+                       args[0] != "--help" && args[0] != "-h"))
     throw InputError("tbm lab needs the test as its first word, '" + (args.empty() ? std::string() : args[0]) +
-                     "' is not one: it must be ucs, brazilian or all (" + usage + ").");
+                     "' is not one: it must be ucs, brazilian, triaxial or all (" + usage + ").");
   LabFlags f;
   po::options_description options(
-      "tbm lab ucs|brazilian|all: virtual UCS and Brazilian tests on bonded DEM specimens of a material.\n"
+      "tbm lab ucs|brazilian|triaxial|all: virtual rock tests on bonded DEM specimens of a material.\n"
       "UCS: cylinder H/D = 2 between flat, frictionless platens; E and ν at 50 % of the peak (ISRM).\n"
       "Brazilian: disc t/D = 0.5 between ISRM curved jaws; BTS = 2F/(πDt); the first cracks must start near\n"
-      "the centre. Specimen diameter in mean particle diameters.\n\noptions");
+      "the centre. Triaxial: square prisms H/W = 2 in a cell of servo-controlled rigid walls, unconfined and\n"
+      "at --confining-mpa; the Mohr-Coulomb friction angle and cohesion through both peaks. all: UCS and\n"
+      "Brazilian. Specimen diameter (side) in mean particle diameters.\n\noptions");
   // clang-format off
   options.add_options()
       ("material", po::value(&f.material)->default_value(f.material), "material file or preset name (data/materials)")
@@ -202,6 +278,8 @@ int run_lab(const std::vector<std::string>& args) {
        "specimen diameter in mean particle diameters (at least 6)")
       ("seed", po::value(&f.seed)->default_value(f.seed), "packing seed")
       ("strain-rate", po::value(&f.strain_rate)->default_value(f.strain_rate), "platen strain rate, 1/s")
+      ("confining-mpa", po::value(&f.confining_mpa)->default_value(f.confining_mpa),
+       "triaxial: confining stress, MPa (0.1 to 500)")
       ("threads", po::value(&f.threads)->default_value(f.threads), "TBB threads")
       ("curve", po::value(&f.curve_file), "write the stress–strain (load–displacement) curve as CSV to FILE")
       ("cracks", po::value(&f.cracks_file), "write every broken bond (position, mode, step) as CSV to FILE")
@@ -229,7 +307,9 @@ int run_lab(const std::vector<std::string>& args) {
   const bool both = test == "all";
   if (!both) {
     // One test: its keys at the top level.
-    const auto r = test == "ucs" ? run_ucs(material, f, arena, false) : run_brazilian(material, f, arena, false);
+    const auto r = test == "ucs"       ? run_ucs(material, f, arena, false)
+                   : test == "triaxial" ? run_triaxial(material, f, arena)
+                                        : run_brazilian(material, f, arena, false);
     for (const auto& [key, value] : r.items()) j[key] = value;
   } else {
     // Both: each test's object, and the four properties with the totals on top.

@@ -18,6 +18,13 @@ void LabMaterial::validate() const {
   require_in_range("local damping", local_damping, 0.0, 1.0, true, false);
 }
 
+ContactLawPtr make_platen_law(const LabMaterial& material, double friction, double stiffness_multiple) {
+  const PairStiffness bond = material.law->stiffness(1.0, 1.0, true);  // E_c·π for r = L = 1
+  const double platen_modulus = stiffness_multiple * bond.normal / kPi;
+  return make_frictional_contact_law(CoulombContact{platen_modulus, bond.tangential / bond.normal, friction},
+                                     NormalViscousDamping{material.law->damping_ratio()});
+}
+
 void PlatenLoadingOptions::validate() const {
   require_in_range("strain rate (1/s)", strain_rate, 1e-6, 100.0);
   require_in_range("stop fraction (of the peak load)", stop_fraction, 0.05, 0.99);
@@ -56,12 +63,7 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
     }
     const double gap = z_hi - z_lo;
     result.initial_gap = gap;
-    // The platens: frictional walls as stiff as the bonds (or a multiple).
-    const PairStiffness bond = material.law->stiffness(1.0, 1.0, true);  // E_c·π for r = L = 1
-    const double platen_modulus = o.platen_stiffness * bond.normal / kPi;
-    const auto platen_law = make_frictional_contact_law(
-        CoulombContact{platen_modulus, bond.tangential / bond.normal, o.platen_friction},
-        NormalViscousDamping{material.law->damping_ratio()});
+    const auto platen_law = make_platen_law(material, o.platen_friction, o.platen_stiffness);
     if (o.shape == PlatenShape::CurvedJaw) require_positive("jaw radius (m)", o.jaw_radius);
     std::unique_ptr<Boundary> lower, upper;
     if (o.shape == PlatenShape::Flat) {

@@ -72,4 +72,21 @@ Specimen make_cylinder_specimen(const SphereAssembly& assembly, const SpecimenSh
   return s;
 }
 
+Specimen make_prism_specimen(const SphereAssembly& assembly, const SpecimenShape& shape, std::uint64_t seed) {
+  assembly.validate();
+  shape.validate();
+  Specimen s;
+  s.diameter = shape.particles_across * 2.0 * assembly.radii.mean;
+  s.length = shape.length_to_diameter * s.diameter;
+  s.axis = 2;
+  PackingOptions options;
+  options.radii = assembly.radii;
+  options.porosity = assembly.porosity;
+  options.seed = seed;
+  const double half = 0.5 * s.diameter;
+  s.packing = generate_packing(BoxContainer(Eigen::Vector3d(-half, -half, 0.0), Eigen::Vector3d(half, half, s.length)),
+                               options);
+  return s;
+}
+
 }  // namespace tbmdem::dem

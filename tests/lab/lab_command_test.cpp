@@ -34,8 +34,30 @@ TEST(LabCommand, SingleTestPutsItsKeysOnTop) {
   EXPECT_FALSE(j.contains("bts_MPa"));
 }
 
+TEST(LabCommand, TriaxialReportsTheFrictionAngleOfBothPeaks) {
+  const fs::path dir = fs::temp_directory_path() / ("tbmdem_triaxial_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const nlohmann::json j = parse_json(tbm("lab triaxial --material granite-initial --particles-across 6 --strain-rate 2"
+                                          " --confining-mpa 5 --threads 2 --json --curve " +
+                                          (dir / "curve.csv").string()));
+  expect_finite_numbers(j);
+  EXPECT_EQ(j["test"], "triaxial");
+  EXPECT_EQ(j["confining_MPa"].get<double>(), 5.0);
+  EXPECT_NEAR(j["lateral_stress_at_peak_MPa"].get<double>(), 5.0, 0.1);  // 2 %: a coarse prism, loaded fast
+  EXPECT_GT(j["confined_peak_MPa"].get<double>(), j["unconfined_peak_MPa"].get<double>() + 5.0);
+  EXPECT_GT(j["friction_angle_deg"].get<double>(), 0.0);
+  EXPECT_LT(j["friction_angle_deg"].get<double>(), 90.0);
+  for (const char* file : {"curve-unconfined.csv", "curve-confined.csv"}) {
+    const std::string text = slurp(dir / file);
+    EXPECT_EQ(text.rfind("axial_strain,volumetric_strain,axial_stress_MPa,lateral_stress_MPa", 0), 0u) << file;
+    EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 10) << file;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(LabCommand, BadInputIsRefusedWithOneSentence) {
-  expect_refused(tbm("lab triaxial"), "tbm lab: tbm lab needs the test as its first word");
+  expect_refused(tbm("lab shear"), "tbm lab: tbm lab needs the test as its first word");
+  expect_refused(tbm("lab triaxial --confining-mpa 0"), "tbm lab: --confining-mpa = 0 is not allowed");
   expect_refused(tbm("lab ucs --particles-across 3"), "tbm lab: particles across the specimen = 3 is not allowed");
   expect_refused(tbm("lab ucs --material no-such-material"), "tbm lab: material file 'no-such-material' was not found");
   expect_refused(tbm("lab brazilian --strain-rate -1"), "tbm lab: strain rate (1/s) = -1 is not allowed");

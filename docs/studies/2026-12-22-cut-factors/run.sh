@@ -25,13 +25,14 @@ runs=(
   "E-pb-no-local-damping|D without local damping|$mat/granite-pb-2.7.toml|--local-damping 0"
   "F-pb-rolling|E with rolling resistance 0.3 on unbonded contacts|$mat/granite-pb-2.7-rolling.toml|--local-damping 0"
   "L-contact-damping|B with contact damping 0.3 (restitution 0.37, from 0.85)|$mat/granite-paper-damped.toml|--local-damping 0"
-  "M-pb-rolling-damped|F with contact damping 0.3|$mat/granite-pb-2.7-rolling-damped.toml|--local-damping 0"
   "C-free-disc|A with the disc turning on its bearing|granite-paper|--free-disc"
-  "G-graded|A on a graded block: 1.5 mm spheres in the band (p/d 2), 2.7 mm outside|granite-paper|--graded --fine-radius-mm 1.5"
-  "H-together|F, free disc, graded 1.5 mm band|$mat/granite-pb-2.7-rolling.toml|--local-damping 0 --free-disc --graded --fine-radius-mm 1.5"
+  "K-no-sleep|A with every sphere integrated every step (sleeping off)|granite-paper|--no-sleep"
+  "N-pb-no-sleep|D with every sphere integrated every step (sleeping off)|$mat/granite-pb-2.7.toml|--no-sleep"
+  "M-pb-rolling-damped|F with contact damping 0.3|$mat/granite-pb-2.7-rolling-damped.toml|--local-damping 0"
   "I-deeper-block|A with 90 mm of rock below the cut (default 45)|granite-paper|--depth-margin-mm 90"
   "J-wider-block|A with 160 mm of rock beside each groove (default 80)|granite-paper|--side-margin-mm 160"
-  "K-no-sleep|A with every sphere integrated every step (sleeping off)|granite-paper|--no-sleep"
+  "G-graded|A on a graded block: 1.5 mm spheres in the band (p/d 2), 2.7 mm outside|granite-paper|--graded --fine-radius-mm 1.5"
+  "H-together|F, free disc, graded 1.5 mm band|$mat/granite-pb-2.7-rolling.toml|--local-damping 0 --free-disc --graded --fine-radius-mm 1.5"
 )
 
 run_one() {

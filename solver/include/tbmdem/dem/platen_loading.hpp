@@ -25,6 +25,11 @@ struct LabMaterial {
   void validate() const;
 };
 
+/// The law of a rigid loading wall (platen, jaw, cell wall): frictional contact with μ =
+/// `friction`, the bonds' E_c times `stiffness_multiple` and their k_t/k_n, the
+/// material's contact damping.
+ContactLawPtr make_platen_law(const LabMaterial& material, double friction, double stiffness_multiple = 1.0);
+
 /// Flat platens (UCS) or ISRM curved jaws (Brazilian).
 enum class PlatenShape { Flat, CurvedJaw };
 

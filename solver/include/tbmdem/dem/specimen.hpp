@@ -35,7 +35,7 @@ struct SpecimenShape {
 /// plane of that axis, centred on it.
 struct Specimen {
   Packing packing;
-  double diameter = 0.0;  ///< m
+  double diameter = 0.0;  ///< m (a prism's side)
   double length = 0.0;    ///< along the axis, m
   int axis = 2;
 };
@@ -47,5 +47,11 @@ enum class SpecimenMaking { Cored, Moulded };
 
 Specimen make_cylinder_specimen(const SphereAssembly& assembly, const SpecimenShape& shape, std::uint64_t seed,
                                 int axis = 2, SpecimenMaking making = SpecimenMaking::Cored);
+
+/// A square prism along z, |x|, |y| ≤ side/2 and z in [0, length], packed in a box: six
+/// flat faces, as the UCS cylinder's ends are, for the triaxial cell's flat walls (a cored
+/// face's protruding spheres would be pushed a radius into the specimen and broken off).
+/// `shape.particles_across` is the side in mean particle diameters.
+Specimen make_prism_specimen(const SphereAssembly& assembly, const SpecimenShape& shape, std::uint64_t seed);
 
 }  // namespace tbmdem::dem
