@@ -26,6 +26,7 @@ add_library(tbmdem_solver
   src/lab_properties.cpp
   src/cutting_block.cpp
   src/linear_cutting_test.cpp
+  src/disc_indentation.cpp
   src/cutting_presets.cpp
   src/cutting_speed.cpp
   src/cpu_time.cpp

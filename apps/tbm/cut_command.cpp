@@ -18,7 +18,9 @@
 #include "command_line.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/dem/cutting_presets.hpp"
+#include "tbmdem/dem/cpu_time.hpp"
 #include "tbmdem/dem/cutting_speed.hpp"
+#include "tbmdem/dem/disc_indentation.hpp"
 #include "tbmdem/dem/linear_cutting_test.hpp"
 #include "tbmdem/dem/material.hpp"
 #include "tbmdem/dem/disc_cutter_tool.hpp"
@@ -81,6 +83,53 @@ nlohmann::ordered_json pass_json(const PassResult& r) {
   return j;
 }
 
+/// `tbm cut --indent`: the JSON (and DIR/indentation.json, DIR/indentation.csv) or a line.
+int report_indentation(const DiscIndentationResult& r, const models::DemMaterial& dem, const std::string& preset,
+                       double penetration_mm, const models::Rock& rock, const models::CsmForces& cfm,
+                       double cpu_seconds, const std::string& out_dir, bool json) {
+  nlohmann::ordered_json j;
+  j["material"] = dem.name;
+  j["preset"] = preset;
+  j["penetration_mm"] = penetration_mm;
+  j["force_at_depth_kN"] = r.force_at_depth / 1e3;
+  j["peak_force_kN"] = r.peak_force / 1e3;
+  j["mean_pressure_MPa"] = r.mean_pressure / 1e6;
+  j["contacts_at_depth"] = r.curve.empty() ? 0 : r.curve.back().contacts;
+  j["rock_ucs_MPa"] = rock.ucs / 1e6;
+  j["csm_crushed_zone_pressure_MPa"] = cfm.crushed_zone_pressure / 1e6;
+  j["csm_normal_kN"] = cfm.normal / 1e3;
+  j["broken_bonds"] = r.broken_bonds;
+  j["broken_bonds_outside_band"] = r.broken_bonds_outside_band;
+  j["ejected_particles"] = r.ejected;
+  j["particles"] = r.particles;
+  j["bonds"] = r.bonds;
+  j["steps"] = r.steps;
+  j["time_step_s"] = r.time_step;
+  j["wall_seconds"] = r.wall_seconds;
+  j["cpu_seconds"] = cpu_seconds;
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    std::ostringstream csv;
+    csv << std::setprecision(9) << "depth_mm,force_kN,contacts,broken_bonds\n";
+    for (const auto& s : r.curve)
+      csv << s.depth * 1e3 << ',' << s.force / 1e3 << ',' << s.contacts << ',' << s.broken_bonds << '\n';
+    write_file_atomically(std::filesystem::path(out_dir) / "indentation.csv", csv.str());
+    write_file_atomically(std::filesystem::path(out_dir) / "indentation.json", j.dump(2) + "\n");
+  }
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "tbm cut --indent: " << dem.name << ", disc pressed to p " << table_number(penetration_mm)
+              << " mm: " << table_number(r.force_at_depth / 1e3) << " kN (peak " << table_number(r.peak_force / 1e3)
+              << " kN), mean pressure " << table_number(r.mean_pressure / 1e6) << " MPa over the nominal footprint "
+              << "(rock UCS " << table_number(rock.ucs / 1e6) << " MPa, CSM crushed-zone pressure "
+              << table_number(cfm.crushed_zone_pressure / 1e6) << " MPa); " << r.broken_bonds << " bonds broken ("
+              << r.broken_bonds_outside_band << " outside the band), " << r.particles << " spheres, "
+              << table_number(cpu_seconds, 3) << " CPU-s\n";
+  }
+  return kExitOk;
+}
+
 int run_cut(const std::vector<std::string>& args) {
   std::string material_file = kDefaultCutMaterial, preset_name = "paper", block = "auto", out_dir;
   RockFlags rock_flags;
@@ -88,7 +137,8 @@ int run_cut(const std::vector<std::string>& args) {
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   double time_step_safety = 0.0, local_damping = 0.0;
   double fine_radius_mm = 0.0, coarse_radius_mm = 0.0, band_depth_mm = 0.0, fine_diameters = 3.0;
-  bool graded = false, free_disc = false, at_rest = false, single_pass = false;
+  bool graded = false, free_disc = false, at_rest = false, single_pass = false, indent = false;
+  double indent_speed = DiscIndentationOptions{}.speed;
   double vtk_every_mm = -1.0, checkpoint_minutes = 5.0;
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
@@ -124,6 +174,11 @@ int run_cut(const std::vector<std::string>& args) {
       ("at-rest", po::bool_switch(&at_rest),
        "no cut: build the block as the cut would, bond it and leave it without the cutter, with the cut's damping "
        "and gravity, for the time both passes take; report broken bonds, ejected spheres and the fastest sphere")
+      ("indent", po::bool_switch(&indent),
+       "no cut: press the disc, not turning, straight down into the block (first groove's line, mid-length) to "
+       "p; report the force at p, the mean pressure over the nominal footprint and the damage")
+      ("indent-speed-m-s", po::value(&indent_speed)->default_value(indent_speed),
+       "--indent: the disc's downward speed, m/s")
       ("graded", po::bool_switch(&graded),
        "a graded block: fine spheres only in the cutting band (both grooves and the ridge, p beyond them, down "
        "to the band depth), growing to the coarse radius away from it")
@@ -156,6 +211,11 @@ int run_cut(const std::vector<std::string>& args) {
   require_in_range("--threads", threads, 1, 256);
   if (at_rest && (resume || vm.count("vtk-every-mm")))
     throw InputError("--at-rest runs no cut: it takes neither --resume nor --vtk-every-mm.");
+  if (indent && (at_rest || resume || free_disc || vm.count("vtk-every-mm")))
+    throw InputError("--indent presses the disc without a cut: it takes none of --at-rest, --resume, --free-disc "
+                     "and --vtk-every-mm.");
+  if (!indent && !vm["indent-speed-m-s"].defaulted())
+    throw InputError("--indent-speed-m-s is the speed of an indentation: give --indent with it.");
   if (block != "auto" && block != "paper")
     throw InputError("--block = " + block + " is not allowed: it must be auto or paper.");
 
@@ -237,13 +297,14 @@ int run_cut(const std::vector<std::string>& args) {
       std::fprintf(stderr, "tbm cut: no checkpoint %s yet: starting from the beginning\n", checkpoint_file.c_str());
   }
   o.validate(cutter.value);
-  const double speed_number = cutting_speed_number(o.speed, dem);
+  const double speed_number = cutting_speed_number(indent ? indent_speed : o.speed, dem);
   if (speed_number > kQuasiStaticSpeedNumber)
     std::fprintf(stderr,
                  "tbm cut: warning: the cutter speed %.3g m/s is %.2f v* (v* = sigma_b/sqrt(rho E_c) = %.3g m/s for %s); "
                  "above %.2f v* the forces grow with the speed (docs/cut-shortcuts.md), so they overstate the "
                  "quasi-static forces.\n",
-                 o.speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(), kQuasiStaticSpeedNumber);
+                 indent ? indent_speed : o.speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(),
+                 kQuasiStaticSpeedNumber);
 
   if (at_rest) {
     o.checkpoint = {};
@@ -293,6 +354,19 @@ int run_cut(const std::vector<std::string>& args) {
   geometry.validate(cutter.value, "--spacing-mm", "--penetration-mm");
   const models::CsmOptions csm;
   const models::CsmForces cfm = models::csm_forces(rock.value, cutter.value, geometry, csm);
+
+  if (indent) {
+    DiscIndentationOptions io;
+    io.scene = o;
+    io.scene.checkpoint = {};
+    require_in_range("--indent-speed-m-s", indent_speed, 1e-4, 10.0);
+    io.speed = indent_speed;
+    tbb::task_arena arena(threads);
+    const double cpu0 = process_cpu_seconds();
+    const DiscIndentationResult r = run_disc_indentation(material, cutter.value, io, &arena);
+    return report_indentation(r, dem, preset.name, penetration_mm, rock.value, cfm,
+                              process_cpu_seconds() - cpu0, out_dir, json);
+  }
 
   const bool show_progress = progress_flag || ::isatty(2);
   auto progress = [&](const LinearCuttingProgress& p) {

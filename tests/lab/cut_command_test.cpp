@@ -86,6 +86,12 @@ TEST(CutCommand, BadInputIsRefusedWithOneSentence) {
                  "tbm cut: --checkpoint-minutes = -1 is not allowed");
   expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --preset huge"), "tbm cut:");
   expect_refused(tbm("cut --spacing-mm 80"), "tbm cut:");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --indent --at-rest"),
+                 "tbm cut: --indent presses the disc without a cut: it takes none of --at-rest");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --indent-speed-m-s 0.1"),
+                 "tbm cut: --indent-speed-m-s is the speed of an indentation: give --indent with it.");
+  expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --indent --indent-speed-m-s 0"),
+                 "tbm cut: --indent-speed-m-s = 0 is not allowed");
   expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --time-step-safety 1.2"),
                  "tbm cut: --time-step-safety = 1.2 is not allowed");
   expect_refused(tbm("cut --spacing-mm 80 --penetration-mm 6 --time-step-safety 0"),
