@@ -27,11 +27,12 @@ runs=(
   "L-contact-damping|B with contact damping 0.3 (restitution 0.37, from 0.85)|$mat/granite-paper-damped.toml|--local-damping 0"
   "C-free-disc|A with the disc turning on its bearing|granite-paper|--free-disc"
   "K-no-sleep|A with every sphere integrated every step (sleeping off)|granite-paper|--no-sleep"
-  "N-pb-no-sleep|D with every sphere integrated every step (sleeping off)|$mat/granite-pb-2.7.toml|--no-sleep"
-  "M-pb-rolling-damped|F with contact damping 0.3|$mat/granite-pb-2.7-rolling-damped.toml|--local-damping 0"
+  "G-graded|A on a graded block: 1.5 mm spheres in the band (p/d 2), 2.7 mm outside|granite-paper|--graded --fine-radius-mm 1.5"
+  "O-pb-graded-big-block|D on a graded block (1.5 mm band, 4 mm far field) 135 mm deep below the cut, 240 mm beside the grooves|$mat/granite-pb-2.7.toml|--graded --fine-radius-mm 1.5 --coarse-radius-mm 4 --depth-margin-mm 135 --side-margin-mm 240"
   "I-deeper-block|A with 90 mm of rock below the cut (default 45)|granite-paper|--depth-margin-mm 90"
   "J-wider-block|A with 160 mm of rock beside each groove (default 80)|granite-paper|--side-margin-mm 160"
-  "G-graded|A on a graded block: 1.5 mm spheres in the band (p/d 2), 2.7 mm outside|granite-paper|--graded --fine-radius-mm 1.5"
+  "N-pb-no-sleep|D with every sphere integrated every step (sleeping off)|$mat/granite-pb-2.7.toml|--no-sleep"
+  "M-pb-rolling-damped|F with contact damping 0.3|$mat/granite-pb-2.7-rolling-damped.toml|--local-damping 0"
   "H-together|F, free disc, graded 1.5 mm band|$mat/granite-pb-2.7-rolling.toml|--local-damping 0 --free-disc --graded --fine-radius-mm 1.5"
 )
 
