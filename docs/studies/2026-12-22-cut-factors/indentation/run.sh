@@ -2,7 +2,8 @@
 # The disc pressed straight into the cut's block (tbm cut --indent), S 80 / p 6, the
 # 17-inch disc, one packing (seed 1): what the rock under the tip bears without the
 # pass. At the paper preset (2.7 mm spheres) the elastic-brittle granite-paper and the
-# parallel-bond granite at 0.1 m/s; on the coarse preset (4 mm) granite-coarse and the
+# parallel-bond granite at 0.1 m/s, and granite-paper on graded blocks with 1.5 and
+# 1 mm spheres in the cutting band (p/d 2 and 3); on the coarse preset (4 mm) granite-coarse and the
 # parallel-bond granite with and without rolling resistance at 0.05 m/s. A finished run
 # (runs/NAME/indentation.json) is not run again.
 #
@@ -16,6 +17,8 @@ mat="$here/../materials"
 runs=(
   "paper-granite-paper|--material granite-paper --indent-speed-m-s 0.1"
   "paper-granite-pb-2.7|--material $mat/granite-pb-2.7.toml --indent-speed-m-s 0.1"
+  "paper-granite-paper-graded-1.5|--material granite-paper --graded --fine-radius-mm 1.5 --indent-speed-m-s 0.1"
+  "paper-granite-paper-graded-1|--material granite-paper --graded --fine-radius-mm 1 --indent-speed-m-s 0.1"
   "coarse-granite-coarse|--preset coarse --material granite-coarse"
   "coarse-granite-pb|--preset coarse --material $mat/granite-pb-2.7.toml"
   "coarse-granite-pb-rolling|--preset coarse --material $mat/granite-pb-2.7-rolling.toml"
