@@ -293,6 +293,8 @@ int run_lab(const std::vector<std::string>& args) {
   }
   require_in_range("--threads", f.threads, 1, 256);
   const std::string test = args[0];
+  if (test != "triaxial" && !vm["confining-mpa"].defaulted())
+    throw InputError("--confining-mpa is the triaxial test's confinement: it takes no part in tbm lab " + test + ".");
   const auto file = models::resolve_preset_file(f.material, models::PresetKind::Material);
   const models::DemMaterial dem = models::load_dem_material(file);
   const LabMaterial material = make_lab_material(dem);

@@ -58,6 +58,7 @@ TEST(LabCommand, TriaxialReportsTheFrictionAngleOfBothPeaks) {
 TEST(LabCommand, BadInputIsRefusedWithOneSentence) {
   expect_refused(tbm("lab shear"), "tbm lab: tbm lab needs the test as its first word");
   expect_refused(tbm("lab triaxial --confining-mpa 0"), "tbm lab: --confining-mpa = 0 is not allowed");
+  expect_refused(tbm("lab ucs --confining-mpa 5"), "tbm lab: --confining-mpa is the triaxial test's confinement");
   expect_refused(tbm("lab ucs --particles-across 3"), "tbm lab: particles across the specimen = 3 is not allowed");
   expect_refused(tbm("lab ucs --material no-such-material"), "tbm lab: material file 'no-such-material' was not found");
   expect_refused(tbm("lab brazilian --strain-rate -1"), "tbm lab: strain rate (1/s) = -1 is not allowed");
