@@ -361,9 +361,18 @@ int run_cut(const std::vector<std::string>& args) {
     io.scene.checkpoint = {};
     require_in_range("--indent-speed-m-s", indent_speed, 1e-4, 10.0);
     io.speed = indent_speed;
+    const bool show = progress_flag || ::isatty(2);
+    if (show)
+      io.progress = [](const IndentationProgress& p) {
+        const double done = (p.depth - p.start_depth) / (p.final_depth - p.start_depth);
+        std::fprintf(stderr, "\rtbm cut --indent: disc at %6.2f of %5.2f mm, wall %.0f s, ETA %.0f s   ", p.depth * 1e3,
+                     p.final_depth * 1e3, p.wall_seconds, done > 0.0 ? p.wall_seconds * (1.0 - done) / done : 0.0);
+        std::fflush(stderr);
+      };
     tbb::task_arena arena(threads);
     const double cpu0 = process_cpu_seconds();
     const DiscIndentationResult r = run_disc_indentation(material, cutter.value, io, &arena);
+    if (show) std::fprintf(stderr, "\n");
     return report_indentation(r, dem, preset.name, penetration_mm, rock.value, cfm,
                               process_cpu_seconds() - cpu0, out_dir, json);
   }

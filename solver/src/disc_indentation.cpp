@@ -12,6 +12,7 @@ namespace tbmdem::dem {
 namespace {
 constexpr double kFinalDepthFraction = 0.95;  // the force at depth: mean over the last 5 % of it
 constexpr double kStartClearance = 0.1;       // the rim starts this many surface radii above the tallest cap
+constexpr std::size_t kProgressSteps = 2000;  // steps between progress reports
 }  // namespace
 
 void DiscIndentationOptions::validate(const models::DiscCutter& cutter) const {
@@ -46,6 +47,7 @@ DiscIndentationResult run_disc_indentation(const LabMaterial& material, const mo
         profile)));
     tool.set_velocity(Eigen::Vector3d(0, 0, -o.speed));
 
+    std::size_t since_progress = 0;
     while (-tool.lowest_point().z() < p) {
       double force = 0.0;
       std::size_t contacts = 0;
@@ -61,6 +63,11 @@ DiscIndentationResult run_disc_indentation(const LabMaterial& material, const mo
                               ": the time step is too large for the stiffness.");
       r.curve.push_back({depth, force, contacts, sim.bond_counts().broken()});
       r.peak_force = std::max(r.peak_force, force);
+      since_progress += o.sample_every;
+      if (o.progress && since_progress >= kProgressSteps) {
+        since_progress = 0;
+        o.progress({depth, p, -start, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+      }
     }
     double sum = 0.0;
     std::size_t n = 0;

@@ -12,16 +12,26 @@
 
 #include <tbb/task_arena.h>
 
+#include <functional>
 #include <vector>
 
 #include "tbmdem/dem/linear_cutting_test.hpp"
 
 namespace tbmdem::dem {
 
+/// Where an indentation stands, for a progress line.
+struct IndentationProgress {
+  double depth;          ///< of the disc's lowest point below z = 0 now, m
+  double final_depth;    ///< p, m
+  double start_depth;    ///< where the disc started (negative: above the top face), m
+  double wall_seconds;   ///< since the start
+};
+
 struct DiscIndentationOptions {
   LinearCuttingOptions scene;     ///< block, damping, sleeping, Δt, seed; scene.penetration is the final depth
   double speed = 0.05;            ///< downward speed of the disc, m/s
   std::size_t sample_every = 20;  ///< steps per sample (the force is averaged over them)
+  std::function<void(const IndentationProgress&)> progress;  ///< called every few thousand steps, if set
   void validate(const models::DiscCutter& cutter) const;
 };
 
