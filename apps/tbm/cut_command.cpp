@@ -297,13 +297,14 @@ int run_cut(const std::vector<std::string>& args) {
       std::fprintf(stderr, "tbm cut: no checkpoint %s yet: starting from the beginning\n", checkpoint_file.c_str());
   }
   o.validate(cutter.value);
-  const double speed_number = cutting_speed_number(indent ? indent_speed : o.speed, dem);
+  const double disc_speed = indent ? indent_speed : o.speed;  // m/s: the disc's motion, down or along
+  const double speed_number = cutting_speed_number(disc_speed, dem);
   if (speed_number > kQuasiStaticSpeedNumber)
     std::fprintf(stderr,
                  "tbm cut: warning: the cutter speed %.3g m/s is %.2f v* (v* = sigma_b/sqrt(rho E_c) = %.3g m/s for %s); "
                  "above %.2f v* the forces grow with the speed (docs/cut-shortcuts.md), so they overstate the "
                  "quasi-static forces.\n",
-                 indent ? indent_speed : o.speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(),
+                 disc_speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(),
                  kQuasiStaticSpeedNumber);
 
   if (at_rest) {

@@ -223,6 +223,12 @@ PassTravel cutting_pass_travel(const models::DiscCutter& cutter, const LinearCut
   return {-ahead - clearance, block.geometry.length + clearance};
 }
 
+std::size_t broken_bonds_outside_band(const Simulation& sim, const CuttingBlockGeometry& geometry) {
+  std::size_t n = 0;
+  for (const auto& b : sim.broken_bonds()) n += geometry.in_band(b.position) ? 0 : 1;
+  return n;
+}
+
 std::vector<std::size_t> debris_spheres(const Simulation& sim) {
   const auto& pr = sim.pairs();
   const auto& pa = sim.particles();

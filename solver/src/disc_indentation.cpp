@@ -76,7 +76,7 @@ DiscIndentationResult run_disc_indentation(const LabMaterial& material, const mo
     r.force_at_depth = n > 0 ? sum / double(n) : 0.0;
     r.mean_pressure = r.force_at_depth / (2.0 * g.chord * cutter.tip_width);
     r.broken_bonds = sim.bond_counts().broken();
-    for (const auto& b : sim.broken_bonds()) r.broken_bonds_outside_band += g.in_band(b.position) ? 0 : 1;
+    r.broken_bonds_outside_band = broken_bonds_outside_band(sim, g);
     r.ejected = sim.statistics().ejected;
     r.steps = sim.step();
     r.time_step = sim.time_step();

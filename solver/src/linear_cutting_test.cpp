@@ -329,12 +329,6 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         }
       return n;
     };
-    // Broken bonds outside the cutting band, counted over the whole damage list.
-    auto broken_outside_band = [&] {
-      std::size_t n = 0;
-      for (const auto& bb : sim.broken_bonds()) n += geometry.in_band(bb.position) ? 0 : 1;
-      return n;
-    };
 
     // The cutter: its own stiffness and friction, rolling at ω = v/R, or turning freely.
     const PassTravel travel = cutting_pass_travel(cutter, o, block);
@@ -378,7 +372,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         state.work0 = tool.loads().work;
         state.bonds0_tension = sim.bond_counts().broken_tension;
         state.bonds0_shear = sim.bond_counts().broken_shear;
-        state.outside0 = broken_outside_band();
+        state.outside0 = broken_bonds_outside_band(sim, geometry);
         state.detached0 = detached(state.volume0);
         state.first_sample = state.history.size();
         state.next_frame = x_start + o.frame_every;
@@ -484,7 +478,7 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
       const BondCounts bonds1 = sim.bond_counts();
       r.broken_bonds_tension = bonds1.broken_tension - state.bonds0_tension;
       r.broken_bonds_shear = bonds1.broken_shear - state.bonds0_shear;
-      r.broken_bonds_outside_band = broken_outside_band() - state.outside0;
+      r.broken_bonds_outside_band = broken_bonds_outside_band(sim, geometry) - state.outside0;
       r.debris_cleared = pass == 2 ? state.debris_cleared : 0;
       r.steps = std::size_t(sim.step() - state.step0);
       r.wall_seconds = state.pass_wall + seconds_since(pass_clock);

@@ -84,6 +84,9 @@ SimulationOptions cutting_simulation_options(const LabMaterial& material, const 
                                              const LinearCuttingOptions& options,
                                              const CuttingBlockGeometry& geometry);
 
+/// Bonds broken so far whose contact point lies outside the geometry's cutting band.
+std::size_t broken_bonds_outside_band(const Simulation& sim, const CuttingBlockGeometry& geometry);
+
 /// Debris: the free spheres (user indices, ascending) that bonds no longer tie to the
 /// block's fixed base — chips, crushed grains, a loose sphere in flight.
 std::vector<std::size_t> debris_spheres(const Simulation& sim);
