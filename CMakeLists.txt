@@ -40,7 +40,7 @@ if(TBMDEM_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 # UBSan without its four pointer checks (alignment, null, nonnull-attribute,
 # returns-nonnull-attribute): they instrument every load and store, and were three quarters
-# of its compile time (linear_cutting_test.cpp at -O1: 4.4 s plain, 5.7 with ASan, 9.9 with
+# of its compile time (solver/scenes/src/linear_cutting.cpp at -O1: 4.4 s plain, 5.7 with ASan, 9.9 with
 # ASan + UBSan, 6.9 without those four). ASan still reports a dereference of a null pointer
 # (not a reference bound to one), and x86-64 loads a misaligned double correctly. The checks
 # that find numerical bugs stay: signed overflow, shifts, bounds, division by zero, invalid
@@ -91,7 +91,8 @@ include(cmake/PrecompiledHeaders.cmake)
 add_subdirectory(models)
 add_subdirectory(solver)
 add_subdirectory(optimizer)
-foreach(library tbmdem_models tbmdem_solver tbmdem_distributed tbmdem_calibration tbmdem_design)
+foreach(library tbmdem_models tbmdem_engine tbmdem_laws tbmdem_solver tbmdem_distributed tbmdem_studies
+                tbmdem_calibration tbmdem_design)
   if(TARGET ${library})  # never batched (the glue's comment above), even with -DCMAKE_UNITY_BUILD=ON
     set_target_properties(${library} PROPERTIES UNITY_BUILD OFF)
   endif()

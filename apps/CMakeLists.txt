@@ -5,7 +5,7 @@ add_executable(tbm ${TBM_SOURCES})
 target_link_libraries(tbm PRIVATE tbmdem::solver tbmdem::models Boost::program_options nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus tbmdem_build_flags tbmdem_glue_flags)
 # The optimizer's parts, each when it exists (tbm calibrate; tbm sweep/optimize/design/report).
-foreach(part distributed calibration design)
+foreach(part distributed studies calibration design)
   if(TARGET tbmdem::${part})
     target_link_libraries(tbm PRIVATE tbmdem::${part})
   endif()

@@ -4,7 +4,7 @@
 # Boost.Program_options 1.9, GoogleTest 1.4, oneTBB 1.4 s), which made header parsing
 # the largest share of a clean build — the biggest part of CI's time. Precompiled, they
 # are parsed once per target (once for all test suites, which share one): measured
-# back to back, apps/tbm/cut_command.cpp 9.8 → 6.3 s, solver/src/simulation.cpp 5.4 →
+# back to back, apps/tbm/cut_command.cpp 9.8 → 6.3 s, solver/engine/src/simulation.cpp 5.4 →
 # 3.5 s, tests/solver/checkpoint_test.cpp 8.2 → 7.0 s. Turning them off
 # (-DTBMDEM_PRECOMPILED_HEADERS=OFF) changes no object code, only the build time.
 option(TBMDEM_PRECOMPILED_HEADERS "Precompile the common third-party headers" ON)

@@ -14,7 +14,7 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "tbmdem/dem/benchmark_scene.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::app {

@@ -1,5 +1,5 @@
 // tbm calibrate: fit a DEM material's micro-parameters to a rock's UCS, BTS, E and ν
-// with Ceres and the virtual laboratory (issue 6), check the fit on held-out
+// with Ceres and the virtual laboratory, check the fit on held-out
 // packing seeds, and write the material file with its provenance.
 
 #include <tbb/info.h>
@@ -22,9 +22,9 @@
 #include "tbmdem/calibration/calibration.hpp"
 #include "tbmdem/calibration/lab_objective.hpp"
 #include "tbmdem/calibration/material_file.hpp"
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/cutting_presets.hpp"
-#include "tbmdem/dem/material.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
@@ -36,7 +36,7 @@ using namespace tbmdem::calibration;
 
 namespace {
 
-/// Table 1 is reproduced when the held-out means are within these (issue 6).
+/// Table 1 is reproduced when the held-out means are within these.
 constexpr double kTable1RelativeTolerance = 0.05;  ///< UCS, BTS, E
 constexpr double kTable1PoissonTolerance = 0.02;   ///< ν, absolute
 
@@ -240,7 +240,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   // The file's text is the material; the held-out check runs on the material read back from it.
   const std::string header =
       "DEM micro-parameters of " + rock.name + " (" + rock_file.filename().string() + ") at the " + preset.name +
-      " resolution, calibrated by `tbm calibrate`\n(issue 6). Targets, achieved values per seed and how it was done: "
+      " resolution, calibrated by `tbm calibrate`.\nTargets, achieved values per seed and how it was done: "
       "[provenance] below.";
   const models::DemMaterial written = models::parse_dem_material(format_material_file(r.material, header, ""), "calibrated material");
   const auto t1 = std::chrono::steady_clock::now();

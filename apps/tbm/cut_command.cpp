@@ -1,4 +1,4 @@
-// tbm cut: the linear cutting test in DEM (issue 5) — a disc cutter rolls twice over
+// tbm cut: the linear cutting test in DEM — a disc cutter rolls twice over
 // a bonded rock block, beside its own first groove; forces, specific energy, damage,
 // with the CSM model's numbers for the same case beside them.
 
@@ -17,14 +17,14 @@
 #include "command.hpp"
 #include "command_line.hpp"
 #include "model_inputs.hpp"
-#include "tbmdem/dem/cutting_presets.hpp"
-#include "tbmdem/dem/cpu_time.hpp"
-#include "tbmdem/dem/cutting_speed.hpp"
-#include "tbmdem/dem/disc_indentation.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
-#include "tbmdem/dem/material.hpp"
-#include "tbmdem/dem/disc_cutter_tool.hpp"
-#include "tbmdem/dem/vtk_output.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/engine/cpu_time.hpp"
+#include "tbmdem/scenes/cutting_speed.hpp"
+#include "tbmdem/scenes/disc_indentation.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
+#include "tbmdem/scenes/material.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
+#include "tbmdem/io/vtk_output.hpp"
 #include "tbmdem/design/evaluation_cache.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/csm_model.hpp"

@@ -1,4 +1,4 @@
-// tbm design: the whole design study in one command (issue 7) — a CFM sweep of the
+// tbm design: the whole design study in one command — a CFM sweep of the
 // paper's grid, the NLopt search for S and p within the cutter's and the machine's
 // limits, DEM cuts around the optimum (a stencil in one parallel batch, then
 // COBYLA), the TBM sized at the optimum, and the report.

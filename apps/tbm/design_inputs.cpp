@@ -10,7 +10,7 @@
 #include <mutex>
 
 #include "sizing_json.hpp"
-#include "tbmdem/dem/cutting_presets.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "sizing_json.hpp"
-#include "tbmdem/dem/cutting_speed.hpp"
+#include "tbmdem/scenes/cutting_speed.hpp"
 #include "tbmdem/design/evaluation_cache.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/units.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The design report (issue 7): from a study folder's sweep.json and optimum.json
+// The design report: from a study folder's sweep.json and optimum.json
 // (and the cached force histories) to report.html, report.md, results.json and the
 // gnuplot SVG plots in plots/ — one folder that opens from disk.
 

@@ -1,4 +1,4 @@
-// tbm study: speed against accuracy, measured (issue 8). `tbm study fidelity` repeats
+// tbm study: speed against accuracy, measured. `tbm study fidelity` repeats
 // one linear cut while one knob at a time moves from a reference preset; `tbm study
 // lab` does the same for the virtual laboratory (resolution, strain rate). Each writes
 // a table (CSV, JSON, markdown) and a plot of CPU time against error with its Pareto
@@ -25,10 +25,10 @@
 #include "tbmdem/distributed/case_distribution.hpp"
 #include "command_line.hpp"
 #include "model_inputs.hpp"
-#include "tbmdem/dem/cutting_fidelity_study.hpp"
-#include "tbmdem/dem/cutting_presets.hpp"
-#include "tbmdem/dem/lab_fidelity_study.hpp"
-#include "tbmdem/dem/material.hpp"
+#include "tbmdem/studies/cutting_fidelity_study.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/studies/lab_fidelity_study.hpp"
+#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/design/cutting_scene_json.hpp"
 #include "tbmdem/design/objective.hpp"
 #include "tbmdem/models/atomic_write.hpp"
@@ -268,7 +268,7 @@ void require_out_for_saved_runs(bool resume, const po::variables_map& vm, const 
 constexpr const char* kRunsHelp =
     "with --out: make only these runs (numbered as the progress lines number them: 1-3,7; a run whose file is "
     "there is read with --resume, made again without), e.g. a share of the study on one machine or in one "
-    "sitting; the others are read from DIR/runs, and the table is written once every run is there. none: make "
+    "run; the others are read from DIR/runs, and the table is written once every run is there. none: make "
     "nothing, put the table together from DIR/runs or say which runs are missing";
 
 /// A study made in part (--runs): the runs it made are kept in DIR/runs, the table waits

@@ -1,5 +1,5 @@
 # optimizer/calibration/: Ceres fits a DEM material's micro-parameters to a rock's
-# UCS, BTS, E and ν, measured with the solver's virtual laboratory (issue 6).
+# UCS, BTS, E and ν, measured with the solver's virtual laboratory.
 find_package(Ceres REQUIRED)
 add_library(tbmdem_calibration
   src/calibration_targets.cpp

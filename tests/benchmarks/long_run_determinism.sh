@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long-run determinism (issue 8): a whole cut at a preset on 1 thread, on 2 threads,
+# Long-run determinism: a whole cut at a preset on 1 thread, on 2 threads,
 # and (when tbm cut has --checkpoint-minutes/--resume) killed part-way and resumed,
 # must give the same bits. Compares summary.json with the timing and thread fields
 # removed (nlohmann's JSON writes every double round-trip exactly, so equal text is

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# A cutter 100 times slower than the default (issue 8), on the small scene of
+# A cutter 100 times slower than the default, on the small scene of
 # stability_cut_tests: its mean forces against the default's 3-seed scatter. The
 # default speed is the presets' quasi-static 0.27 v* (0.627 m/s for the scene's rock).
 # Usage: tests/benchmarks/slow_cutter.sh [FACTOR [BASE_M_S [SEEDS [CHECKPOINT_DIR [THREADS]]]]]   (default 100;
 # 10 for a quicker look; SEEDS, e.g. 1,2,3: the slow cut on these packings, their mean against
 # the default; CHECKPOINT_DIR: every cut checkpoints there every 5 minutes, and the same command
-# started again resumes it — the 100x cut outlasts a sitting; a finished cut keeps its last
+# started again resumes it — the 100x cut takes hours; a finished cut keeps its last
 # checkpoint there, so starting again after it makes at most 5 minutes of it again; THREADS,
 # 2 by default: e.g. SEEDS 1 and 2 on one thread each side by side, in folders of their own,
 # then all checkpoints in one folder and SEEDS 1,2,3 for the check — the same bits on any count)

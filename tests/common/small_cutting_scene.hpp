@@ -3,8 +3,8 @@
 // of a few hundred to a thousand spheres, seconds in Release (tests/stability; the
 // same scene as tests/lab/linear_cutting_test.cpp, which may use this header).
 
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/platen_loading.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/platen_loading.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
 
 namespace tbmdem::test {

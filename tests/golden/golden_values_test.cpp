@@ -23,14 +23,14 @@
 #include <string>
 
 #include "common/small_cutting_scene.hpp"
-#include "tbmdem/dem/benchmark_scene.hpp"
-#include "tbmdem/dem/brazilian_test.hpp"
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/disc_indentation.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
-#include "tbmdem/dem/simulation.hpp"
-#include "tbmdem/dem/triaxial_test.hpp"
-#include "tbmdem/dem/uniaxial_compression_test.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
+#include "tbmdem/scenes/brazilian_disc.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/disc_indentation.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
+#include "tbmdem/engine/simulation.hpp"
+#include "tbmdem/scenes/triaxial_compression.hpp"
+#include "tbmdem/scenes/uniaxial_compression.hpp"
 
 namespace golden_values_test {  // each suite in its own namespace: the suites are compiled in batches
 

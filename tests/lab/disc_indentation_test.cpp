@@ -6,8 +6,8 @@
 #include <tbb/task_arena.h>
 
 #include "common/small_cutting_scene.hpp"
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/disc_indentation.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/disc_indentation.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;

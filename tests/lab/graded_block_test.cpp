@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "tbmdem/dem/container.hpp"
-#include "tbmdem/dem/cutting_block.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
-#include "tbmdem/dem/material.hpp"
-#include "tbmdem/dem/packing.hpp"
+#include "tbmdem/scenes/container.hpp"
+#include "tbmdem/scenes/cutting_block.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
+#include "tbmdem/scenes/material.hpp"
+#include "tbmdem/scenes/packing.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "common/small_cutting_scene.hpp"
 

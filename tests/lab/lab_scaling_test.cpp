@@ -1,5 +1,5 @@
 // The virtual laboratory against what dimensional analysis demands of it
-// (issue 4): E ∝ E_c, UCS and BTS ∝ σ_b at fixed ratios, ν falling with k_t/k_n,
+//: E ∝ E_c, UCS and BTS ∝ σ_b at fixed ratios, ν falling with k_t/k_n,
 // the same E from the UCS and the Brazilian set-ups, too-small specimens refused.
 // Same seed in every comparison (common random numbers): the packings are equal.
 #include <gtest/gtest.h>
@@ -7,9 +7,9 @@
 
 #include <cstdio>
 
-#include "tbmdem/dem/brazilian_test.hpp"
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/uniaxial_compression_test.hpp"
+#include "tbmdem/scenes/brazilian_disc.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/uniaxial_compression.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;
@@ -166,7 +166,7 @@ TEST(LabScaling, HalvingTheStrainRateMovesTheUcsPeakLessThanTwoPercent) {
 // comes before the peak and what breaks at the jaws before it is local crushing
 // (the check is reported by every run; here it must hold for the shipped granite).
 // The stricter "very first bond breaks in the centre" does not hold for the paper's
-// plain law: a few bonds under the jaws go first (see the issue 4 note).
+// plain law: a few bonds under the jaws go first (tests/lab/lab_scaling_test.cpp's record).
 TEST(LabScaling, BrazilianDiscOfTheShippedGraniteSplitsFromTheCentre) {
   LabMaterial m = material(76.5e9, 0.19, 33e6, 66e6);  // data/materials/granite-initial.toml
   const auto r = brazilian(m, 10);

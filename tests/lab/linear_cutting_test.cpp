@@ -12,8 +12,8 @@
 #include <string>
 #include <utility>
 
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 #include "common/small_cutting_scene.hpp"
 #include "tbmdem/models/units.hpp"
 
@@ -149,7 +149,7 @@ TEST(LinearCutting, UnbondedBedNeedsMuchLessForceThanBondedRock) {
   EXPECT_LT(loose.pass1.rolling.mean, 0.3 * bonded.pass1.rolling.mean);
 }
 
-// A killed run resumes to bitwise the same result (issue 5): the cut is stopped
+// A killed run resumes to bitwise the same result: the cut is stopped
 // once in each pass (CuttingCheckpointing::stop_after_step writes the checkpoint
 // and returns, as a kill after a checkpoint would leave it), resumed each time from
 // the file, and ends with the same engine state, history and statistics as the

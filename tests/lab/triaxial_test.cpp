@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/triaxial_test.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/triaxial_compression.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;

@@ -1,11 +1,11 @@
-// The scene-sized block of the linear cutting test (issue 5): its default margins.
+// The scene-sized block of the linear cutting test: its default margins.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/preset_files.hpp"
 
 namespace tbmdem::dem::block_margins_test {  // each suite in its own namespace: the suites are compiled in batches

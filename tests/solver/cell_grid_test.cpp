@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "tbmdem/dem/neighbour_search.hpp"
+#include "tbmdem/engine/neighbour_search.hpp"
 
 namespace cell_grid_test {  // each suite in its own namespace: the suites are compiled in batches
 

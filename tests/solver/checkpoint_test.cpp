@@ -1,4 +1,4 @@
-// Checkpoints (issue 5: "--resume continues a killed run to bitwise the same
+// Checkpoints ("--resume continues a killed run to bitwise the same
 // result"): a Simulation saved at step n and restored into a freshly built,
 // identical one continues to exactly the state of the uninterrupted run — every
 // particle, pair and boundary array bit for bit, the same broken bonds, energy
@@ -20,10 +20,10 @@
 #include <unistd.h>
 #include <vector>
 
-#include "tbmdem/dem/benchmark_scene.hpp"
-#include "tbmdem/dem/boundary.hpp"
-#include "tbmdem/dem/checkpoint.hpp"
-#include "tbmdem/dem/disc_cutter_tool.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
+#include "tbmdem/engine/boundary.hpp"
+#include "checkpoint.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 #include "test_scenes.hpp"
 
 namespace checkpoint_test {  // each suite in its own namespace: the suites are compiled in batches

@@ -1,13 +1,13 @@
-// The cutting speed number v/v* (issue 5): closed forms.
+// The cutting speed number v/v*: closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
-#include "tbmdem/dem/cutting_presets.hpp"
-#include "tbmdem/dem/cutting_speed.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/cutting_speed.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "test_scenes.hpp"
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "tbmdem/dem/benchmark_scene.hpp"
-#include "tbmdem/dem/boundary.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
+#include "tbmdem/engine/boundary.hpp"
 #include "test_scenes.hpp"
 
 namespace determinism_test {  // each suite in its own namespace: the suites are compiled in batches

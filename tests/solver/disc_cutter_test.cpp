@@ -19,8 +19,8 @@
 #include <utility>
 #include <vector>
 
-#include "tbmdem/dem/disc_cutter_profile.hpp"
-#include "tbmdem/dem/disc_cutter_tool.hpp"
+#include "tbmdem/tools/disc_cutter_profile.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
 #include "tbmdem/models/validation.hpp"
 #include "test_scenes.hpp"

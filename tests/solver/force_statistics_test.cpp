@@ -1,11 +1,11 @@
-// The pass statistics of the linear cutting test (issue 5): mean, spread, peaks and
+// The pass statistics of the linear cutting test: mean, spread, peaks and
 // the batch-means standard error of the mean, against hand-computed values.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 
 namespace tbmdem::dem::force_statistics_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace {

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/disc_cutter_tool.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 #include "test_scenes.hpp"
 
 namespace free_disc_test {  // each suite in its own namespace: the suites are compiled in batches

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "tbmdem/dem/boundary.hpp"
+#include "tbmdem/engine/boundary.hpp"
 #include "tbmdem/models/validation.hpp"
 #include "test_scenes.hpp"
 

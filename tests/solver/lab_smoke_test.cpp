@@ -2,9 +2,9 @@
 // sanitizer build covers the lab code (tests/lab holds the physics, Release only).
 #include <gtest/gtest.h>
 
-#include "tbmdem/dem/brazilian_test.hpp"
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/uniaxial_compression_test.hpp"
+#include "tbmdem/scenes/brazilian_disc.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/uniaxial_compression.hpp"
 
 namespace lab_smoke_test {  // each suite in its own namespace: the suites are compiled in batches
 

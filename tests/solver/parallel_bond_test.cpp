@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "test_scenes.hpp"
-#include "tbmdem/dem/material.hpp"
+#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
 

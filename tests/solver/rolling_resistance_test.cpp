@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "tbmdem/dem/contact_laws.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/validation.hpp"
 #include "test_scenes.hpp"
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "tbmdem/dem/boundary.hpp"
+#include "tbmdem/engine/boundary.hpp"
 #include "test_scenes.hpp"
 
 namespace spin_torque_test {  // each suite in its own namespace: the suites are compiled in batches

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 
 namespace tbmdem::dem::steady_part_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace {

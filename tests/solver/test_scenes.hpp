@@ -10,11 +10,11 @@
 #include <random>
 #include <vector>
 
-#include "tbmdem/dem/container.hpp"
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/packing.hpp"
-#include "tbmdem/dem/particles.hpp"
-#include "tbmdem/dem/simulation.hpp"
+#include "tbmdem/scenes/container.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/packing.hpp"
+#include "tbmdem/engine/particles.hpp"
+#include "tbmdem/engine/simulation.hpp"
 
 namespace tbmdem::dem::test {
 

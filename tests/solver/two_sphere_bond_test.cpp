@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/simulation.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/engine/simulation.hpp"
 
 namespace two_sphere_bond_test {  // each suite in its own namespace: the suites are compiled in batches
 

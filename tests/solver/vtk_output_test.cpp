@@ -28,10 +28,10 @@
 #include <utility>
 #include <vector>
 
-#include "tbmdem/dem/benchmark_scene.hpp"
-#include "tbmdem/dem/contact_laws.hpp"
-#include "tbmdem/dem/disc_cutter_tool.hpp"
-#include "tbmdem/dem/vtk_output.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
+#include "tbmdem/io/vtk_output.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
 

@@ -1,4 +1,4 @@
-// The linear cutting test at the ends of its inputs (issue 8), on small coarse
+// The linear cutting test at the ends of its inputs, on small coarse
 // scenes (seconds each, Release only): the deepest penetration allowed, a spacing
 // equal to the tip width, a spacing wider than the default block, a bed without
 // bonds, and the bitwise determinism of a cut on 1 and 2 threads and resumed from a
@@ -16,8 +16,8 @@
 #include <unistd.h>
 
 #include "common/small_cutting_scene.hpp"
-#include "tbmdem/dem/cutting_speed.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/scenes/cutting_speed.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;
@@ -188,7 +188,7 @@ TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
 // TBMDEM_SLOW_BASE_M_S for another default speed, TBMDEM_SLOW_SEEDS=1,2,3 for the
 // slow cut's mean over those packings instead of seed 1 alone, TBMDEM_SLOW_CHECKPOINT_DIR
 // for cuts that checkpoint there every 5 minutes and resume when started again: the 100×
-// cut is hours per packing, longer than a sitting; a finished cut keeps its last checkpoint,
+// cut is hours per packing, hours; a finished cut keeps its last checkpoint,
 // so a later start, e.g. for the three slow packings' mean, makes at most 5 minutes of it again;
 // TBMDEM_SLOW_THREADS, 2 by default, for one packing per core in separate runs — same bits).
 TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatter) {

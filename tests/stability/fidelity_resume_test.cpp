@@ -1,6 +1,6 @@
 // A fidelity study killed in the middle of a cut and started again resumes that cut
-// from its checkpoint, to the bits of a study that was never stopped (issue 8: the
-// paper-case table takes hours, longer than one sitting).
+// from its checkpoint, to the bits of a study that was never stopped (the
+// paper-case table takes hours).
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -11,8 +11,8 @@
 #include <unistd.h>
 
 #include "common/small_cutting_scene.hpp"
-#include "tbmdem/dem/cutting_fidelity_study.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/studies/cutting_fidelity_study.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tbmdem/dem/fidelity_table.hpp"
+#include "tbmdem/studies/fidelity_table.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace fidelity_table_test {  // each suite in its own namespace: the suites are compiled in batches

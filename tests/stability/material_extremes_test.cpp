@@ -1,4 +1,4 @@
-// Micro-parameters at the ends of their ranges (issue 8): k_t/k_n at 0 and 1,
+// Micro-parameters at the ends of their ranges: k_t/k_n at 0 and 1,
 // friction 0 and 10, and a packing that starts with 10 % overlaps. Each scene checks
 // a physical law (energy conservation or balance, Coulomb's limit, rolling) rather
 // than only "no crash".
@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "solver/test_scenes.hpp"
-#include "tbmdem/dem/boundary.hpp"
+#include "tbmdem/engine/boundary.hpp"
 
 namespace material_extremes_test {  // each suite in its own namespace: the suites are compiled in batches
 

@@ -160,7 +160,7 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   EXPECT_EQ(count(some_read.err, "made with other inputs"), 2u) << some_read.err;
   EXPECT_EQ(runs_of(some_read.out), runs_of(first.out));
 
-  // The same study made in two shares (--runs), as on two machines or in two sittings
+  // The same study made in two shares (--runs), as on two machines or on two days
   // into one folder: the first share makes its runs and says what is left, writing no
   // table; a run file of other inputs where a run is missing is not taken for it; the
   // second share makes the rest, reads the first's, and gives the same table.
@@ -207,7 +207,7 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
 
 // The study says which margins its reference cut with, in the JSON and in the table's
 // title: a margin given in millimetres as given, one not given as the block's default, for
-// the unrelieved pass alone too (no preset halves it since session 14: the half margins the
+// the unrelieved pass alone too (no preset halves it: the half margins the
 // paper-case table allowed read both passes about a fifth low, docs/fidelity.md "The
 // presets"; that `paper` leaves the margins to the defaults, and that a single-pass block is
 // the two-pass one, are CuttingPresets' and BlockMargins' unit tests). The smallest cuts that

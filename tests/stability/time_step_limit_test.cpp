@@ -1,4 +1,4 @@
-// Stability at the time-step limit (issue 8): a bonded block at 0.95 of the
+// Stability at the time-step limit: a bonded block at 0.95 of the
 // estimated critical step stays bounded for 100,000 steps; a step above it is
 // refused with a sentence; forced through, the engine stops at the first runaway
 // sphere with a sentence naming the step, the sphere and the likely cause, before

@@ -1,4 +1,4 @@
-// Spheres ten times smaller (issue 8): the same bonded block scaled by 1/10 in every
+// Spheres ten times smaller: the same bonded block scaled by 1/10 in every
 // length, pulled apart at the same speed. The micro-parameters are resolution-
 // independent (k = E_c π r²/L ∝ r, strengths are stresses) and the engine has no
 // absolute length or force thresholds that matter, so the scaled block is the same

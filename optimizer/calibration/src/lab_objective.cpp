@@ -5,7 +5,7 @@
 #include <cstring>
 #include <type_traits>
 
-#include "tbmdem/dem/material.hpp"
+#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/distributed/case_distribution.hpp"
 
 namespace tbmdem::calibration {

@@ -1,6 +1,6 @@
 #include "tbmdem/design/fidelity.hpp"
 
-#include "tbmdem/dem/cutting_presets.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::design {

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tbmdem/design/cutting_scene_json.hpp"
-#include "tbmdem/dem/cutting_presets.hpp"
-#include "tbmdem/dem/material.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/models/cutting_geometry.hpp"
 #include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/specific_energy.hpp"

@@ -9,7 +9,7 @@
 
 #include "lab_material.hpp"
 #include "tbmdem/calibration/calibration.hpp"
-#include "tbmdem/dem/material.hpp"
+#include "tbmdem/scenes/material.hpp"
 
 using namespace tbmdem;
 using namespace tbmdem::calibration;

@@ -18,8 +18,8 @@
 #endif
 
 #include "common/shipped_materials.hpp"
-#include "tbmdem/dem/lab_properties.hpp"
-#include "tbmdem/dem/material.hpp"
+#include "tbmdem/scenes/lab_properties.hpp"
+#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/models/preset_files.hpp"
 
 using namespace tbmdem;

@@ -29,7 +29,7 @@
 
 #include "tbmdem/calibration/calibration_targets.hpp"
 #include "tbmdem/calibration/micro_parameters.hpp"
-#include "tbmdem/dem/lab_properties.hpp"
+#include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/distributed/rank_group.hpp"
 
 namespace tbmdem::calibration {

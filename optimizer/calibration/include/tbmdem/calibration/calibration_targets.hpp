@@ -7,7 +7,7 @@
 #include <array>
 #include <string>
 
-#include "tbmdem/dem/lab_properties.hpp"
+#include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/models/rock.hpp"
 
 namespace tbmdem::calibration {

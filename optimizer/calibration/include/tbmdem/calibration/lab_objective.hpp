@@ -7,7 +7,7 @@
 // tbb::task_arena — the finite-difference perturbations of one Jacobian — and,
 // under mpirun (a RankGroup of K > 1), spread over the ranks: rank r simulates the
 // batch's points i ≡ r (mod K) and every rank gets every result, so Ceres runs the
-// same iterations on every rank (issue 9).
+// same iterations on every rank.
 
 #include <tbb/task_arena.h>
 
@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "tbmdem/calibration/micro_parameters.hpp"
-#include "tbmdem/dem/lab_properties.hpp"
+#include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/distributed/rank_group.hpp"
 
 namespace tbmdem::calibration {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 
 namespace tbmdem::design {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The CaseRunner for `mpirun -np K tbm sweep|optimize|design …` (issue 9): rank r
+// The CaseRunner for `mpirun -np K tbm sweep|optimize|design …`: rank r
 // simulates the cases i ≡ r (mod K), each on `threads_per_rank` threads, and sends
 // each result to rank 0 as it finishes; rank 0 hands it to the sink (the cache
 // write) at once, and then every rank gets every result (distributed::evaluate_cases).

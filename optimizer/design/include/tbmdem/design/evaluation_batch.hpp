@@ -3,7 +3,7 @@
 // CaseRunner, and every result is written to the cache as soon as it is known (a
 // killed batch keeps the cases that finished).
 //
-// The runner is the seam for distribution (issue 9): a runner gets the canonical
+// The runner is the seam for distribution: a runner gets the canonical
 // cases that must be simulated, hands each result to the sink as it finishes, and
 // returns them all in the same order. The local runner here spreads them over TBB
 // threads without oversubscription; the MPI runner (distributed_runner.hpp) gives

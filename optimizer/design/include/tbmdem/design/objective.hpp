@@ -1,7 +1,7 @@
 #pragma once
 // The design objective: specific energy SE(S, p) = F_R/(p S) (paper eq. 1) and the
 // forces behind it, at one fidelity — the CSM/CFM model (eq. 18) or the DEM linear
-// cutting test at a cutting preset, run in-process (solver/linear_cutting_test.hpp).
+// cutting test at a cutting preset, run in-process (tbmdem/scenes/linear_cutting.hpp).
 //
 // Every evaluation has a canonical input: the JSON text of everything its result
 // depends on (material fields, cutter, S, p, preset, every scene option, the code
@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "tbmdem/design/fidelity.hpp"
-#include "tbmdem/dem/linear_cutting_test.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/dem_material.hpp"
 #include "tbmdem/models/disc_cutter.hpp"

@@ -1,0 +1,86 @@
+#pragma once
+// The one small interface every contact law implements. The step loop calls it
+// once per block of pairs, never per pair, so a virtual call costs nothing; the
+// per-pair work is an inlined kernel (see contact_kernel.hpp, contact_law_model.hpp).
+// New laws (Mohr–Coulomb bonds, moment-carrying bonds) are new kernels: the step
+// loop does not change.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "tbmdem/engine/pair_kinematics.hpp"
+
+namespace tbmdem::dem {
+
+struct ParticleArrays;
+struct PairList;
+
+/// What every pass needs to know about the step.
+struct StepContext {
+  double dt = 0.0;              ///< time step, s
+  bool measure_energy = false;  ///< also sum the elastic energy stored in pairs
+};
+
+/// Sums over one block of pairs (added block by block in a fixed order).
+struct PassSums {
+  double damping_energy = 0.0;   ///< J dissipated by contact damping this step
+  double slip_energy = 0.0;      ///< J dissipated by Coulomb slip this step
+  double elastic_energy = 0.0;   ///< J stored (only when measured)
+  std::uint32_t breaks = 0;      ///< bonds that reached their strength this step
+  std::uint32_t interacting = 0; ///< pairs bonded or touching
+
+  PassSums& operator+=(const PassSums& o) {
+    damping_energy += o.damping_energy;
+    slip_energy += o.slip_energy;
+    elastic_energy += o.elastic_energy;
+    breaks += o.breaks;
+    interacting += o.interacting;
+    return *this;
+  }
+};
+
+class ContactLaw {
+ public:
+  virtual ~ContactLaw() = default;
+
+  /// Registered name, e.g. "elastic-brittle".
+  virtual std::string name() const = 0;
+  /// Throws InputError naming `prefix`.field for a parameter out of range.
+  virtual void validate(const std::string& prefix) const = 0;
+  /// Whether pairs under this law can carry a bond.
+  virtual bool can_bond() const = 0;
+  /// Whether its bonds resist relative rotation (the pairs then keep a rotation
+  /// state and the pass writes a moment per pair).
+  virtual bool carries_moments() const = 0;
+  /// Stiffness of a pair with contact radius r (m) and reference length L (m).
+  virtual PairStiffness stiffness(double contact_radius, double reference_length, bool bonded) const = 0;
+  /// Contact damping as a fraction of critical.
+  virtual double damping_ratio() const = 0;
+
+  /// Sets the per-pair constants (k_n, damping coefficient) of pairs [begin, end)
+  /// from their radii, masses and bond state. Called when pairs enter the list,
+  /// bond or break.
+  virtual void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
+                                std::size_t end) const = 0;
+
+  /// Elastic energy stored in pairs [begin, end) in their present state, J (reads only).
+  virtual double stored_energy(const ParticleArrays& particles, const PairList& pairs, std::size_t begin,
+                               std::size_t end) const = 0;
+
+  /// Forces of sphere pairs [begin, end): writes force, torque lever, moment (laws
+  /// that carry moments) and break flag per pair and advances u_t (and the rotation
+  /// state). Pure per pair: any order, any thread.
+  virtual PassSums particle_pairs(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
+                                  std::size_t end, const StepContext& context) const = 0;
+
+  /// One pair from its PairInput (boundary pairs, tests, energy of a breaking bond).
+  /// Advances ut[3] and rotation[4] (twist θ_t, bending θ_b x, y, z, rad; untouched
+  /// by laws without moments) like the pass does; always fills elastic_energy.
+  virtual PairResponse respond(const PairInput& input, bool bonded, double rest_length, double ut[3],
+                               double rotation[4], double dt) const = 0;
+};
+
+using ContactLawPtr = std::shared_ptr<const ContactLaw>;
+
+}  // namespace tbmdem::dem

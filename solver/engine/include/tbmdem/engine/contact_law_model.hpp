@@ -1,0 +1,217 @@
+#pragma once
+// Turns an inlined kernel (contact_kernel.hpp) into a ContactLaw: the pair loop
+// lives here once, vectorized, for every law.
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+#include "tbmdem/engine/contact_law.hpp"
+#include "tbmdem/engine/pair_geometry.hpp"
+#include "tbmdem/engine/pair_list.hpp"
+#include "tbmdem/models/validation.hpp"
+
+namespace tbmdem::dem {
+
+template <class Kernel>
+class ContactLawModel final : public ContactLaw {
+ public:
+  ContactLawModel(std::string name, Kernel kernel) : name_(std::move(name)), kernel_(std::move(kernel)) {}
+
+  std::string name() const override { return name_; }
+  void validate(const std::string& prefix) const override { kernel_.validate(prefix); }
+  bool can_bond() const override { return Kernel::kCanBond; }
+  bool carries_moments() const override { return Kernel::kCarriesMoment; }
+  PairStiffness stiffness(double r, double length, bool bonded) const override {
+    return kernel_.stiffness(r, length, bonded);
+  }
+  double damping_ratio() const override { return kernel_.damping.ratio; }
+  const Kernel& kernel() const { return kernel_; }
+
+  /// The step runs the one force pass whether or not the energy is measured (two
+  /// instantiations could round differently, and where a run() call ends would
+  /// change the trajectory); the stored energy is then summed from the new state.
+  PassSums particle_pairs(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end,
+                          const StepContext& context) const override {
+    PassSums sums = pass(particles, pairs, begin, end, context.dt);
+    if (context.measure_energy) sums.elastic_energy = stored_energy(particles, pairs, begin, end);
+    return sums;
+  }
+
+  PairResponse respond(const PairInput& in, bool bonded, double rest_length, double ut[3], double rotation[4],
+                       double dt) const override {
+    const PairConstants k = kernel_.constants(in.contact_radius, in.radius_sum, rest_length, bonded, in.mass_eff);
+    PairResponse r;
+    kernel_.template respond<true>(in, k, bonded ? 1 : 0, rest_length, ut[0], ut[1], ut[2], rotation[0], rotation[1],
+                                   rotation[2], rotation[3], dt, r);
+    return r;
+  }
+
+  /// Elastic energy stored in pairs [begin, end) in their present state, J.
+  double stored_energy(const ParticleArrays& particles, const PairList& pairs, std::size_t begin,
+                       std::size_t end) const override {
+    const ParticleView pv(particles);
+    const bool moments = Kernel::kCarriesMoment;
+    double energy = 0.0;
+    for (std::size_t p = begin; p < end; ++p) {
+      const PairInput in = sphere_pair_input(pv, pairs.i[p], pairs.j[p]);
+      energy += kernel_.stored_energy(in, pairs.stiffness[p], pairs.bonded[p], pairs.rest_length[p], pairs.utx[p],
+                                      pairs.uty[p], pairs.utz[p], moments ? pairs.twist[p] : 0.0,
+                                      moments ? pairs.bendx[p] : 0.0, moments ? pairs.bendy[p] : 0.0,
+                                      moments ? pairs.bendz[p] : 0.0);
+    }
+    return energy;
+  }
+
+  void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
+                        std::size_t end) const override {
+    const auto& r = particles.radius;
+    const auto& m = particles.mass;
+    for (std::size_t p = begin; p < end; ++p) {
+      const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+      const PairConstants k = kernel_.constants(std::min(r[i], r[j]), r[i] + r[j], pairs.rest_length[p],
+                                                pairs.bonded[p] != 0, m[i] * m[j] / (m[i] + m[j]));
+      pairs.stiffness[p] = k.normal_stiffness;
+      pairs.damping[p] = k.damping_coefficient;
+    }
+  }
+
+ private:
+  PassSums pass(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end,
+                double dt) const {
+    const ParticleView pv(particles);
+    const std::uint32_t* __restrict I = pairs.i.data();
+    const std::uint32_t* __restrict J = pairs.j.data();
+    const std::uint8_t* __restrict bonded = pairs.bonded.data();
+    std::uint8_t* __restrict fresh = pairs.fresh.data();
+    const double* __restrict rest = pairs.rest_length.data();
+    const double* __restrict stiffness = pairs.stiffness.data();
+    const double* __restrict damping_coefficient = pairs.damping.data();
+    double* __restrict ux = pairs.utx.data();
+    double* __restrict uy = pairs.uty.data();
+    double* __restrict uz = pairs.utz.data();
+    double* __restrict fx = pairs.fx.data();
+    double* __restrict fy = pairs.fy.data();
+    double* __restrict fz = pairs.fz.data();
+    double* __restrict sx = pairs.sx.data();
+    double* __restrict sy = pairs.sy.data();
+    double* __restrict sz = pairs.sz.data();
+    // Rotation state and moments: only laws that carry moments have them.
+    constexpr bool kMoments = Kernel::kCarriesMoment;
+    double* __restrict twist = kMoments ? pairs.twist.data() : nullptr;
+    double* __restrict bx = kMoments ? pairs.bendx.data() : nullptr;
+    double* __restrict by = kMoments ? pairs.bendy.data() : nullptr;
+    double* __restrict bz = kMoments ? pairs.bendz.data() : nullptr;
+    double* __restrict mx = kMoments ? pairs.mx.data() : nullptr;
+    double* __restrict my = kMoments ? pairs.my.data() : nullptr;
+    double* __restrict mz = kMoments ? pairs.mz.data() : nullptr;
+    std::uint8_t* __restrict broke = pairs.broke.data();
+    const Kernel kernel = kernel_;
+    PassSums sums;
+
+    // Two loops per block: the first gathers each pair's geometry into contiguous
+    // scratch (indexed loads), the second runs the law on contiguous data only.
+    // Splitting keeps each loop's working set in registers, so both vectorize well.
+    thread_local GeometryScratch g;
+    const std::size_t count = end - begin;
+    for (std::size_t base = 0; base < count; base += kPairBlock) {
+      const std::size_t n = std::min(kPairBlock, count - base);
+      const std::size_t first = begin + base;
+#pragma omp simd
+      for (std::size_t q = 0; q < n; ++q) {
+        const PairInput in = sphere_pair_input(pv, I[first + q], J[first + q]);
+        g.nx[q] = in.nx;
+        g.ny[q] = in.ny;
+        g.nz[q] = in.nz;
+        g.distance[q] = in.distance;
+        g.radius_sum[q] = in.radius_sum;
+        g.contact_radius[q] = in.contact_radius;
+        g.rvx[q] = in.rvx;
+        g.rvy[q] = in.rvy;
+        g.rvz[q] = in.rvz;
+        if constexpr (kMoments) {
+          g.rwx[q] = in.rwx;
+          g.rwy[q] = in.rwy;
+          g.rwz[q] = in.rwz;
+        }
+      }
+      double damping = 0.0, slip = 0.0;
+      double breaks = 0.0, interacting = 0.0;  // counted in doubles: one vector width for every reduction
+#pragma omp simd reduction(+ : damping, slip, breaks, interacting)
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::size_t p = first + q;
+        PairInput in;
+        in.nx = g.nx[q];
+        in.ny = g.ny[q];
+        in.nz = g.nz[q];
+        in.distance = g.distance[q];
+        in.radius_sum = g.radius_sum[q];
+        in.contact_radius = g.contact_radius[q];
+        in.rvx = g.rvx[q];
+        in.rvy = g.rvy[q];
+        in.rvz = g.rvz[q];
+        in.mass_eff = 0.0;  // only the per-pair constants use it
+        in.rwx = kMoments ? g.rwx[q] : 0.0;
+        in.rwy = kMoments ? g.rwy[q] : 0.0;
+        in.rwz = kMoments ? g.rwz[q] : 0.0;
+        double u0 = ux[p], u1 = uy[p], u2 = uz[p];
+        double t0 = 0.0, b0 = 0.0, b1 = 0.0, b2 = 0.0;
+        if constexpr (kMoments) {
+          t0 = twist[p];
+          b0 = bx[p];
+          b1 = by[p];
+          b2 = bz[p];
+        }
+        PairResponse r;
+        const PairConstants k{stiffness[p], damping_coefficient[p]};
+        // A bond created at these positions has no tangential increment yet.
+        const double increment_dt = fresh[p] ? 0.0 : dt;
+        fresh[p] = 0;
+        kernel.template respond<false>(in, k, bonded[p], rest[p], u0, u1, u2, t0, b0, b1, b2, increment_dt, r);
+        ux[p] = u0;
+        uy[p] = u1;
+        uz[p] = u2;
+        if constexpr (kMoments) {
+          twist[p] = t0;
+          bx[p] = b0;
+          by[p] = b1;
+          bz[p] = b2;
+          mx[p] = r.mx;
+          my[p] = r.my;
+          mz[p] = r.mz;
+        }
+        fx[p] = r.fx;
+        fy[p] = r.fy;
+        fz[p] = r.fz;
+        // torque on i = a_i n × F_t = r_i·S, on j = r_j·S, with S = d/(r_i+r_j)·(n × F_t)
+        const double lever = in.distance / in.radius_sum;
+        sx[p] = lever * (in.ny * r.ftz - in.nz * r.fty);
+        sy[p] = lever * (in.nz * r.ftx - in.nx * r.ftz);
+        sz[p] = lever * (in.nx * r.fty - in.ny * r.ftx);
+        broke[p] = r.broke;
+        damping += r.damping_power * dt;
+        slip += r.slip_energy;
+        breaks += r.broke != 0 ? 1.0 : 0.0;
+        interacting += (bonded[p] != 0 || in.distance < in.radius_sum) ? 1.0 : 0.0;
+      }
+      sums.damping_energy += damping;
+      sums.slip_energy += slip;
+      sums.breaks += std::uint32_t(breaks);
+      sums.interacting += std::uint32_t(interacting);
+    }
+    return sums;
+  }
+
+  /// Per-thread scratch for one block of pairs' geometry (96 KiB, stays in L2).
+  struct GeometryScratch {
+    alignas(64) double nx[kPairBlock], ny[kPairBlock], nz[kPairBlock];
+    alignas(64) double distance[kPairBlock], radius_sum[kPairBlock], contact_radius[kPairBlock];
+    alignas(64) double rvx[kPairBlock], rvy[kPairBlock], rvz[kPairBlock];
+    alignas(64) double rwx[kPairBlock], rwy[kPairBlock], rwz[kPairBlock];  // laws with moments only
+  };
+
+  std::string name_;
+  Kernel kernel_;
+};
+
+}  // namespace tbmdem::dem

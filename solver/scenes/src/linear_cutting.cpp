@@ -1,0 +1,508 @@
+#include "tbmdem/scenes/linear_cutting.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <numeric>
+#include <sstream>
+#include <type_traits>
+
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/engine/cpu_time.hpp"
+#include "tbmdem/models/atomic_write.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
+#include "tbmdem/models/validation.hpp"
+
+namespace tbmdem::dem {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+constexpr double kDefaultSideMargin = 0.04;   // m, at least, beyond each outer groove edge
+constexpr double kDefaultDepthFactor = 5.0;   // default margin below the cut: 5 p ...
+// ... but at least 45 mm. The edge-effect check at the paper's case (2.7 mm spheres,
+// S 80 / p 6 mm, docs/cut-shortcuts.md): with 30 mm (the old max(5p, 25 mm)) the fixed
+// base props the cut, relieved F_N +14 % against the paper's 0.4 x 0.2 x 0.05 m block;
+// with 44 mm (that block's depth under the cut) +3.5 % F_N and F_R, inside the means'
+// standard errors. At 4 mm spheres 30 to 80 mm moved nothing beyond the seed scatter.
+constexpr double kDefaultDepthMargin = 0.045;
+constexpr double kSteadyLevel = 0.8;          // steady part: moving average ≥ 80 % of its median
+constexpr std::size_t kProgressSteps = 2000;  // steps between progress reports
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Where a cut stands between samples: what a checkpoint adds to the engine's state.
+struct CuttingState {
+  int pass = 1;
+  bool pass_started = false;
+  std::uint64_t step0 = 0;
+  double work0 = 0.0;
+  std::size_t bonds0_tension = 0, bonds0_shear = 0, detached0 = 0, outside0 = 0;
+  std::size_t debris_cleared = 0;  // before the pass under way
+  double volume0 = 0.0;
+  std::size_t first_sample = 0;
+  double next_frame = 0.0;
+  double pass_wall = 0.0, wall = 0.0;  // wall time spent in the pass and in the run before the checkpoint
+  double cpu = 0.0;                    // process CPU seconds spent in the run before the checkpoint
+  PassResult pass1{};
+  std::vector<ForceSample> history;
+};
+
+constexpr char kCutCheckpointMagic[8] = {'T', 'B', 'M', 'C', 'U', 'T', 'C', 'K'};
+constexpr std::uint32_t kCutCheckpointVersion = 4;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent; 3: CPU time; 4: free disc, damage outside the band
+
+template <class T>
+void put(std::string& out, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+void get(const std::string& in, std::size_t& at, T& v, const std::string& file) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (at + sizeof v > in.size()) throw InputError("cut checkpoint " + file + " is truncated: it cannot be resumed.");
+  std::memcpy(&v, in.data() + at, sizeof v);
+  at += sizeof v;
+}
+
+/// The cut's identity: every input that changes its result.
+std::string scene_tag(const LabMaterial& m, const models::DiscCutter& c, const LinearCuttingOptions& o) {
+  std::ostringstream t;
+  t.precision(17);
+  const PairStiffness k = m.law->stiffness(1.0, 1.0, true);
+  t << m.law->name() << ' ' << k.normal << ' ' << k.tangential << ' ' << m.law->damping_ratio() << ' '
+    << m.assembly.radii.mean << ' ' << m.assembly.radii.relative_spread << ' ' << m.assembly.porosity << ' '
+    << m.assembly.bond_range << ' ' << m.assembly.density << ' ' << m.local_damping << " | " << c.diameter << ' '
+    << c.tip_width << ' ' << c.tip_fillet_radius << ' ' << c.flank_half_angle << " | " << o.spacing << ' '
+    << o.penetration << ' ' << o.speed << ' ' << o.paper_block << ' ' << o.margins.steady_length << ' '
+    << o.margins.exit << ' ' << o.margins.side << ' ' << o.margins.below << ' ' << o.cutter_youngs_modulus << ' '
+    << o.cutter_friction << ' ' << o.gravity << ' ' << o.local_damping << ' ' << o.sleeping << ' ' << o.second_pass
+    << ' ' << o.sample_every << ' ' << o.seed << ' ' << o.safety_factor << " | revision " << kCuttingSceneRevision;
+  if (o.graded.enabled)
+    t << " | graded " << o.graded.fine_radius << ' ' << o.graded.penetration_diameters << ' ' << o.graded.coarse_radius
+      << ' ' << o.graded.band_depth << ' ' << o.graded.band_side << ' ' << o.graded.gradient;
+  if (o.spin == DiscSpin::Free) t << " | free spin " << o.spin_inertia << ' ' << c.bearing_rolling_resistance;
+  return t.str();
+}
+
+/// The cut state's fixed-size fields, in file order (one list for writing and reading).
+template <class State, class Visit>
+void for_each_scalar_field(State& st, Visit&& visit) {
+  visit(st.pass);
+  visit(st.pass_started);
+  visit(st.step0);
+  visit(st.work0);
+  visit(st.bonds0_tension);
+  visit(st.bonds0_shear);
+  visit(st.detached0);
+  visit(st.volume0);
+  visit(st.first_sample);
+  visit(st.next_frame);
+  visit(st.pass_wall);
+  visit(st.wall);
+  visit(st.cpu);
+  visit(st.outside0);
+  visit(st.debris_cleared);
+  visit(st.pass1);
+}
+
+void write_cutting_checkpoint(const std::filesystem::path& file, const std::string& tag, const Simulation& sim,
+                              const CuttingState& st) {
+  std::ostringstream engine(std::ios::binary);
+  sim.save_state(engine, tag);
+  const std::string e = engine.str();
+  std::string out(kCutCheckpointMagic, sizeof kCutCheckpointMagic);
+  put(out, kCutCheckpointVersion);
+  put(out, std::uint64_t(e.size()));
+  out += e;
+  for_each_scalar_field(st, [&](const auto& v) { put(out, v); });
+  put(out, std::uint64_t(st.history.size()));
+  for (const auto& h : st.history) put(out, h);
+  write_file_atomically(file, out);
+}
+
+void read_cutting_checkpoint(const std::filesystem::path& file, const std::string& tag, Simulation& sim,
+                             CuttingState& st) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cut checkpoint " + file.string() + " cannot be read.");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string name = file.string();
+  if (bytes.size() < sizeof kCutCheckpointMagic || bytes.compare(0, 8, kCutCheckpointMagic, 8) != 0)
+    throw InputError("the file " + name + " is not a cut checkpoint: it cannot be resumed.");
+  std::size_t at = 8;
+  std::uint32_t version = 0;
+  get(bytes, at, version, name);
+  if (version != kCutCheckpointVersion)
+    throw InputError("cut checkpoint " + name + " has format version " + std::to_string(version) +
+                     ": this program reads version " + std::to_string(kCutCheckpointVersion) +
+                     ", so it cannot be resumed; delete it to start the cut again.");
+  std::uint64_t engine_size = 0;
+  get(bytes, at, engine_size, name);
+  if (at + engine_size > bytes.size()) throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
+  std::istringstream engine(bytes.substr(at, engine_size), std::ios::binary);
+  at += engine_size;
+  CuttingState s;
+  for_each_scalar_field(s, [&](auto& v) { get(bytes, at, v, name); });
+  std::uint64_t samples = 0;
+  get(bytes, at, samples, name);
+  if (samples > (bytes.size() - at) / sizeof(ForceSample))
+    throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
+  s.history.resize(samples);
+  for (auto& h : s.history) get(bytes, at, h, name);
+  if (s.pass < 1 || s.pass > 2 || s.first_sample > s.history.size())
+    throw InputError("cut checkpoint " + name + " is damaged: it cannot be resumed.");
+  try {
+    sim.restore_state(engine, tag);  // refuses another scene (tag, spheres) with a sentence
+  } catch (const InputError& e) {
+    throw InputError("cut checkpoint " + name + " cannot be resumed: " + e.what());
+  }
+  st = std::move(s);
+}
+}  // namespace
+
+void BlockMargins::validate() const {
+  require_in_range("steady length (m)", steady_length, 0.005, 10.0);
+  require_in_range("exit margin (m)", exit, 0.0, 10.0);
+  require_in_range("side margin (m)", side, 0.0, 10.0);
+  require_in_range("margin below the cut (m)", below, 0.0, 10.0);
+}
+
+void LinearCuttingOptions::validate(const models::DiscCutter& cutter) const {
+  const double R = cutter.radius();
+  require_in_range("penetration (m)", penetration, 1e-4, 0.1 * R);
+  require_in_range("spacing (m)", spacing, cutter.tip_width, 2.0 * R);
+  require_in_range("cutter speed (m/s)", speed, 1e-3, 50.0);
+  require_non_negative("cutter Young's modulus (Pa)", cutter_youngs_modulus);
+  require_in_range("cutter friction", cutter_friction, 0.0, 10.0);
+  require_in_range("sample every (steps)", double(sample_every), 1.0, 1e6);
+  require_in_range("safety factor", safety_factor, 0.0, 1.0, false, true);
+  require_non_negative("frame every (m)", frame_every);
+  if (local_damping >= 0.0) require_in_range("local damping", local_damping, 0.0, 1.0, true, false);
+  margins.validate();
+  graded.validate();
+  require_non_negative("disc spin inertia (kg m^2)", spin_inertia);
+  if (paper_block) {
+    require_positive("block length (m)", paper.length);
+    require_positive("block width (m)", paper.width);
+    require_in_range("block depth (m)", paper.depth, penetration * 1.5, 10.0);
+    if (spacing + cutter.tip_width >= paper.width)
+      throw InputError("spacing = " + format_number(spacing) + " m does not fit the " + format_number(paper.width) +
+                       " m wide paper block: two grooves need S + T < the width; use a scene-sized block.");
+  }
+}
+
+BlockMargins effective_margins(const LinearCuttingOptions& o, const models::DiscCutter& cutter) {
+  const double R = DiscCutterTool::profile_from(cutter).max_radius(), p = o.penetration;
+  const double chord = std::sqrt(2.0 * R * p - p * p);  // contact length at depth p
+  BlockMargins m = o.margins;
+  if (!(m.side > 0.0)) m.side = std::max(o.spacing, kDefaultSideMargin);
+  if (!(m.exit > 0.0)) m.exit = 0.5 * chord;
+  if (!(m.below > 0.0)) m.below = std::max(kDefaultDepthFactor * p, kDefaultDepthMargin);
+  return m;
+}
+
+ForceStatistics force_statistics(std::vector<double> v, std::size_t batch_samples) {
+  ForceStatistics s;
+  if (v.empty()) return s;
+  const double n = double(v.size());
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  double var = 0.0;
+  for (double x : v) var += (x - s.mean) * (x - s.mean);
+  s.standard_deviation = v.size() > 1 ? std::sqrt(var / (n - 1.0)) : 0.0;
+  // Batch means: consecutive samples are correlated, so sd/√n would understate the error.
+  batch_samples = std::max<std::size_t>(batch_samples, 1);
+  const std::size_t batches = v.size() / batch_samples;
+  if (batches >= 2) {
+    std::vector<double> means(batches, 0.0);
+    for (std::size_t b = 0; b < batches; ++b)
+      means[b] = std::accumulate(v.begin() + std::ptrdiff_t(b * batch_samples),
+                                 v.begin() + std::ptrdiff_t((b + 1) * batch_samples), 0.0) /
+                 double(batch_samples);
+    const double m = std::accumulate(means.begin(), means.end(), 0.0) / double(batches);
+    double bvar = 0.0;
+    for (double x : means) bvar += (x - m) * (x - m);
+    s.standard_error = std::sqrt(bvar / double(batches - 1) / double(batches));
+    s.batches = batches;
+  }
+  std::sort(v.begin(), v.end());
+  s.maximum = v.back();
+  // Nearest-rank 95th percentile.
+  const std::size_t rank = std::size_t(std::ceil(0.95 * n));
+  s.percentile95 = v[std::min(v.size(), std::max<std::size_t>(rank, 1)) - 1];
+  return s;
+}
+
+std::pair<std::size_t, std::size_t> find_steady_part(const std::vector<ForceSample>& samples, double chord,
+                                                     double block_length) {
+  const std::size_t n = samples.size();
+  if (n < 3) return {0, n};
+  // Moving average of F_N over one contact chord of travel (centred): sample q is in sample
+  // k's window when |x_q - x_k| <= chord/2. In the order of x (a pass's samples already are
+  // in it; any other order is sorted, stably) every window is one run of samples, found by
+  // binary search with that same predicate (the rounded x_q - x_k grows with x_q), and summed
+  // from prefix sums: O(n log n). The direct double loop it replaces was O(n^2): the 3.7 M
+  // samples of the 100x slow cut (docs/fidelity.md "A slower cutter") took hours in it.
+  // Prefix sums in long double: the difference of two sums of up to millions of forces keeps
+  // about the precision of a direct sum.
+  const double half_chord = 0.5 * chord;
+  std::vector<std::size_t> by_x(n);
+  std::iota(by_x.begin(), by_x.end(), std::size_t{0});
+  const auto x_less = [&](std::size_t a, std::size_t b) { return samples[a].cutter_x < samples[b].cutter_x; };
+  if (!std::is_sorted(by_x.begin(), by_x.end(), x_less)) std::stable_sort(by_x.begin(), by_x.end(), x_less);
+  std::vector<long double> prefix(n + 1, 0.0L);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + samples[by_x[i]].normal;
+  std::vector<double> average(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = samples[k].cutter_x;
+    const auto lo = std::partition_point(by_x.begin(), by_x.end(),
+                                         [&](std::size_t q) { return samples[q].cutter_x - x < -half_chord; });
+    const auto hi =
+        std::partition_point(lo, by_x.end(), [&](std::size_t q) { return samples[q].cutter_x - x <= half_chord; });
+    const std::size_t a = std::size_t(lo - by_x.begin()), b = std::size_t(hi - by_x.begin());  // k is in [a, b)
+    average[k] = double((prefix[b] - prefix[a]) / (long double)(b - a));
+  }
+  // The cutter is wholly in the block while its lowest point is past x = 0 and its
+  // front (a chord ahead) short of the far end.
+  std::vector<double> inside;
+  for (std::size_t k = 0; k < n; ++k)
+    if (samples[k].cutter_x >= 0.0 && samples[k].cutter_x + chord <= block_length) inside.push_back(average[k]);
+  if (inside.empty()) return {0, 0};
+  std::nth_element(inside.begin(), inside.begin() + inside.size() / 2, inside.end());
+  const double level = kSteadyLevel * inside[inside.size() / 2];
+  std::size_t first = n, last = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (samples[k].cutter_x < 0.0 || samples[k].cutter_x + chord > block_length) continue;
+    if (average[k] >= level) {
+      first = std::min(first, k);
+      last = k + 1;
+    }
+  }
+  if (first >= last) return {0, 0};
+  return {first, last};
+}
+
+LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const models::DiscCutter& cutter,
+                                            const LinearCuttingOptions& o, tbb::task_arena* arena,
+                                            const std::function<void(const LinearCuttingProgress&)>& progress) {
+  material.validate();
+  cutter.validate("cutter");
+  o.validate(cutter);
+  const auto t0 = Clock::now();
+  const double cpu0 = process_cpu_seconds();
+  LinearCuttingResult result;
+  double resumed_wall = 0.0, resumed_cpu = 0.0;  // wall and CPU time spent before the checkpoint a run resumed from
+  auto body = [&] {
+    const DiscCutterProfile profile = DiscCutterTool::profile_from(cutter);
+    const double R = profile.max_radius(), p = o.penetration, S = o.spacing;
+
+    // The block (packed, carved, loose grains left out, base fixed) and the two cut lines.
+    const CuttingBlock block = make_cutting_block(material, cutter, o);
+    const CuttingBlockGeometry& geometry = block.geometry;
+    const double L = geometry.length, chord = geometry.chord;
+    const double y1 = geometry.first_cut_y, y2 = geometry.second_cut_y;
+    result.geometry = geometry;
+    result.block_length = L;
+    result.block_width = geometry.width;
+    result.block_depth = geometry.depth;
+    result.first_cut_y = y1;
+    result.second_cut_y = y2;
+    result.packing_seconds = block.packing_seconds;
+    result.zones = block.zones;
+    result.loose_removed = block.loose_removed;
+
+    Simulation sim(block.spheres, material.law, cutting_simulation_options(material, cutter, o, geometry));
+    result.bonds = material.law->can_bond() ? sim.bond_pairs_within(material.assembly.bond_range) : 0;  // sand: none
+    result.particles = sim.size();
+
+    // Bonds per sphere at the start, for detachment (a sphere that lost its last bond).
+    const std::vector<std::uint32_t> initial_bonds = sim.intact_bonds_per_sphere();
+    auto detached = [&](double& volume) {
+      const std::vector<std::uint32_t> bonds_now = sim.intact_bonds_per_sphere();
+      std::size_t n = 0;
+      volume = 0.0;
+      for (std::size_t k = 0; k < sim.size(); ++k)
+        if (initial_bonds[k] > 0 && bonds_now[k] == 0) {
+          ++n;
+          volume += 4.0 / 3.0 * kPi * std::pow(sim.radius(k), 3);
+        }
+      return n;
+    };
+
+    // The cutter: its own stiffness and friction, rolling at ω = v/R, or turning freely.
+    const PassTravel travel = cutting_pass_travel(cutter, o, block);
+    const double x_start = travel.start, x_end = travel.end;
+    auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(std::make_unique<DiscCutterTool>(
+        "cutter", make_cutter_contact_law(material, o), Eigen::Vector3d(x_start, y1, R - p), profile)));
+    tool.set_rolling(Eigen::Vector3d(o.speed, 0, 0));
+    if (o.spin == DiscSpin::Free)
+      tool.set_free_spin(o.spin_inertia > 0.0 ? o.spin_inertia : DiscCutterTool::ring_inertia(profile),
+                         cutter.bearing_rolling_resistance);
+    if (o.frame) o.frame(sim, tool, 0);
+
+    const std::size_t cutter_index = sim.boundary_count() - 1;
+    const int passes = o.second_pass ? 2 : 1;
+
+    // Where the run stands: restored from a checkpoint, or fresh.
+    CuttingState state;
+    const std::string tag = scene_tag(material, cutter, o);
+    const bool checkpointing = !o.checkpoint.file.empty();
+    if (checkpointing && o.checkpoint.resume && std::filesystem::exists(o.checkpoint.file)) {
+      read_cutting_checkpoint(o.checkpoint.file, tag, sim, state);
+      result.resumed = true;
+      resumed_wall = state.wall;
+      resumed_cpu = state.cpu;
+    }
+    auto last_checkpoint = Clock::now();
+
+    for (int pass = state.pass; pass <= passes; ++pass) {
+      const auto pass_clock = Clock::now();
+      if (!state.pass_started) {  // set the pass up once, also across a resume
+        if (pass == 2) {
+          // As on a linear cutting machine, the first pass's debris is cleared before the
+          // disc is set down for the second: it would lie in the second groove's path, and
+          // a chip in the air where the disc comes down would be inside it.
+          state.debris_cleared = sim.remove_spheres(debris_spheres(sim));
+          tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
+        }
+        state.pass = pass;
+        state.pass_started = true;
+        state.step0 = sim.step();
+        state.work0 = tool.loads().work;
+        state.bonds0_tension = sim.bond_counts().broken_tension;
+        state.bonds0_shear = sim.bond_counts().broken_shear;
+        state.outside0 = broken_bonds_outside_band(sim, geometry);
+        state.detached0 = detached(state.volume0);
+        state.first_sample = state.history.size();
+        state.next_frame = x_start + o.frame_every;
+        state.pass_wall = 0.0;
+      }
+      std::size_t since_progress = 0;
+      while (tool.lowest_point().x() < x_end) {
+        Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+        double weight = 0.0, spin_torque = 0.0, spin = 0.0;
+        std::size_t contacts = 0;
+        sim.run(o.sample_every, [&](const Simulation& s) {
+          force += tool.loads().force;
+          spin_torque += tool.loads().torque.y();
+          spin += tool.angular_velocity().y();
+          contacts = tool.loads().contacts;
+          // Where the cutter touches: contact points weighted by their force.
+          const auto& bp = s.boundary_pairs();
+          const Eigen::Vector3d low = tool.lowest_point();
+          for (std::size_t q = 0; q < bp.size(); ++q) {
+            if (bp.boundary[q] != cutter_index) continue;
+            const double f = std::sqrt(bp.fx[q] * bp.fx[q] + bp.fy[q] * bp.fy[q] + bp.fz[q] * bp.fz[q]);
+            moment += f * (Eigen::Vector3d(bp.cx[q], bp.cy[q], bp.cz[q]) - Eigen::Vector3d(low.x(), 0, 0));
+            weight += f;
+          }
+        });
+        force /= double(o.sample_every);
+        spin_torque /= double(o.sample_every);
+        spin /= double(o.sample_every);
+        const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
+        const BondCounts b = sim.bond_counts();
+        state.history.push_back({pass, sim.time(),
+                                 tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() * double(o.sample_every),
+                                 force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z(),
+                                 spin_torque, spin});
+        since_progress += o.sample_every;
+        if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= state.next_frame) {
+          o.frame(sim, tool, pass);
+          state.next_frame += o.frame_every;
+        }
+        if (progress && since_progress >= kProgressSteps) {
+          since_progress = 0;
+          const double done = (tool.lowest_point().x() - x_start) / (x_end - x_start);
+          const double pass_wall = state.pass_wall + seconds_since(pass_clock);
+          const double eta = done > 0.0 ? pass_wall * (1.0 - done) / done + (pass < passes ? pass_wall / done : 0.0) : 0.0;
+          progress({pass, tool.lowest_point().x(), x_end, sim.time(), state.wall + seconds_since(t0), eta,
+                    std::size_t(sim.step())});
+        }
+        // Checkpoints between samples (where an uninterrupted run also ends a run() call).
+        const bool stop_here = o.checkpoint.stop_after_step > 0 && sim.step() >= o.checkpoint.stop_after_step &&
+                               tool.lowest_point().x() < x_end;
+        if (checkpointing && (stop_here || seconds_since(last_checkpoint) >= o.checkpoint.every_seconds)) {
+          CuttingState saved = state;
+          saved.pass_wall += seconds_since(pass_clock);
+          saved.wall += seconds_since(t0);
+          saved.cpu += process_cpu_seconds() - cpu0;
+          write_cutting_checkpoint(o.checkpoint.file, tag, sim, saved);
+          last_checkpoint = Clock::now();
+          ++result.checkpoints_written;
+        }
+        if (stop_here) {
+          result.interrupted = true;
+          result.history = state.history;
+          return;
+        }
+      }
+      if (o.frame) o.frame(sim, tool, pass);
+      // The pass's results.
+      PassResult& r = pass == 1 ? state.pass1 : result.pass2;
+      const std::vector<ForceSample> samples(state.history.begin() + std::ptrdiff_t(state.first_sample),
+                                             state.history.end());
+      const auto [a, b] = find_steady_part(samples, chord, L);
+      std::vector<double> fn, fr, fs, fe;
+      for (std::size_t k = a; k < b; ++k) {
+        fn.push_back(samples[k].normal);
+        fr.push_back(samples[k].rolling);
+        fs.push_back(samples[k].side);
+        // The moment's share of the work, T_y·ω per v of travel: ω = v/R when prescribed.
+        fe.push_back(tool.free_spin() ? samples[k].rolling - samples[k].spin_torque * samples[k].spin / o.speed
+                                      : samples[k].rolling - samples[k].spin_torque / tool.radius());
+      }
+      // Samples per standard-error batch: a quarter chord of travel (samples are evenly spaced).
+      std::size_t batch = 1;
+      if (b > a + 1) {
+        const double travel_per_sample = (samples[b - 1].cutter_x - samples[a].cutter_x) / double(b - a - 1);
+        if (travel_per_sample > 0.0)
+          batch = std::size_t(std::max(1.0, std::round(kStandardErrorBatchChords * chord / travel_per_sample)));
+      }
+      r.normal = force_statistics(fn, batch);
+      r.rolling = force_statistics(fr, batch);
+      r.side = force_statistics(fs, batch);
+      r.rolling_equivalent = force_statistics(fe, batch);
+      r.steady_samples = b - a;
+      if (b > a) {
+        r.steady_from = samples[a].cutter_x;
+        r.steady_to = samples[b - 1].cutter_x;
+      }
+      r.specific_energy = r.rolling.mean / (p * S);
+      r.cutter_work = tool.loads().work - state.work0;
+      double volume1 = 0.0;
+      r.detached_particles = detached(volume1) - state.detached0;
+      r.excavated_volume = volume1 - state.volume0;
+      r.specific_energy_by_volume = r.excavated_volume > 0.0 ? r.cutter_work / r.excavated_volume : 0.0;
+      const BondCounts bonds1 = sim.bond_counts();
+      r.broken_bonds_tension = bonds1.broken_tension - state.bonds0_tension;
+      r.broken_bonds_shear = bonds1.broken_shear - state.bonds0_shear;
+      r.broken_bonds_outside_band = broken_bonds_outside_band(sim, geometry) - state.outside0;
+      r.debris_cleared = pass == 2 ? state.debris_cleared : 0;
+      r.steps = std::size_t(sim.step() - state.step0);
+      r.wall_seconds = state.pass_wall + seconds_since(pass_clock);
+      state.pass_started = false;
+      state.pass = pass + 1;
+    }
+    result.pass1 = state.pass1;
+    result.history = state.history;
+    result.state_hash = sim.state_hash();
+    result.broken_bonds = sim.broken_bonds();
+    result.steps = std::size_t(sim.step());
+    const auto& st = sim.statistics();
+    result.awake_fraction = st.free_sphere_steps > 0.0 ? st.awake_sphere_steps / st.free_sphere_steps : 1.0;
+    result.ejected = st.ejected;
+    result.engine_seconds = st.seconds;
+    result.time_step = sim.time_step();
+  };
+  if (arena)
+    arena->execute(body);
+  else
+    body();
+  result.wall_seconds = resumed_wall + seconds_since(t0);  // a resumed run counts the time before the kill too
+  result.cpu_seconds = resumed_cpu + (process_cpu_seconds() - cpu0);
+  return result;
+}
+
+}  // namespace tbmdem::dem
