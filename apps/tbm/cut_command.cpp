@@ -198,7 +198,7 @@ int run_cut(const std::vector<std::string>& args) {
        "X mm of cutter travel (0: the start and the end of each pass only)")
       ("time-step-safety", po::value(&time_step_safety),
        "time step as a fraction of the estimated critical step, in (0, 1] (default: the preset's, 0.5 coarse, "
-       "0.8 paper and fine; a fidelity knob: docs/cut-shortcuts.md)")
+       "0.8 paper and fine; a fidelity knob: docs/cut.md)")
       ("checkpoint-minutes", po::value(&checkpoint_minutes)->default_value(checkpoint_minutes),
        "with --out: write DIR/cut.checkpoint every M minutes of wall time (0: never); removed when the cut ends")
       ("resume", po::bool_switch(&resume), "with --out: continue from DIR/cut.checkpoint (bitwise the same result)")
@@ -302,7 +302,7 @@ int run_cut(const std::vector<std::string>& args) {
   if (speed_number > kQuasiStaticSpeedNumber)
     std::fprintf(stderr,
                  "tbm cut: warning: the cutter speed %.3g m/s is %.2f v* (v* = sigma_b/sqrt(rho E_c) = %.3g m/s for %s); "
-                 "above %.2f v* the forces grow with the speed (docs/cut-shortcuts.md), so they overstate the "
+                 "above %.2f v* the forces grow with the speed (docs/cut.md), so they overstate the "
                  "quasi-static forces.\n",
                  disc_speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(),
                  kQuasiStaticSpeedNumber);
@@ -401,7 +401,7 @@ int run_cut(const std::vector<std::string>& args) {
   j["speed_m_s"] = o.speed;
   j["strength_wave_speed_m_s"] = bond_strength_wave_speed(dem);  // v* = σ_b/√(ρ E_c)
   j["cutting_speed_number"] = speed_number;                       // v/v*
-  // At or below the presets' bound 0.27 v*: not proof of rate-free forces (docs/fidelity.md "A slower cutter").
+  // At or below the presets' bound 0.27 v*: not proof of rate-free forces (docs/studies/2026-12-12-fidelity/README.md "A slower cutter").
   j["quasi_static"] = speed_number <= kQuasiStaticSpeedNumber;
   j["sleeping"] = o.sleeping;
   j["gravity"] = o.gravity;

@@ -28,7 +28,7 @@ struct SmallCutScene {
 
 }  // namespace
 
-// The JSON keys of the issue, both passes, the CSM forces beside them, the files.
+// The JSON keys the cut promises, both passes, the CSM forces beside them, the files.
 TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   const SmallCutScene scene;
   const ProgramRun run = tbm(scene.args("run"));

@@ -41,7 +41,7 @@ LinearCuttingOptions scene(double penetration) {
   o.speed = 10.0;
   o.margins.steady_length = 0.03;
   o.margins.side = 0.02;
-  o.margins.below = 0.03;  // small and fast; a base this close props the cut up (docs/cut-shortcuts.md)
+  o.margins.below = 0.03;  // small and fast; a base this close props the cut up (docs/studies/2026-12-12-cut-shortcuts/README.md)
   return o;
 }
 

@@ -11,10 +11,10 @@
 namespace tbmdem::dem::block_margins_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace {
 
-// The defaults the edge-effect check justified (docs/cut-shortcuts.md): rock below the
+// The defaults the edge-effect check justified (docs/studies/2026-12-12-cut-shortcuts/README.md): rock below the
 // cut max(5p, 45 mm), beside each outer groove max(S, 40 mm), an exit of half a chord;
 // the same block whether the cut takes the relieved pass or not (half margins for the
-// unrelieved pass alone read it about a fifth low: docs/fidelity.md "The presets").
+// unrelieved pass alone read it about a fifth low: docs/studies/2026-12-12-fidelity/README.md "The presets").
 TEST(BlockMargins, DefaultsFollowThePaperCaseEdgeEffectCheck) {
   const auto cutter =
       models::load_disc_cutter(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data/cutters/ccs_17in_432mm.toml");

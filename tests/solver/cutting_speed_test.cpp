@@ -72,7 +72,7 @@ TEST(CuttingPresets, CalibrationRadiusIsThePresetsOrThePapersTwoPointSevenMillim
   EXPECT_EQ(preset_calibration_radius(cutting_preset("fine")), 2.0e-3);
 }
 
-// The presets' time steps (docs/cut-shortcuts.md, "The quasi-static paper case"): 0.8
+// The presets' time steps (docs/studies/2026-12-12-cut-shortcuts/README.md, "The quasi-static paper case"): 0.8
 // Δt_crit where the cut is quasi-static, 0.5 for the quick look; all below the 0.95 at
 // which a bonded block is shown to stay bounded (TimeStepLimit tests).
 TEST(CuttingSpeed, QuasiStaticPresetsStepAtEightTenthsOfTheCriticalStep) {
@@ -85,7 +85,7 @@ TEST(CuttingSpeed, QuasiStaticPresetsStepAtEightTenthsOfTheCriticalStep) {
   }
 }
 
-// The presets' blocks (docs/fidelity.md "The presets"): `paper` takes the 60 mm steady part
+// The presets' blocks (docs/studies/2026-12-12-fidelity/README.md "The presets"): `paper` takes the 60 mm steady part
 // the paper-case table allowed and the relieved-pass check confirmed, with the default
 // margins (the half margins the table allowed read both passes about a fifth low); `fine`
 // keeps the table's reference (120 mm) and `coarse` its quick-look 30 mm. apply_cutting_preset

@@ -183,7 +183,7 @@ TEST(CuttingExtremes, OneThreadTwoThreadsAndResumedCutsGiveTheSameBits) {
 // scatter (3 seeds): the means must agree within twice the seeds' standard deviation.
 // The default is the presets' quasi-static speed, 0.27 v* (0.627 m/s for this rock,
 // cutting_speed.hpp); the scene's own 10 m/s (4.3 v*) is not quasi-static and fails
-// this check (docs/cut-shortcuts.md). 100 times the steps: a benchmark, not a test —
+// this check (docs/studies/2026-12-12-cut-shortcuts/README.md). 100 times the steps: a benchmark, not a test —
 // run by tests/benchmarks/slow_cutter.sh (TBMDEM_SLOW_FACTOR=10 for a quicker look,
 // TBMDEM_SLOW_BASE_M_S for another default speed, TBMDEM_SLOW_SEEDS=1,2,3 for the
 // slow cut's mean over those packings instead of seed 1 alone, TBMDEM_SLOW_CHECKPOINT_DIR

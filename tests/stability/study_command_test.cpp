@@ -208,7 +208,7 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
 // The study says which margins its reference cut with, in the JSON and in the table's
 // title: a margin given in millimetres as given, one not given as the block's default, for
 // the unrelieved pass alone too (no preset halves it: the half margins the
-// paper-case table allowed read both passes about a fifth low, docs/fidelity.md "The
+// paper-case table allowed read both passes about a fifth low, docs/studies/2026-12-12-fidelity/README.md "The
 // presets"; that `paper` leaves the margins to the defaults, and that a single-pass block is
 // the two-pass one, are CuttingPresets' and BlockMargins' unit tests). The smallest cuts that
 // show it, at `coarse`'s 5 m/s (at `paper`'s quasi-static speed they take 15 s): 4 mm spheres,

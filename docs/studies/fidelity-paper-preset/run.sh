@@ -1,8 +1,8 @@
 #!/bin/bash
-# The `paper` preset's own check (issue 8): the two settings the paper-case fidelity table
+# The `paper` preset's own check: the two settings the paper-case fidelity table
 # allows one at a time — a 60 mm steady part (its run 15) and half the default margins (run
 # 12: side 40, below 22.5 mm at S 80, p 6) — together, on three packings of their own, to
-# set against the table's three reference packings (docs/fidelity.md "The presets").
+# set against the table's three reference packings (docs/studies/2026-12-12-fidelity/README.md "The presets").
 #
 #   bash docs/studies/fidelity-paper-preset/run.sh        make the missing runs (one thread
 #                                                          each, in turn), then the table
@@ -11,10 +11,10 @@
 # in its work folder, $TBMDEM_STUDY_DIR), so that the runs are cut by the same engine, from
 # the same material files, as the table they are compared with; the finished runs are
 # committed in runs/ beside this script and read back (a run file is taken only by the
-# inputs that made it). The reference flags spell out session 11's `paper` preset for a
+# inputs that made it). The reference flags spell out the interim `paper` preset for a
 # single-pass cut (steady 60 mm, side 0.5·max(S, 40 mm), below 0.5·max(5p, 45 mm)); since
-# session 14 the preset cuts the full default margins (the relieved-pass check,
-# docs/fidelity.md "The presets"), and these flags still cut the blocks below.
+# the relieved-pass check the preset cuts the full default margins (the relieved-pass check,
+# docs/studies/2026-12-12-fidelity/README.md "The presets"), and these flags still cut the blocks below.
 set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

@@ -1,15 +1,15 @@
 #!/bin/bash
-# The relieved-pass check of the `paper` preset (issue 8): the paper-case fidelity table and
+# The relieved-pass check of the `paper` preset: the paper-case fidelity table and
 # the preset check are of the unrelieved pass alone (`--single-pass`); the force `tbm cut` and
 # `tbm design`'s DEM stage report is the relieved pass's (the second cut, at spacing S beside
-# the first groove). Three arms, both passes, three packings each (docs/fidelity.md "The presets"):
+# the first groove). Three arms, both passes, three packings each (docs/studies/2026-12-12-fidelity/README.md "The presets"):
 #
 #   A  the reference: steady 120 mm, full margins (side 80, below 45 mm at S 80, p 6)
 #   B  the `paper` preset as a two-pass cut took it: steady 60 mm, full margins (it passed:
-#      the preset since session 14, for every cut)
-#   C  steady 60 mm and the half margins (side 40, below 22.5 mm), which session 11's preset
+#      the preset since this check, for every cut)
+#   C  steady 60 mm and the half margins (side 40, below 22.5 mm), which the interim preset
 #      took for an unrelieved cut alone: may a two-pass cut take them too? (No: it failed, and
-#      session 14 dropped them from every cut.)
+#      the preset dropped them from every cut.)
 #
 #   bash docs/studies/fidelity-paper-relieved/run.sh start     two workers in the background
 #   bash docs/studies/fidelity-paper-relieved/run.sh status    what is in, running, left
@@ -18,10 +18,10 @@
 #   bash docs/studies/fidelity-paper-relieved/run.sh compare   the arms' means against each other,
 #                                                               from the run files here (compare.awk)
 #
-# Cost (CPU s of one thread, measured, sessions 12-14): A 4,739-5,102, B 2,390-2,669, C 1,136-1,329
+# Cost (CPU s of one thread, measured): A 4,739-5,102, B 2,390-2,669, C 1,136-1,329
 # per packing, 26,200 in all: two workers take the runs longest first, each the next one no
 # worker has locked (worker A waits for the paper-case study's workers to end first): ~3.7 h
-# on two idle cores. The reading and the rule: docs/fidelity.md "The presets". Each run is a single-threaded
+# on two idle cores. The reading and the rule: docs/studies/2026-12-12-fidelity/README.md "The presets". Each run is a single-threaded
 # `tbm study fidelity --knobs '' --seeds 3 --runs K` at the lowest priority with the
 # paper-case study's frozen program and data (fidelity-paper/run.sh builds them in
 # $TBMDEM_STUDY_DIR), so the arms are cut by the engine and the material files of the table
@@ -84,7 +84,7 @@ worker() {  # worker NAME JOBS...: each job ARM:K, made in turn unless tbm has i
     arm=${job%:*} k=${job#*:}
     # Both workers list every run: the first to lock it makes it, unless tbm has it already;
     # the other goes on to its next. The run's tbm holds the lock too, so it outlives a killed
-    # worker while that run goes on, and dies with it (a stopped session leaves none behind).
+    # worker while that run goes on, and dies with it (a stopped machine leaves none behind).
     # A run that fails, or whose arm tbm could not read, is left to the next `start`.
     exec {lock}> "$WORK/$arm/run-$k.lock"
     if ! flock -n "$lock" || ! still_missing "$arm" "$k"; then

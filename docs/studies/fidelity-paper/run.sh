@@ -1,7 +1,7 @@
 #!/bin/bash
-# The paper-case fidelity study (issue 8), made over several sittings on machines that
+# The paper-case fidelity study, made over several days on machines that
 # are not kept: its finished runs are committed beside this script (runs/fidelity-K.json),
-# and each sitting makes some of the others.
+# and each day makes some of the others.
 #
 #   bash docs/studies/fidelity-paper/run.sh start [WORKERS]   make the missing runs in the background
 #   bash docs/studies/fidelity-paper/run.sh status            what is done, running, left
@@ -17,7 +17,7 @@
 # program may key its runs otherwise (a preset's values, say), and a data file changed
 # since would make every run start again. A work folder keeps the program it has. Each worker is
 # one single-threaded `tbm study fidelity --runs K` at the lowest priority; a cut
-# checkpoints every 5 minutes, so a sitting stopped mid-run loses at most that much if
+# checkpoints every 5 minutes, so a worker stopped mid-run loses at most that much if
 # the machine is kept, and the run if it is not.
 set -euo pipefail
 
@@ -25,7 +25,7 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 REPO="$(cd "$HERE/../../.." && pwd)"
 WORK="$(realpath -m "${TBMDEM_STUDY_DIR:-$REPO/build/studies/fidelity-paper}")"
 DATA_COMMIT=9dc5bfc  # data/ as the committed runs read it (granite-fine added)
-PROGRAM_COMMIT=1d37d84  # a tbm whose runs have the committed runs' keys and bits (sessions 8-10's engine)
+PROGRAM_COMMIT=1d37d84  # a tbm whose runs have the committed runs' keys and bits
 RUNS=16
 # The run numbers (as `tbm study` numbers them) in the order they are made: the reference
 # and its seeds and the resolutions first, then the settings that would make a preset faster

@@ -119,7 +119,7 @@ std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_fric
   if (law == "parallel-bond") {
     u.push_back({Unknown::BondRadiusFactor, 0.1, 2.0});  // the material file's range
     // β: below 0.6 the specimens turn damage-dominated (ν > 0.5 at half the peak,
-    // docs/parallel-bond.md) on some packings; 1 is PFC's parallel bond.
+    // docs/studies/2026-12-12-parallel-bond/README.md) on some packings; 1 is PFC's parallel bond.
     u.push_back({Unknown::BondMomentFactor, kLowestBondMomentFactor, 1.0});
   }
   if (free_friction) u.push_back({Unknown::ContactFriction, 0.05, 5.0});

@@ -12,17 +12,17 @@ const std::vector<CuttingPreset>& cutting_presets() {
   // Δt: 0.8 Δt_crit against 0.5 at the quasi-static speed, for 1.6× fewer steps: the
   // paper case's pass work −1.6 % and its mean forces within one standard error; three
   // seeds of the coarse paper case within their scatter (pass work +1.4 %; mean F_N
-  // +8 %, F_R +15 % against seed sds of 6 % and 35 %) — docs/cut-shortcuts.md. coarse
+  // +8 %, F_R +15 % against seed sds of 6 % and 35 %) — docs/studies/2026-12-12-cut-shortcuts/README.md. coarse
   // keeps 0.5, the figures its users and tests have always compared (at 5 m/s
   // its speed error dwarfs Δt's).
   //
   // paper: the paper-case fidelity table (tbm study fidelity --preset paper --case 80,6,
-  // granite-paper; docs/fidelity.md "The paper case") measured one knob at a time from
+  // granite-paper; docs/studies/2026-12-12-fidelity/README.md "The paper case") measured one knob at a time from
   // 2.7 mm, 0.27 v*, 120 mm steady, margins ×1, Δt 0.8 against three packings. Its rule
   // allows two knobs, each in scatter on F_N, F_R and SE: the steady part 60 mm (run 15,
   // 54 % of the reference's CPU) and the margins ×0.5 (run 12: side 40, below 22.5 mm at
-  // S 80, p 6; 45 %). The table is of the unrelieved pass; the relieved-pass check (session
-  // 14, docs/fidelity.md "The presets": both passes, three packings an arm) kept the first and
+  // S 80, p 6; 45 %). The table is of the unrelieved pass; the relieved-pass check (
+  // docs/studies/2026-12-12-fidelity/README.md "The presets": both passes, three packings an arm) kept the first and
   // not the second: 60 mm with full margins reads the relieved pass within the 120 mm cut's
   // scatter and its standard error (F_N +4 %, F_R −10 %, at 52 % of the CPU); 60 mm with half
   // margins reads it F_N −22 % (beyond the ±17 % scatter band) and F_R −25 %, 2.5 standard

@@ -24,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDefaultSideMargin = 0.04;   // m, at least, beyond each outer groove edge
 constexpr double kDefaultDepthFactor = 5.0;   // default margin below the cut: 5 p ...
 // ... but at least 45 mm. The edge-effect check at the paper's case (2.7 mm spheres,
-// S 80 / p 6 mm, docs/cut-shortcuts.md): with 30 mm (the old max(5p, 25 mm)) the fixed
+// S 80 / p 6 mm, docs/studies/2026-12-12-cut-shortcuts/README.md): with 30 mm (the old max(5p, 25 mm)) the fixed
 // base props the cut, relieved F_N +14 % against the paper's 0.4 x 0.2 x 0.05 m block;
 // with 44 mm (that block's depth under the cut) +3.5 % F_N and F_R, inside the means'
 // standard errors. At 4 mm spheres 30 to 80 mm moved nothing beyond the seed scatter.
@@ -243,7 +243,7 @@ std::pair<std::size_t, std::size_t> find_steady_part(const std::vector<ForceSamp
   // in it; any other order is sorted, stably) every window is one run of samples, found by
   // binary search with that same predicate (the rounded x_q - x_k grows with x_q), and summed
   // from prefix sums: O(n log n). The direct double loop it replaces was O(n^2): the 3.7 M
-  // samples of the 100x slow cut (docs/fidelity.md "A slower cutter") took hours in it.
+  // samples of the 100x slow cut (docs/studies/2026-12-12-fidelity/README.md "A slower cutter") took hours in it.
   // Prefix sums in long double: the difference of two sums of up to millions of forces keeps
   // about the precision of a direct sum.
   const double half_chord = 0.5 * chord;

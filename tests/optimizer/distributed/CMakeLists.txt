@@ -16,7 +16,7 @@ if(TBMDEM_WITH_MPI AND NOT TBMDEM_SANITIZE)
 endif()
 
 if(TBMDEM_WITH_MPI AND NOT TBMDEM_SANITIZE)
-  # The issue-9 check: a small CFM + coarse-DEM sweep under mpirun -np 2 equals the serial one.
+  # The distribution check: a small CFM + coarse-DEM sweep under mpirun -np 2 equals the serial one.
   add_test(NAME distributed_sweep_two_ranks_equal_serial
            COMMAND ${CMAKE_COMMAND} -DTBM=$<TARGET_FILE:tbm> -DMPIRUN=${TBMDEM_MPIRUN}
                    "-DMPIRUN_FLAGS=${TBMDEM_MPIRUN_FLAGS}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -32,7 +32,7 @@ enum class Unknown {
 };
 
 /// Lower bound of β in a calibration (parallel-bond law): below it the lab specimens
-/// are damage-dominated (docs/parallel-bond.md). 0.6: at 0.5 the paper-resolution fit
+/// are damage-dominated (docs/studies/2026-12-12-parallel-bond/README.md). 0.6: at 0.5 the paper-resolution fit
 /// met ν on its own packing (0.239) and gave ν 1.55 and 1.47 (E 12.7, 13.2 GPa) on two
 /// of three held-out ones (docs/calibration/README.md, run H); β 0.6 is the lowest value
 /// with a sound ν on the packings tried at range 1.5.

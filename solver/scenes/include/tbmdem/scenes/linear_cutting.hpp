@@ -42,7 +42,7 @@ struct BlockMargins {
   double below = 0.0;           ///< below the cut's depth p; default max(5p, 45 mm)
   // Every preset cuts the full defaults: half of them (side S/2, below 3.75 p at S 80, p 6)
   // read the relieved pass 22–25 % low (F_N beyond its packing scatter) and the unrelieved
-  // pass 18–20 % low (docs/fidelity.md "The presets", the relieved-pass check).
+  // pass 18–20 % low (docs/studies/2026-12-12-fidelity/README.md "The presets", the relieved-pass check).
   void validate() const;
 };
 
