@@ -14,8 +14,8 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "tbmdem/scenes/benchmark_scene.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
 
 namespace tbmdem::app {
 
@@ -51,20 +51,20 @@ int run_bench(const std::vector<std::string>& args) {
       "tbm bench: builds the standard scene — a bonded random dense block of granite-like spheres\n"
       "(mean radius 2.7 mm ±10 %, the paper's 8:4:1 block proportions), bottom layer fixed, top layer\n"
       "pressed down — runs a warm-up, then times the measured steps.\n\noptions");
-  options.add_options()
-      ("help,h", "show this help")
-      ("particles", po::value(&particles)->default_value(particles), "spheres in the generated block")
-      ("steps", po::value(&steps)->default_value(steps), "measured steps")
-      ("warmup", po::value(&warmup)->default_value(warmup), "steps before the measurement")
-      ("threads", po::value(&threads)->default_value(threads), "TBB threads")
-      ("seed", po::value(&seed)->default_value(seed), "packing seed")
-      ("packing", po::value(&packing_file), "read spheres from FILE ('x y z r' per line, metres, # comments)")
-      ("write-packing", po::value(&write_packing_file), "write the generated packing to FILE")
-      ("bond-range", po::value(&bond_range)->default_value(bond_range), "bond every pair closer than F·(r_i + r_j)")
-      ("platen-speed-m-s", po::value(&platen_speed)->default_value(platen_speed), "downward speed of the top layer, m/s")
-      ("skin-radii", po::value(&skin_radii)->default_value(skin_radii), "Verlet skin in mean radii")
-      ("safety", po::value(&safety)->default_value(safety), "time step as a fraction of the critical step")
-      ("json", po::bool_switch(&json), "print one JSON object on stdout");
+  options.add_options()("help,h", "show this help")("particles", po::value(&particles)->default_value(particles),
+                                                    "spheres in the generated block")(
+      "steps", po::value(&steps)->default_value(steps), "measured steps")(
+      "warmup", po::value(&warmup)->default_value(warmup), "steps before the measurement")(
+      "threads", po::value(&threads)->default_value(threads), "TBB threads")(
+      "seed", po::value(&seed)->default_value(seed), "packing seed")(
+      "packing", po::value(&packing_file), "read spheres from FILE ('x y z r' per line, metres, # comments)")(
+      "write-packing", po::value(&write_packing_file), "write the generated packing to FILE")(
+      "bond-range", po::value(&bond_range)->default_value(bond_range), "bond every pair closer than F·(r_i + r_j)")(
+      "platen-speed-m-s", po::value(&platen_speed)->default_value(platen_speed),
+      "downward speed of the top layer, m/s")("skin-radii", po::value(&skin_radii)->default_value(skin_radii),
+                                              "Verlet skin in mean radii")(
+      "safety", po::value(&safety)->default_value(safety), "time step as a fraction of the critical step")(
+      "json", po::bool_switch(&json), "print one JSON object on stdout");
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", threads, 1, 256);
@@ -168,8 +168,8 @@ int run_bench(const std::vector<std::string>& args) {
   row("particle-steps/s", num(n * double(steps) / seconds), "");
   row("pair-steps/s", num(pair_steps / seconds), "");
   row("time per pair-step", num(1e9 * seconds / pair_steps), "ns");
-  row("broken bonds", std::to_string(bonds.broken() - broken_before) + " measured, " +
-                          std::to_string(bonds.broken()) + " total");
+  row("broken bonds",
+      std::to_string(bonds.broken() - broken_before) + " measured, " + std::to_string(bonds.broken()) + " total");
   row("time step", num(sim.time_step()), "s (critical " + num(sim.critical_time_step()) + " s)");
   row("neighbour rebuilds", std::to_string(after.rebuilds - before.rebuilds));
   row("memory", num(double(sim.memory_bytes()) / n), "bytes per particle");

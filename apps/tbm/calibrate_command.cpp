@@ -5,8 +5,8 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
-#include <boost/program_options.hpp>
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -16,18 +16,18 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "job_ranks.hpp"
 #include "command_line.hpp"
+#include "job_ranks.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/calibration/calibration.hpp"
 #include "tbmdem/calibration/lab_objective.hpp"
 #include "tbmdem/calibration/material_file.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/scenes/cutting_presets.hpp"
-#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/material.hpp"
 
 namespace tbmdem::app {
 
@@ -229,8 +229,8 @@ int run_calibrate(const std::vector<std::string>& args) {
     std::cerr << "  iteration " << p.iteration << ": cost " << std::setprecision(4) << p.cost << ", UCS " << v[0]
               << " MPa (" << std::showpos << 100 * p.relative_errors[0] << " %), BTS " << std::noshowpos << v[1]
               << " MPa (" << std::showpos << 100 * p.relative_errors[1] << " %), E " << std::noshowpos << v[2]
-              << " GPa (" << std::showpos << 100 * p.relative_errors[2] << " %), nu " << std::noshowpos << v[3]
-              << " (" << std::showpos << 100 * p.relative_errors[3] << std::noshowpos << " %), " << p.simulations
+              << " GPa (" << std::showpos << 100 * p.relative_errors[2] << " %), nu " << std::noshowpos << v[3] << " ("
+              << std::showpos << 100 * p.relative_errors[3] << std::noshowpos << " %), " << p.simulations
               << " simulations" << std::endl;
   };
   // Under mpirun each rank simulates its share of every batch with its share of the threads.
@@ -242,11 +242,13 @@ int run_calibrate(const std::vector<std::string>& args) {
       "DEM micro-parameters of " + rock.name + " (" + rock_file.filename().string() + ") at the " + preset.name +
       " resolution, calibrated by `tbm calibrate`.\nTargets, achieved values per seed and how it was done: "
       "[provenance] below.";
-  const models::DemMaterial written = models::parse_dem_material(format_material_file(r.material, header, ""), "calibrated material");
+  const models::DemMaterial written =
+      models::parse_dem_material(format_material_file(r.material, header, ""), "calibrated material");
   const auto t1 = std::chrono::steady_clock::now();
   if (!held_out_seeds.empty()) {
     std::cerr << "  held-out check on " << held_out_seeds.size() << " seed(s)" << std::endl;
-    r.held_out = held_out_statistics(targets, held_out_seeds, measure_on_seeds(written, o.lab, held_out_seeds, arena, &job_ranks()));
+    r.held_out = held_out_statistics(targets, held_out_seeds,
+                                     measure_on_seeds(written, o.lab, held_out_seeds, arena, &job_ranks()));
   }
   r.held_out_wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const bool table1 = !held_out_seeds.empty() && meets_table1(targets, r.held_out);
@@ -262,11 +264,13 @@ int run_calibrate(const std::vector<std::string>& args) {
                 format_number(f.difference_step) + " in ln) for the others"
           : "no Ceres iterations (--max-iterations 0): the dimensional-analysis solve alone";
   p << "method = "
-    << quoted("start material measured once on the calibration seed, E_c and sigma_b rescaled by E ~ E_c, "
-              "strengths ~ sigma_b (weighted compromise of UCS and BTS); then " + solve +
-              (o.scale_seeds.empty() ? std::string()
-                                     : "; then E_c and sigma_b rescaled to the mean over the calibration seed and "
-                                       "the scale seeds"))
+    << quoted(
+           "start material measured once on the calibration seed, E_c and sigma_b rescaled by E ~ E_c, "
+           "strengths ~ sigma_b (weighted compromise of UCS and BTS); then " +
+           solve +
+           (o.scale_seeds.empty() ? std::string()
+                                  : "; then E_c and sigma_b rescaled to the mean over the calibration seed and "
+                                    "the scale seeds"))
     << "\n";
   p << "start = " << quoted(models::data_relative_name(start_file)) << "\n";
   p << "rock = " << quoted(models::data_relative_name(rock_file)) << "\n";
@@ -275,14 +279,16 @@ int run_calibrate(const std::vector<std::string>& args) {
   p << "radius_mm = " << format_number(base.radius_mean * 1e3) << "\n";
   p << "particles_across = " << format_number(f.particles_across) << "\n";
   p << "strain_rate_per_s = " << format_number(f.strain_rate) << "\n";
-  p << "packing = " << quoted("random sphere packing, porosity target " + format_number(base.porosity) +
-                              ", radii spread " + format_number(base.radius_spread) + ", bond range " +
-                              format_number(r.material.bond_range)) << "\n";
+  p << "packing = "
+    << quoted("random sphere packing, porosity target " + format_number(base.porosity) + ", radii spread " +
+              format_number(base.radius_spread) + ", bond range " + format_number(r.material.bond_range))
+    << "\n";
   p << "calibration_seed = " << f.seed << "\n";
   std::string free_list;
   for (const auto& u : unknowns) free_list += (free_list.empty() ? "" : ", ") + quoted(unknown_key(u.unknown));
   p << "unknowns = [" << free_list << "]\n";
-  for (int i = 0; i < kPropertyCount; ++i) p << "target_" << property_keys()[i] << " = " << format_number(tv[i]) << "\n";
+  for (int i = 0; i < kPropertyCount; ++i)
+    p << "target_" << property_keys()[i] << " = " << format_number(tv[i]) << "\n";
   p << "weights = " << toml_array({targets.weights.begin(), targets.weights.end()}) << "\n";
   std::vector<double> seeds{double(f.seed)};
   std::vector<dem::LabProperties> all{r.achieved};
@@ -321,7 +327,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   p << "termination = " << quoted(r.termination) << "\n";
   p << "date = " << quoted(utc_now()) << "\n";
   const std::string text = format_material_file(r.material, header, p.str());
-  (void)models::parse_dem_material(text, "calibrated material");  // the file must load
+  (void)models::parse_dem_material(text, "calibrated material");                    // the file must load
   if (!f.out.empty() && job_ranks().is_root()) write_file_atomically(f.out, text);  // rank 0 writes
 
   nlohmann::ordered_json j;
@@ -403,8 +409,7 @@ int run_calibrate(const std::vector<std::string>& args) {
 
 }  // namespace
 
-const CommandRegistration kCalibrateCommand("calibrate",
-                                            "fit a DEM material's micro-parameters to a rock's UCS, BTS, E and ν (Ceres)",
-                                            run_calibrate, 110);
+const CommandRegistration kCalibrateCommand(
+    "calibrate", "fit a DEM material's micro-parameters to a rock's UCS, BTS, E and ν (Ceres)", run_calibrate, 110);
 
 }  // namespace tbmdem::app

@@ -17,21 +17,21 @@
 #include "command.hpp"
 #include "command_line.hpp"
 #include "model_inputs.hpp"
-#include "tbmdem/scenes/cutting_presets.hpp"
-#include "tbmdem/engine/cpu_time.hpp"
-#include "tbmdem/scenes/cutting_speed.hpp"
-#include "tbmdem/scenes/disc_indentation.hpp"
-#include "tbmdem/scenes/linear_cutting.hpp"
-#include "tbmdem/scenes/material.hpp"
-#include "tbmdem/tools/disc_cutter_tool.hpp"
-#include "tbmdem/io/vtk_output.hpp"
 #include "tbmdem/design/evaluation_cache.hpp"
+#include "tbmdem/engine/cpu_time.hpp"
+#include "tbmdem/io/vtk_output.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/specific_energy.hpp"
 #include "tbmdem/models/units.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/cutting_speed.hpp"
+#include "tbmdem/scenes/disc_indentation.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
+#include "tbmdem/scenes/material.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 
 namespace tbmdem::app {
 
@@ -212,8 +212,9 @@ int run_cut(const std::vector<std::string>& args) {
   if (at_rest && (resume || vm.count("vtk-every-mm")))
     throw InputError("--at-rest runs no cut: it takes neither --resume nor --vtk-every-mm.");
   if (indent && (at_rest || resume || free_disc || vm.count("vtk-every-mm")))
-    throw InputError("--indent presses the disc without a cut: it takes none of --at-rest, --resume, --free-disc "
-                     "and --vtk-every-mm.");
+    throw InputError(
+        "--indent presses the disc without a cut: it takes none of --at-rest, --resume, --free-disc "
+        "and --vtk-every-mm.");
   if (!indent && !vm["indent-speed-m-s"].defaulted())
     throw InputError("--indent-speed-m-s is the speed of an indentation: give --indent with it.");
   if (block != "auto" && block != "paper")
@@ -246,8 +247,9 @@ int run_cut(const std::vector<std::string>& args) {
   const bool graded_flags = vm.count("fine-radius-mm") || vm.count("coarse-radius-mm") || vm.count("band-depth-mm") ||
                             !vm["fine-diameters-per-p"].defaulted();
   if (graded_flags && !graded)
-    throw InputError("--fine-radius-mm, --coarse-radius-mm, --band-depth-mm and --fine-diameters-per-p shape a "
-                     "graded block: give --graded with them.");
+    throw InputError(
+        "--fine-radius-mm, --coarse-radius-mm, --band-depth-mm and --fine-diameters-per-p shape a "
+        "graded block: give --graded with them.");
   if (graded) {
     o.graded.enabled = true;
     if (vm.count("fine-radius-mm")) {
@@ -284,10 +286,11 @@ int run_cut(const std::vector<std::string>& args) {
     };
   }
   require_in_range("--checkpoint-minutes", checkpoint_minutes, 0.0, 1e4);
-  if (resume && out_dir.empty()) throw InputError("--resume was given without --out: the checkpoint is DIR/cut.checkpoint.");
-  const std::filesystem::path checkpoint_file =
-      out_dir.empty() || (checkpoint_minutes == 0.0 && !resume) ? std::filesystem::path()
-                                                                 : std::filesystem::path(out_dir) / "cut.checkpoint";
+  if (resume && out_dir.empty())
+    throw InputError("--resume was given without --out: the checkpoint is DIR/cut.checkpoint.");
+  const std::filesystem::path checkpoint_file = out_dir.empty() || (checkpoint_minutes == 0.0 && !resume)
+                                                    ? std::filesystem::path()
+                                                    : std::filesystem::path(out_dir) / "cut.checkpoint";
   if (!checkpoint_file.empty()) {
     std::filesystem::create_directories(out_dir);
     o.checkpoint.file = checkpoint_file;
@@ -300,12 +303,12 @@ int run_cut(const std::vector<std::string>& args) {
   const double disc_speed = indent ? indent_speed : o.speed;  // m/s: the disc's motion, down or along
   const double speed_number = cutting_speed_number(disc_speed, dem);
   if (speed_number > kQuasiStaticSpeedNumber)
-    std::fprintf(stderr,
-                 "tbm cut: warning: the cutter speed %.3g m/s is %.2f v* (v* = sigma_b/sqrt(rho E_c) = %.3g m/s for %s); "
-                 "above %.2f v* the forces grow with the speed (docs/cut.md), so they overstate the "
-                 "quasi-static forces.\n",
-                 disc_speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(),
-                 kQuasiStaticSpeedNumber);
+    std::fprintf(
+        stderr,
+        "tbm cut: warning: the cutter speed %.3g m/s is %.2f v* (v* = sigma_b/sqrt(rho E_c) = %.3g m/s for %s); "
+        "above %.2f v* the forces grow with the speed (docs/cut.md), so they overstate the "
+        "quasi-static forces.\n",
+        disc_speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(), kQuasiStaticSpeedNumber);
 
   if (at_rest) {
     o.checkpoint = {};
@@ -340,9 +343,10 @@ int run_cut(const std::vector<std::string>& args) {
                 << table_number(spacing_mm) << " / p " << table_number(penetration_mm) << " mm, " << rest.spheres
                 << " spheres, " << rest.bonds << " bonds, left " << table_number(rest.simulated_seconds, 3)
                 << " s without the cutter (" << rest.steps << " steps, local damping "
-                << table_number(o.local_damping >= 0.0 ? o.local_damping : material.local_damping, 3) << "): "
-                << rest.broken_bonds << " bonds broken, " << rest.ejected << " spheres ejected, fastest sphere "
-                << table_number(rest.max_speed * 1e3, 3) << " mm/s (" << rest.fastest_bonds << " bonds) — "
+                << table_number(o.local_damping >= 0.0 ? o.local_damping : material.local_damping, 3)
+                << "): " << rest.broken_bonds << " bonds broken, " << rest.ejected
+                << " spheres ejected, fastest sphere " << table_number(rest.max_speed * 1e3, 3) << " mm/s ("
+                << rest.fastest_bonds << " bonds) — "
                 << (rest.broken_bonds == 0 && rest.ejected == 0 ? "it stands" : "it does NOT stand") << "\n";
     }
     return rest.broken_bonds == 0 && rest.ejected == 0 ? kExitOk : kExitSimulation;
@@ -374,14 +378,15 @@ int run_cut(const std::vector<std::string>& args) {
     const double cpu0 = process_cpu_seconds();
     const DiscIndentationResult r = run_disc_indentation(material, cutter.value, io, &arena);
     if (show) std::fprintf(stderr, "\n");
-    return report_indentation(r, dem, preset.name, penetration_mm, rock.value, cfm,
-                              process_cpu_seconds() - cpu0, out_dir, json);
+    return report_indentation(r, dem, preset.name, penetration_mm, rock.value, cfm, process_cpu_seconds() - cpu0,
+                              out_dir, json);
   }
 
   const bool show_progress = progress_flag || ::isatty(2);
   auto progress = [&](const LinearCuttingProgress& p) {
     if (!show_progress) return;
-    std::fprintf(stderr, "\rtbm cut: pass %d, cutter at %6.1f of %6.1f mm, simulated %.4f s, wall %.0f s, ETA %.0f s   ",
+    std::fprintf(stderr,
+                 "\rtbm cut: pass %d, cutter at %6.1f of %6.1f mm, simulated %.4f s, wall %.0f s, ETA %.0f s   ",
                  p.pass, p.cutter_x * 1e3, p.pass_end_x * 1e3, p.simulated_time, p.wall_seconds, p.eta_seconds);
     std::fflush(stderr);
   };
@@ -400,8 +405,9 @@ int run_cut(const std::vector<std::string>& args) {
   j["preset"] = preset.name;
   j["speed_m_s"] = o.speed;
   j["strength_wave_speed_m_s"] = bond_strength_wave_speed(dem);  // v* = σ_b/√(ρ E_c)
-  j["cutting_speed_number"] = speed_number;                       // v/v*
-  // At or below the presets' bound 0.27 v*: not proof of rate-free forces (docs/studies/2026-12-12-fidelity/README.md "A slower cutter").
+  j["cutting_speed_number"] = speed_number;                      // v/v*
+  // At or below the presets' bound 0.27 v*: not proof of rate-free forces (docs/studies/2026-12-12-fidelity/README.md
+  // "A slower cutter").
   j["quasi_static"] = speed_number <= kQuasiStaticSpeedNumber;
   j["sleeping"] = o.sleeping;
   j["gravity"] = o.gravity;
@@ -433,10 +439,10 @@ int run_cut(const std::vector<std::string>& args) {
   j["cpu_seconds"] = r.cpu_seconds;  // all threads; a resumed run counts the time before its checkpoint
   {
     const StageSeconds& e = r.engine_seconds;  // where the engine's time went (the rest: packing, sampling, files)
-    j["engine_seconds"] = {{"neighbour", e.neighbour},     {"pair_forces", e.pair_forces},
-                           {"boundary_forces", e.boundary_forces}, {"gather", e.gather},
-                           {"breakage", e.breakage},       {"integrate_and_sleep", e.integrate},
-                           {"total", e.total()}};
+    j["engine_seconds"] = {
+        {"neighbour", e.neighbour}, {"pair_forces", e.pair_forces}, {"boundary_forces", e.boundary_forces},
+        {"gather", e.gather},       {"breakage", e.breakage},       {"integrate_and_sleep", e.integrate},
+        {"total", e.total()}};
   }
   j["resumed"] = r.resumed;
   j["checkpoints_written"] = r.checkpoints_written;
@@ -471,18 +477,18 @@ int run_cut(const std::vector<std::string>& args) {
       << " m/s (" << table_number(speed_number, 3) << " v*; paper and fine cut at "
       << table_number(kQuasiStaticSpeedNumber, 3) << " v*, where forces may still read high)\n  block "
       << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
-      << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, "
-      << r.steps << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n";
+      << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, " << r.steps
+      << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n";
   if (o.graded.enabled)
     out << "  graded: " << r.zones.fine << " fine (" << table_number(r.zones.fine_radius * 1e3, 3) << " mm), "
-        << r.zones.graded << " graded, " << r.zones.coarse << " coarse (" << table_number(r.zones.coarse_radius * 1e3, 3)
-        << " mm) spheres\n";
+        << r.zones.graded << " graded, " << r.zones.coarse << " coarse ("
+        << table_number(r.zones.coarse_radius * 1e3, 3) << " mm) spheres\n";
   out << "  local damping " << table_number(o.local_damping >= 0.0 ? o.local_damping : material.local_damping, 3)
       << ", disc " << (o.spin == DiscSpin::Free ? "turning freely on its bearing" : "spin prescribed (v/R)") << "\n\n";
   out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";
   auto line = [&](const std::string& name, double a, double b, double c_value, const std::string& unit) {
     auto cell = [](double v) { return std::isnan(v) ? std::string("—") : table_number(v); };  // — : undefined
-    if (single_pass) b = std::nan("");  // no second pass was cut
+    if (single_pass) b = std::nan("");                                                        // no second pass was cut
     out << "  " << pad(name, 28) << pad(cell(a), 12, true) << pad(cell(b), 12, true)
         << pad(std::isnan(c_value) ? "" : table_number(c_value), 12, true) << "  " << unit << "\n";
   };

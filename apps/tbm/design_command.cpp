@@ -10,10 +10,10 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "job_ranks.hpp"
 #include "command_line.hpp"
 #include "design_inputs.hpp"
 #include "design_study.hpp"
+#include "job_ranks.hpp"
 #include "report_writer.hpp"
 
 namespace tbmdem::app {

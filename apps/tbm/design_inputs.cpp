@@ -1,19 +1,18 @@
 #include "design_inputs.hpp"
 
-#include "job_ranks.hpp"
-#include "tbmdem/design/distributed_runner.hpp"
-
 #include <tbb/info.h>
 
 #include <cstdio>
 #include <iostream>
 #include <mutex>
 
+#include "job_ranks.hpp"
 #include "sizing_json.hpp"
-#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/design/distributed_runner.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
 
 namespace tbmdem::app {
 
@@ -130,9 +129,11 @@ CaseRunner progress_runner(int threads, const char* command) {
   const std::string name = command;
   auto report = [name](const BatchProgress& p) {
     const Evaluation& e = p.evaluation;
-    std::fprintf(stderr, "tbm %s: DEM cut %zu/%zu done: S %.1f mm, p %.2f mm, F_N %.1f kN, SE %.2f kWh/m³, %.0f s on %d thread(s)\n",
-                 name.c_str(), p.done, p.total, units::to_mm(e.at.spacing), units::to_mm(e.at.penetration),
-                 units::to_kN(e.normal), units::to_kWh_per_m3(e.specific_energy), e.wall_seconds, p.threads_per_case);
+    std::fprintf(
+        stderr,
+        "tbm %s: DEM cut %zu/%zu done: S %.1f mm, p %.2f mm, F_N %.1f kN, SE %.2f kWh/m³, %.0f s on %d thread(s)\n",
+        name.c_str(), p.done, p.total, units::to_mm(e.at.spacing), units::to_mm(e.at.penetration),
+        units::to_kN(e.normal), units::to_kWh_per_m3(e.specific_energy), e.wall_seconds, p.threads_per_case);
     std::fflush(stderr);
   };
   // Under mpirun the cases go round the ranks (each with its share of the machine's
@@ -168,10 +169,14 @@ nlohmann::ordered_json inputs_json(const DesignSetup& s) {
                                              : preset_radius > 0.0       ? preset_radius
                                                                          : s.inputs.material.radius_mean);
     const DemScene& sc = s.inputs.scene;
-    j["scene"] = {{"radius_mm", units::to_mm(sc.radius)},        {"speed_m_s", sc.speed},
-                  {"steady_mm", units::to_mm(sc.steady_length)}, {"side_margin_mm", units::to_mm(sc.side_margin)},
-                  {"depth_margin_mm", units::to_mm(sc.below_margin)}, {"paper_block", sc.paper_block},
-                  {"sleeping", sc.sleeping},                      {"seed", sc.seed},
+    j["scene"] = {{"radius_mm", units::to_mm(sc.radius)},
+                  {"speed_m_s", sc.speed},
+                  {"steady_mm", units::to_mm(sc.steady_length)},
+                  {"side_margin_mm", units::to_mm(sc.side_margin)},
+                  {"depth_margin_mm", units::to_mm(sc.below_margin)},
+                  {"paper_block", sc.paper_block},
+                  {"sleeping", sc.sleeping},
+                  {"seed", sc.seed},
                   {"note", "0 takes the preset's value or the cutting test's default"}};
   }
   j["fidelity"] = s.fidelity.key();

@@ -1,7 +1,5 @@
 #include "design_study.hpp"
 
-#include "job_ranks.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,11 +7,12 @@
 #include <ostream>
 #include <sstream>
 
+#include "job_ranks.hpp"
 #include "sizing_json.hpp"
-#include "tbmdem/scenes/cutting_speed.hpp"
 #include "tbmdem/design/evaluation_cache.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/units.hpp"
+#include "tbmdem/scenes/cutting_speed.hpp"
 
 namespace tbmdem::app {
 
@@ -65,10 +64,11 @@ nlohmann::ordered_json run_sweep_study(const DesignSetup& setup, const SweepGrid
   if (setup.fidelity.is_dem()) dem.emplace(setup.inputs, setup.fidelity);
   const auto cache = study_cache(setup);
   if (dem)
-    std::fprintf(stderr, "tbm %s: sweep of %zu points, DEM at preset %s beside the CFM (cached cuts are read, not run)\n",
+    std::fprintf(stderr,
+                 "tbm %s: sweep of %zu points, DEM at preset %s beside the CFM (cached cuts are read, not run)\n",
                  command, grid.spacings.size() * grid.penetrations.size(), setup.fidelity.preset.c_str());
-  const auto points = run_sweep(cfm, dem ? &*dem : nullptr, grid, cache ? &*cache : nullptr,
-                                progress_runner(setup.threads, command));
+  const auto points =
+      run_sweep(cfm, dem ? &*dem : nullptr, grid, cache ? &*cache : nullptr, progress_runner(setup.threads, command));
 
   nlohmann::ordered_json j;
   j["command"] = "sweep";
@@ -133,8 +133,8 @@ nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const Optimi
   const StageReport global = global_search(problem, cfm, settings.global);
   if (verbose)
     std::fprintf(stderr, "tbm %s: global optimum S %.2f mm, p %.3f mm after %d CFM evaluations\n", command,
-               units::to_mm(global.best->evaluation.at.spacing), units::to_mm(global.best->evaluation.at.penetration),
-               global.evaluations);
+                 units::to_mm(global.best->evaluation.at.spacing), units::to_mm(global.best->evaluation.at.penetration),
+                 global.evaluations);
 
   nlohmann::ordered_json j;
   j["command"] = "optimize";
@@ -177,16 +177,18 @@ nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const Optimi
       p["cfm"] = evaluation_json(c);
       p["dem_feasible"] = d.feasible();
       p["dem_minus_cfm_percent"] = difference_json(d.evaluation, c);
-      if (cache) p["force_history"] = std::filesystem::relative(cache->history_file(d.evaluation.key), setup.out).string();
+      if (cache)
+        p["force_history"] = std::filesystem::relative(cache->history_file(d.evaluation.key), setup.out).string();
       dem_points.push_back(p);
     }
     if (local.best) {
       final_point = *local.best;
       final_stage = "local";
     } else {
-      std::fprintf(stderr,
-                   "tbm %s: no DEM point of the local stage meets the limits; the optimum stays the CFM one\n", command);
-      j["local_note"] = "no DEM-evaluated point meets the cutter's and the machine's limits; the optimum is the CFM one";
+      std::fprintf(stderr, "tbm %s: no DEM point of the local stage meets the limits; the optimum stays the CFM one\n",
+                   command);
+      j["local_note"] =
+          "no DEM-evaluated point meets the cutter's and the machine's limits; the optimum is the CFM one";
     }
   }
   const Evaluation cfm_at = cfm_evaluation(setup.inputs, final_point.evaluation.at);
@@ -213,8 +215,8 @@ namespace {
 std::string local_speed_text(const nlohmann::ordered_json& local) {
   if (!local.contains("cutting_speed_number")) return "";
   const double number = local.at("cutting_speed_number").get<double>();
-  return ", cutter at " + table_number(local.at("cutter_speed_m_s").get<double>(), 3) + " m/s = " +
-         table_number(number, 3) + " v*" +
+  return ", cutter at " + table_number(local.at("cutter_speed_m_s").get<double>(), 3) +
+         " m/s = " + table_number(number, 3) + " v*" +
          (number > dem::kQuasiStaticSpeedNumber ? " (not quasi-static: the DEM forces are overstated)" : "");
 }
 }  // namespace
@@ -222,18 +224,20 @@ std::string local_speed_text(const nlohmann::ordered_json& local) {
 void print_optimum(std::ostream& out, const nlohmann::ordered_json& j, const char* command) {
   const auto& o = j.at("optimum");
   const auto& s = o.at("sizing");
-  out << "tbm " << command << ": " << (j.at("goal") == "min-se" ? "minimum specific energy" : "maximum penetration rate")
+  out << "tbm " << command << ": "
+      << (j.at("goal") == "min-se" ? "minimum specific energy" : "maximum penetration rate")
       << " within the cutter's and the machine's limits\n";
   out << "  global stage  " << j.at("global").at("algorithm").get<std::string>() << " on "
       << j.at("global").at("fidelity").get<std::string>() << ", " << j.at("global").at("evaluations").get<int>()
       << " evaluations (" << j.at("global").at("stop_reason").get<std::string>() << ")\n";
   if (j.contains("local"))
     out << "  local stage   " << j.at("local").at("algorithm").get<std::string>() << " on "
-        << j.at("local").at("fidelity").get<std::string>() << ", " << j.at("local").at("distinct_points").get<std::size_t>()
-        << " points, " << j.at("local").at("simulations").get<std::size_t>() << " cuts run ("
+        << j.at("local").at("fidelity").get<std::string>() << ", "
+        << j.at("local").at("distinct_points").get<std::size_t>() << " points, "
+        << j.at("local").at("simulations").get<std::size_t>() << " cuts run ("
         << j.at("local").at("stop_reason").get<std::string>() << ")" << local_speed_text(j.at("local")) << "\n";
-  out << "  optimum from  the " << j.at("optimum_stage").get<std::string>() << " stage (" << o.at("fidelity").get<std::string>()
-      << " forces)\n\n";
+  out << "  optimum from  the " << j.at("optimum_stage").get<std::string>() << " stage ("
+      << o.at("fidelity").get<std::string>() << " forces)\n\n";
   auto num = [&](const char* name, double v, const std::string& unit) { print_row(out, name, table_number(v), unit); };
   num("spacing S", o.at("spacing_mm"), "mm");
   num("penetration p", o.at("penetration_mm"), "mm");

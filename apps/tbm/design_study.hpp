@@ -21,9 +21,9 @@ nlohmann::ordered_json run_sweep_study(const DesignSetup& setup, const design::S
 
 struct OptimizeSettings {
   design::DesignGoal goal = design::DesignGoal::MinimumSpecificEnergy;
-  std::optional<design::Fidelity> local;  ///< the local stage's fidelity (none: the global stage alone)
-  int local_evaluations = 6;              ///< COBYLA calls of the local stage (0: the stencil only)
-  bool stencil = true;                    ///< evaluate x0 ± one step in one batch first
+  std::optional<design::Fidelity> local;              ///< the local stage's fidelity (none: the global stage alone)
+  int local_evaluations = 6;                          ///< COBYLA calls of the local stage (0: the stencil only)
+  bool stencil = true;                                ///< evaluate x0 ± one step in one batch first
   double spacing_step = 0.0, penetration_step = 0.0;  ///< m; 0: one step of the paper's grid (S 20 mm, p 2 mm)
   design::GlobalSearchOptions global{};
 };

@@ -13,13 +13,13 @@
 #include "command.hpp"
 #include "command_line.hpp"
 #include "model_inputs.hpp"
+#include "tbmdem/models/atomic_write.hpp"
+#include "tbmdem/models/data_files.hpp"
+#include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/scenes/brazilian_disc.hpp"
 #include "tbmdem/scenes/material.hpp"
 #include "tbmdem/scenes/triaxial_compression.hpp"
 #include "tbmdem/scenes/uniaxial_compression.hpp"
-#include "tbmdem/models/atomic_write.hpp"
-#include "tbmdem/models/data_files.hpp"
-#include "tbmdem/models/preset_files.hpp"
 
 namespace tbmdem::app {
 
@@ -42,8 +42,8 @@ struct LabFlags {
 nlohmann::ordered_json crack_list(const std::vector<BrokenBond>& bonds) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const auto& b : bonds)
-    list.push_back({b.position.x(), b.position.y(), b.position.z(), b.mode == BreakMode::Tension ? "tension" : "shear",
-                    b.step});
+    list.push_back(
+        {b.position.x(), b.position.y(), b.position.z(), b.mode == BreakMode::Tension ? "tension" : "shear", b.step});
   return list;
 }
 
@@ -52,8 +52,8 @@ std::string cracks_csv(const std::vector<BrokenBond>& bonds) {
   out << std::setprecision(9) << "x_m,y_m,z_m,mode,step,time_s,sphere_a,sphere_b\n";
   for (const auto& b : bonds)
     out << b.position.x() << ',' << b.position.y() << ',' << b.position.z() << ','
-        << (b.mode == BreakMode::Tension ? "tension" : "shear") << ',' << b.step << ',' << b.time << ','
-        << b.sphere_a << ',' << b.sphere_b << '\n';
+        << (b.mode == BreakMode::Tension ? "tension" : "shear") << ',' << b.step << ',' << b.time << ',' << b.sphere_a
+        << ',' << b.sphere_b << '\n';
   return out.str();
 }
 
@@ -93,8 +93,7 @@ nlohmann::ordered_json run_ucs(const LabMaterial& material, const LabFlags& f, t
         << "axial_strain,lateral_strain,axial_stress_MPa,platen_strain,broken_bonds_tension,broken_bonds_shear\n";
     for (const auto& p : r.curve)
       csv << p.axial_strain << ',' << p.lateral_strain << ',' << p.axial_stress / 1e6 << ',' << p.platen_strain << ','
-          << p.broken_tension
-          << ',' << p.broken_shear << '\n';
+          << p.broken_tension << ',' << p.broken_shear << '\n';
     write_file_atomically(file, csv.str());
     j["curve_file"] = file;
   }
@@ -234,9 +233,8 @@ void print_table(const nlohmann::ordered_json& j) {
   for (const auto* part : {"ucs", "brazilian"}) {
     if (both ? !j.contains(part) : j["test"] != part) continue;
     const auto& r = both ? j[part] : j;
-    std::cout << (std::string(part) == "ucs" ? "UCS test" : "Brazilian test") << " (" << r["particles"]
-              << " spheres, " << r["bonds"] << " bonds, " << std::setprecision(3) << r["wall_seconds"].get<double>()
-              << " s)\n";
+    std::cout << (std::string(part) == "ucs" ? "UCS test" : "Brazilian test") << " (" << r["particles"] << " spheres, "
+              << r["bonds"] << " bonds, " << std::setprecision(3) << r["wall_seconds"].get<double>() << " s)\n";
     if (r["test"] == "ucs") {
       row("UCS", r["ucs_MPa"], "MPa");
       row("Young's modulus (50 %)", r["youngs_modulus_GPa"], "GPa");
@@ -309,7 +307,7 @@ int run_lab(const std::vector<std::string>& args) {
   const bool both = test == "all";
   if (!both) {
     // One test: its keys at the top level.
-    const auto r = test == "ucs"       ? run_ucs(material, f, arena, false)
+    const auto r = test == "ucs"        ? run_ucs(material, f, arena, false)
                    : test == "triaxial" ? run_triaxial(material, f, arena)
                                         : run_brazilian(material, f, arena, false);
     for (const auto& [key, value] : r.items()) j[key] = value;
@@ -333,8 +331,8 @@ int run_lab(const std::vector<std::string>& args) {
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
-  std::cout << "tbm lab " << test << ": material " << dem.name << " (" << file.string() << "), "
-            << f.particles_across << " particles across, seed " << f.seed << ", " << f.threads << " thread(s)\n";
+  std::cout << "tbm lab " << test << ": material " << dem.name << " (" << file.string() << "), " << f.particles_across
+            << " particles across, seed " << f.seed << ", " << f.threads << " thread(s)\n";
   print_table(j);
   return kExitOk;
 }

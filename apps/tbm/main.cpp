@@ -5,8 +5,8 @@
 #include <cstring>
 #include <exception>
 #include <iomanip>
-#include <set>
 #include <iostream>
+#include <set>
 
 #include "command.hpp"
 #include "job_ranks.hpp"

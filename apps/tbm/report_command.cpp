@@ -31,15 +31,14 @@ int run_report(const std::vector<std::string>& args) {
   // clang-format on
   po::variables_map vm;
   if (!parse_flags(args, options, vm)) return kExitOk;
-  if (!std::filesystem::is_directory(in))
-    throw InputError("--in = " + in + " is not allowed: it is not a folder.");
+  if (!std::filesystem::is_directory(in)) throw InputError("--in = " + in + " is not allowed: it is not a folder.");
   const auto results = write_design_report(in, "report");
   if (json)
     std::cout << results.dump(2) << "\n";
   else
     std::cout << "tbm report: " << (std::filesystem::path(in) / "report.html").string() << ", "
-              << (std::filesystem::path(in) / "report.md").string() << ", "
-              << results.at("report").at("plots").size() << " plots\n";
+              << (std::filesystem::path(in) / "report.md").string() << ", " << results.at("report").at("plots").size()
+              << " plots\n";
   return kExitOk;
 }
 

@@ -10,11 +10,20 @@ std::string escape_html(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -34,7 +43,8 @@ std::string render_markdown(const ReportDocument& doc) {
   for (const auto& s : doc.sections) {
     md << "## " << s.title << "\n\n";
     for (const auto& p : s.paragraphs) md << p << "\n\n";
-    if (!s.preformatted.empty()) md << "```\n" << s.preformatted << (s.preformatted.back() == '\n' ? "" : "\n") << "```\n\n";
+    if (!s.preformatted.empty())
+      md << "```\n" << s.preformatted << (s.preformatted.back() == '\n' ? "" : "\n") << "```\n\n";
     for (const auto& t : s.tables) {
       if (!t.title.empty()) md << "**" << t.title << "**\n\n";
       md << "|";

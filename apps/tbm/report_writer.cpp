@@ -67,8 +67,7 @@ class Plotter {
        << "set encoding utf8\nset title \"" << title << "\"\nset grid\nset key outside right top\n"
        << body << "\nunset output\n";
     write_file_atomically(folder / (name + ".gp"), gp.str());
-    const std::string command = "cd '" + folder.string() + "' && gnuplot '" + name + ".gp' > '" + name +
-                                ".log' 2>&1";
+    const std::string command = "cd '" + folder.string() + "' && gnuplot '" + name + ".gp' > '" + name + ".log' 2>&1";
     if (std::system(command.c_str()) != 0 || !fs::exists(folder / (name + ".svg")))
       throw std::runtime_error("gnuplot failed on " + (folder / (name + ".gp")).string() + " (see " + name +
                                ".log there); is gnuplot installed (apt-get install gnuplot-nox)?");
@@ -147,8 +146,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
                             ". Search bounds: S " + num(inputs.at("bounds").at("spacing_min_mm")) + "–" +
                             num(inputs.at("bounds").at("spacing_max_mm")) + " mm, p " +
                             num(inputs.at("bounds").at("penetration_min_mm")) + "–" +
-                            num(inputs.at("bounds").at("penetration_max_mm")) + " mm. Code: " +
-                            inputs.at("code_version").get<std::string>() + ".");
+                            num(inputs.at("bounds").at("penetration_max_mm")) +
+                            " mm. Code: " + inputs.at("code_version").get<std::string>() + ".");
   }
   doc.sections.push_back(in);
 
@@ -157,8 +156,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
   if (inputs.contains("material")) material = inputs.at("material");
   if (material) {
     ReportSection cal{"DEM material and calibration", {}, "", {}, {}};
-    ReportTable t{"Material " + material->at("name").get<std::string>() + " (" + material->at("file").get<std::string>() +
-                      "), law " + material->at("law").get<std::string>(),
+    ReportTable t{"Material " + material->at("name").get<std::string>() + " (" +
+                      material->at("file").get<std::string>() + "), law " + material->at("law").get<std::string>(),
                   {"micro-parameter", "value"},
                   {}};
     for (const auto& [k, v] : material->items())
@@ -172,8 +171,9 @@ Json write_design_report(const fs::path& dir, const char* command) {
                " mm (a preset may re-size the file's spheres; the micro-parameters are resolution-independent).";
     cal.paragraphs.push_back("Source: " + material->at("source").get<std::string>() + "." + radius);
     if (provenance.empty())
-      cal.paragraphs.push_back("The material file has no [provenance] table: it is not a calibrated material, and the "
-                               "DEM forces are those of its first-guess micro-parameters.");
+      cal.paragraphs.push_back(
+          "The material file has no [provenance] table: it is not a calibrated material, and the "
+          "DEM forces are those of its first-guess micro-parameters.");
     else
       cal.preformatted = provenance;
     doc.sections.push_back(cal);
@@ -190,12 +190,13 @@ Json write_design_report(const fs::path& dir, const char* command) {
     const auto& s = o.at("sizing");
     ReportSection opt{"Optimum", {}, "", {}, {}};
     const auto& g = optimum.at("global");
-    opt.paragraphs.push_back(std::string("Goal: ") +
-                             (optimum.at("goal") == "min-se" ? "least specific energy" : "highest penetration rate") +
-                             " within the cutter's rated load and the machine's thrust, torque and power. Global stage: " +
-                             g.at("algorithm").get<std::string>() + " on " + g.at("fidelity").get<std::string>() + ", " +
-                             std::to_string(g.at("evaluations").get<int>()) + " evaluations (" +
-                             g.at("stop_reason").get<std::string>() + ").");
+    opt.paragraphs.push_back(
+        std::string("Goal: ") +
+        (optimum.at("goal") == "min-se" ? "least specific energy" : "highest penetration rate") +
+        " within the cutter's rated load and the machine's thrust, torque and power. Global stage: " +
+        g.at("algorithm").get<std::string>() + " on " + g.at("fidelity").get<std::string>() + ", " +
+        std::to_string(g.at("evaluations").get<int>()) + " evaluations (" + g.at("stop_reason").get<std::string>() +
+        ").");
     if (optimum.contains("local")) {
       const auto& l = optimum.at("local");
       opt.paragraphs.push_back("Local stage: " + l.at("algorithm").get<std::string>() + " on " +
@@ -212,8 +213,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
                   {{"spacing S", num(o.at("spacing_mm")), num(c.at("spacing_mm")), "mm"},
                    {"penetration p", num(o.at("penetration_mm")), num(c.at("penetration_mm")), "mm"},
                    {"S/p", num(o.at("spacing_to_penetration")), num(c.at("spacing_to_penetration")), ""},
-                   {"specific energy SE (eq. 1)", num(o.at("specific_energy_kWh_m3")), num(c.at("specific_energy_kWh_m3")),
-                    "kWh/m³"},
+                   {"specific energy SE (eq. 1)", num(o.at("specific_energy_kWh_m3")),
+                    num(c.at("specific_energy_kWh_m3")), "kWh/m³"},
                    {"normal force F_N", num(o.at("normal_kN")), num(c.at("normal_kN")), "kN"},
                    {"rolling force F_R", num(o.at("rolling_kN")), num(c.at("rolling_kN")), "kN"},
                    {"side force F_S", num(o.at("side_kN")), num(c.at("side_kN")), "kN"}}};
@@ -248,20 +249,19 @@ Json write_design_report(const fs::path& dir, const char* command) {
     doc.sections.push_back(opt);
 
     ReportSection mach{"Machine specification at the optimum", {}, "", {}, {}};
-    mach.tables.push_back(
-        {"TBM sizing (paper eqs. 2–6) on the optimum's forces",
-         {"quantity", "value", "unit"},
-         {{"cutters N_c", std::to_string(s.at("cutters").get<int>()), cutter_roles_text(s)},
-          {"thrust F_T (eq. 2)", num(s.at("thrust_kN")), "kN"},
-          {"torque Σ r_k F_R (eq. 3)", num(s.at("torque_kNm")), "kN·m"},
-          {"torque (eq. 4)", num(s.at("torque_eq4_kNm")), "kN·m"},
-          {"drive torque f_L·Σ r_k F_R", num(s.at("drive_torque_kNm")), "kN·m"},
-          {"power (eq. 5)", num(s.at("power_kW")), "kW"},
-          {"cutterhead speed", num(s.at("rpm")), "rpm"},
-          {"penetration rate p·RPM", num(s.at("penetration_rate_m_h")), "m/h"},
-          {"penetration rate (eq. 6)", num(s.at("penetration_rate_eq6_m_h")), "m/h"},
-          {"advance rate", num(s.at("advance_rate_m_day")), "m/day"},
-          {"binding limit", s.at("binding_limit").get<std::string>(), ""}}});
+    mach.tables.push_back({"TBM sizing (paper eqs. 2–6) on the optimum's forces",
+                           {"quantity", "value", "unit"},
+                           {{"cutters N_c", std::to_string(s.at("cutters").get<int>()), cutter_roles_text(s)},
+                            {"thrust F_T (eq. 2)", num(s.at("thrust_kN")), "kN"},
+                            {"torque Σ r_k F_R (eq. 3)", num(s.at("torque_kNm")), "kN·m"},
+                            {"torque (eq. 4)", num(s.at("torque_eq4_kNm")), "kN·m"},
+                            {"drive torque f_L·Σ r_k F_R", num(s.at("drive_torque_kNm")), "kN·m"},
+                            {"power (eq. 5)", num(s.at("power_kW")), "kW"},
+                            {"cutterhead speed", num(s.at("rpm")), "rpm"},
+                            {"penetration rate p·RPM", num(s.at("penetration_rate_m_h")), "m/h"},
+                            {"penetration rate (eq. 6)", num(s.at("penetration_rate_eq6_m_h")), "m/h"},
+                            {"advance rate", num(s.at("advance_rate_m_day")), "m/day"},
+                            {"binding limit", s.at("binding_limit").get<std::string>(), ""}}});
     ReportTable limits{"Limits", {"limit", "demand", "capacity", "unit", "ratio", "met"}, {}};
     for (const auto& [k, v] : s.at("limits").items())
       limits.rows.push_back({k, num(v.at("demand")), num(v.at("capacity")), v.at("unit").get<std::string>(),
@@ -277,12 +277,15 @@ Json write_design_report(const fs::path& dir, const char* command) {
       const double r = k.at("radius_mm").get<double>(), a = k.at("angle_deg").get<double>() * M_PI / 180.0;
       const double x = r * std::cos(a), y = r * std::sin(a), tx = -std::sin(a), ty = std::cos(a);
       by_role[k.at("role").get<std::string>()] << std::setprecision(8) << x - 0.5 * disc_mm * tx << ' '
-                                                << y - 0.5 * disc_mm * ty << ' ' << disc_mm * tx << ' ' << disc_mm * ty
-                                                << ' ' << x << ' ' << y << '\n';
+                                               << y - 0.5 * disc_mm * ty << ' ' << disc_mm * tx << ' ' << disc_mm * ty
+                                               << ' ' << x << ' ' << y << '\n';
     }
-    std::string body = "set size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset parametric\nset trange [0:2*pi]\n"
-                       "R0 = " + std::to_string(0.5 * diameter_mm) + "\nplot R0*cos(t), R0*sin(t) with lines lc rgb '#888888' title 'gauge D = " +
-                       table_number(diameter_mm / 1000.0, 3) + " m'";
+    std::string body =
+        "set size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset parametric\nset trange [0:2*pi]\n"
+        "R0 = " +
+        std::to_string(0.5 * diameter_mm) +
+        "\nplot R0*cos(t), R0*sin(t) with lines lc rgb '#888888' title 'gauge D = " +
+        table_number(diameter_mm / 1000.0, 3) + " m'";
     const char* colours[] = {"#d62728", "#1f77b4", "#2ca02c"};
     int ci = 0;
     for (auto& [role, text] : by_role) {
@@ -292,8 +295,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
       ++ci;
     }
     figure(mach,
-           plotter.plot("cutterhead_layout", "Cutterhead layout to scale (S = " + num(o.at("spacing_mm")) + " mm)", body,
-                        720, 640),
+           plotter.plot("cutterhead_layout", "Cutterhead layout to scale (S = " + num(o.at("spacing_mm")) + " mm)",
+                        body, 720, 640),
            "Cutterhead layout drawn to scale: " + std::to_string(s.at("cutters").get<int>()) +
                " discs, each drawn as its diameter along its rolling direction; grey: the gauge circle.");
     doc.sections.push_back(mach);
@@ -306,11 +309,11 @@ Json write_design_report(const fs::path& dir, const char* command) {
                      {}};
       for (const auto& p : optimum.at("dem_points")) {
         const auto& d = p.at("dem");
-        t2.rows.push_back({num(d.at("spacing_mm")), num(d.at("penetration_mm")), num(d.at("spacing_to_penetration")),
-                           num(d.at("normal_kN")), num(d.at("rolling_kN")), num(d.at("specific_energy_kWh_m3")),
-                           num(p.at("cfm").at("specific_energy_kWh_m3")),
-                           num(p.at("dem_minus_cfm_percent").at("specific_energy"), 3),
-                           num(p.at("dem_minus_cfm_percent").at("normal"), 3), p.at("dem_feasible").get<bool>() ? "yes" : "no"});
+        t2.rows.push_back(
+            {num(d.at("spacing_mm")), num(d.at("penetration_mm")), num(d.at("spacing_to_penetration")),
+             num(d.at("normal_kN")), num(d.at("rolling_kN")), num(d.at("specific_energy_kWh_m3")),
+             num(p.at("cfm").at("specific_energy_kWh_m3")), num(p.at("dem_minus_cfm_percent").at("specific_energy"), 3),
+             num(p.at("dem_minus_cfm_percent").at("normal"), 3), p.at("dem_feasible").get<bool>() ? "yes" : "no"});
       }
       dp.tables.push_back(t2);
       const auto& sum = optimum.at("dem_minus_cfm_percent");
@@ -322,7 +325,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
                               num(sum.at("normal").at("mean"), 3) + " %; F_R " + num(sum.at("rolling").at("mean"), 3) +
                               " %.");
       // Fig. 16: the force history of the cut at the optimum.
-      if (optimum.contains("optimum_force_history") && fs::exists(dir / optimum.at("optimum_force_history").get<std::string>())) {
+      if (optimum.contains("optimum_force_history") &&
+          fs::exists(dir / optimum.at("optimum_force_history").get<std::string>())) {
         std::ifstream csv(dir / optimum.at("optimum_force_history").get<std::string>());
         std::string line;
         std::getline(csv, line);  // header
@@ -335,12 +339,13 @@ Json write_design_report(const fs::path& dir, const char* command) {
           (pass == "1" ? pass1 : pass2) << x << ' ' << fn << ' ' << fr << ' ' << fsd << '\n';
         }
         const std::string f = plotter.data("force_history", pass1.str() + "\n\n" + pass2.str());
-        const std::string body16 =
-            "set xlabel 'cutter position x [mm]'\nset ylabel 'force [kN]'\nplot '" + f +
-            "' index 1 using 1:2 with lines lw 1.5 title 'F_N (relieved pass)', '" + f +
-            "' index 1 using 1:3 with lines lw 1.5 title 'F_R', '" + f + "' index 1 using 1:4 with lines title 'F_S', '" +
-            f + "' index 0 using 1:2 with lines lc rgb '#aaaaaa' title 'F_N (first pass)'";
-        figure(dp, plotter.plot("force_history", "Forces on the cutter during the cut at the optimum (Fig. 16)", body16),
+        const std::string body16 = "set xlabel 'cutter position x [mm]'\nset ylabel 'force [kN]'\nplot '" + f +
+                                   "' index 1 using 1:2 with lines lw 1.5 title 'F_N (relieved pass)', '" + f +
+                                   "' index 1 using 1:3 with lines lw 1.5 title 'F_R', '" + f +
+                                   "' index 1 using 1:4 with lines title 'F_S', '" + f +
+                                   "' index 0 using 1:2 with lines lc rgb '#aaaaaa' title 'F_N (first pass)'";
+        figure(dp,
+               plotter.plot("force_history", "Forces on the cutter during the cut at the optimum (Fig. 16)", body16),
                "Force history of the DEM cut at the optimum (paper Fig. 16): the relieved pass at spacing S, and the "
                "first (unrelieved) pass in grey.");
       }
@@ -365,7 +370,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
         if (p.at("penetration_mm").get<double>() == pv) by_p << data_row(p.at("cfm"));
       by_p << "\n\n";
     }
-    const std::string fs_ = plotter.data("cfm_by_spacing", by_s.str()), fp = plotter.data("cfm_by_penetration", by_p.str());
+    const std::string fs_ = plotter.data("cfm_by_spacing", by_s.str()),
+                      fp = plotter.data("cfm_by_penetration", by_p.str());
     std::string dem_text;
     for (const auto& d : dem_points) dem_text += data_row(d);
     const std::string fd = dem_text.empty() ? "" : plotter.data("dem_points", dem_text);
@@ -391,10 +397,11 @@ Json write_design_report(const fs::path& dir, const char* command) {
       const char* caption;
     };
     const Fig figs[] = {
-        {"rolling_vs_penetration", "Rolling force against penetration (Fig. 17)", "penetration p [mm]", "F_R [kN]", true, 5,
+        {"rolling_vs_penetration", "Rolling force against penetration (Fig. 17)", "penetration p [mm]", "F_R [kN]",
+         true, 5,
          "Rolling force F_R against penetration, one CFM curve per spacing; DEM cuts as black dots (paper Fig. 17)."},
-        {"normal_vs_penetration", "Normal force against penetration (Fig. 18)", "penetration p [mm]", "F_N [kN]", true, 4,
-         "Normal force F_N against penetration, one CFM curve per spacing; DEM cuts as black dots (paper Fig. 18)."},
+        {"normal_vs_penetration", "Normal force against penetration (Fig. 18)", "penetration p [mm]", "F_N [kN]", true,
+         4, "Normal force F_N against penetration, one CFM curve per spacing; DEM cuts as black dots (paper Fig. 18)."},
         {"rolling_vs_spacing", "Rolling force against spacing (Fig. 20)", "spacing S [mm]", "F_R [kN]", false, 5,
          "Rolling force F_R against spacing, one CFM curve per penetration; DEM cuts as black dots (paper Fig. 20)."},
         {"normal_vs_spacing", "Normal force against spacing (Fig. 21)", "spacing S [mm]", "F_N [kN]", false, 4,
@@ -403,10 +410,10 @@ Json write_design_report(const fs::path& dir, const char* command) {
          "Specific energy SE = F_R/(p S) against S/p, one CFM curve per penetration; DEM cuts as black dots (paper "
          "Fig. 22)."}};
     for (const Fig& f : figs) {
-      const std::string b = std::string("set xlabel '") + f.xlabel + "'\nset ylabel '" + f.ylabel + "'\n" +
-                            (f.against_p ? series(fs_, spacings, 2, f.y, "S =")
-                                         : series(fp, penetrations, std::string(f.name) == "se_vs_ratio" ? 3 : 1, f.y,
-                                                  "p ="));
+      const std::string b =
+          std::string("set xlabel '") + f.xlabel + "'\nset ylabel '" + f.ylabel + "'\n" +
+          (f.against_p ? series(fs_, spacings, 2, f.y, "S =")
+                       : series(fp, penetrations, std::string(f.name) == "se_vs_ratio" ? 3 : 1, f.y, "p ="));
       figure(sw, plotter.plot(f.name, f.title, b), f.caption);
     }
     // Figs. 23–27: DEM against CFM, one plot per penetration.
@@ -425,7 +432,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
       const std::string name = "se_vs_ratio_p" + short_number(pv);
       const std::string fig = fig_number <= 27 ? " (Fig. " + std::to_string(fig_number) + ")" : "";
       figure(sw, plotter.plot(name, "SE against S/p at p = " + label_mm(pv) + fig, b),
-             "DEM against CFM at p = " + label_mm(pv) + fig + (dem_at.empty() ? ": no DEM cut at this penetration." : "."));
+             "DEM against CFM at p = " + label_mm(pv) + fig +
+                 (dem_at.empty() ? ": no DEM cut at this penetration." : "."));
     }
     ReportTable t{"Sweep (CFM" + std::string(sweep.at("inputs").at("fidelity") != "cfm" ? " and DEM" : "") + ")",
                   {"S mm", "p mm", "S/p", "CFM F_N kN", "CFM F_R kN", "CFM SE kWh/m³"},
@@ -435,12 +443,13 @@ Json write_design_report(const fs::path& dir, const char* command) {
       for (const char* h : {"DEM F_N kN", "DEM F_R kN", "DEM F_S kN", "DEM SE kWh/m³", "ΔSE %"}) t.header.push_back(h);
     for (const auto& p : pts) {
       const auto& c = p.at("cfm");
-      std::vector<std::string> row{num(p.at("spacing_mm")),   num(p.at("penetration_mm")),
-                                   num(p.at("spacing_to_penetration")), num(c.at("normal_kN")),
-                                   num(c.at("rolling_kN")),   num(c.at("specific_energy_kWh_m3"))};
+      std::vector<std::string> row{
+          num(p.at("spacing_mm")), num(p.at("penetration_mm")), num(p.at("spacing_to_penetration")),
+          num(c.at("normal_kN")),  num(c.at("rolling_kN")),     num(c.at("specific_energy_kWh_m3"))};
       if (p.contains("dem")) {
         const auto& d = p.at("dem");
-        for (const char* k : {"normal_kN", "rolling_kN", "side_kN", "specific_energy_kWh_m3"}) row.push_back(num(d.at(k)));
+        for (const char* k : {"normal_kN", "rolling_kN", "side_kN", "specific_energy_kWh_m3"})
+          row.push_back(num(d.at(k)));
         row.push_back(num(p.at("dem_minus_cfm_percent").at("specific_energy"), 3));
       }
       t.rows.push_back(row);
@@ -451,7 +460,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
       sw.paragraphs.push_back("DEM − CFM across the sweep (" + std::to_string(sum.at("points").get<std::size_t>()) +
                               " points): SE " + num(sum.at("specific_energy").at("mean"), 3) + " % on average (|·| " +
                               num(sum.at("specific_energy").at("mean_absolute"), 3) + " %), F_N " +
-                              num(sum.at("normal").at("mean"), 3) + " %, F_R " + num(sum.at("rolling").at("mean"), 3) + " %.");
+                              num(sum.at("normal").at("mean"), 3) + " %, F_R " + num(sum.at("rolling").at("mean"), 3) +
+                              " %.");
     else
       sw.paragraphs.push_back("The sweep ran the CFM only; the DEM cuts of the study are the black dots.");
     doc.sections.push_back(sw);
@@ -463,7 +473,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
   results["report"] = {{"html", "report.html"}, {"markdown", "report.md"}, {"plots", plots}};
   Json tables = Json::array();
   for (const auto& s : doc.sections)
-    for (const auto& t : s.tables) tables.push_back({{"section", s.title}, {"title", t.title}, {"header", t.header}, {"rows", t.rows}});
+    for (const auto& t : s.tables)
+      tables.push_back({{"section", s.title}, {"title", t.title}, {"header", t.header}, {"rows", t.rows}});
   results["tables"] = tables;
   if (has_sweep) results["sweep"] = sweep;
   if (has_optimum) results["optimum"] = optimum;

@@ -43,7 +43,6 @@ const char* limit_title(SizingLimit limit) {
 
 double per_day(double metres_per_second) { return metres_per_second * units::kSecondsPerHour * units::kHoursPerDay; }
 
-
 nlohmann::ordered_json sizing_json(const TbmSizing& s, const Machine& m) {
   nlohmann::ordered_json j;
   j["cutters"] = s.cutters();
@@ -82,8 +81,8 @@ nlohmann::ordered_json sizing_json(const TbmSizing& s, const Machine& m) {
 
 std::string cutter_roles_text(const nlohmann::ordered_json& s) {
   return std::to_string(s.at("centre_cutters").get<int>()) + " centre, " +
-         std::to_string(s.at("face_cutters").get<int>()) + " face, " + std::to_string(s.at("gauge_cutters").get<int>()) +
-         " gauge";
+         std::to_string(s.at("face_cutters").get<int>()) + " face, " +
+         std::to_string(s.at("gauge_cutters").get<int>()) + " gauge";
 }
 
 nlohmann::ordered_json layout_json(const CutterheadLayout& head) {
@@ -94,7 +93,6 @@ nlohmann::ordered_json layout_json(const CutterheadLayout& head) {
                       {"angle_deg", units::to_deg(c.angle)},
                       {"tilt_deg", units::to_deg(c.tilt)}});
   return layout;
-
 }
 
 }  // namespace tbmdem::app

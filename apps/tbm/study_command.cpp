@@ -21,21 +21,21 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "job_ranks.hpp"
-#include "tbmdem/distributed/case_distribution.hpp"
 #include "command_line.hpp"
+#include "job_ranks.hpp"
 #include "model_inputs.hpp"
-#include "tbmdem/studies/cutting_fidelity_study.hpp"
-#include "tbmdem/scenes/cutting_presets.hpp"
-#include "tbmdem/studies/lab_fidelity_study.hpp"
-#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/design/cutting_scene_json.hpp"
 #include "tbmdem/design/objective.hpp"
+#include "tbmdem/distributed/case_distribution.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/material.hpp"
+#include "tbmdem/studies/cutting_fidelity_study.hpp"
+#include "tbmdem/studies/lab_fidelity_study.hpp"
 
 namespace tbmdem::app {
 
@@ -258,7 +258,7 @@ struct SavedRuns {
 };
 
 void require_out_for_saved_runs(bool resume, const po::variables_map& vm, const std::string& runs,
-                            const std::string& out_dir) {
+                                const std::string& out_dir) {
   if (resume && out_dir.empty())
     throw InputError("--resume was given without --out: it continues the study kept in the --out folder.");
   if (vm.count("runs") && out_dir.empty())
@@ -375,7 +375,8 @@ std::optional<FidelityTable> table_or_progress(const std::function<FidelityTable
     if (job_ranks().is_root()) {
       std::string other;
       if (!s.other_inputs.empty())
-        other = " (the files of runs " + run_ranges(s.other_inputs) + " were made with other inputs: they are made again)";
+        other =
+            " (the files of runs " + run_ranges(s.other_inputs) + " were made with other inputs: they are made again)";
       std::fprintf(stderr,
                    "tbm study: %zu of %zu runs are in %s; still to make: --runs %s%s; the table is written once "
                    "every run is there.\n",
@@ -460,8 +461,7 @@ std::string study_key(const std::string& study, const std::vector<std::string>& 
 int run_fidelity(const std::vector<std::string>& args) {
   std::string material_file = kDefaultDemMaterial, preset_name = "coarse", case_text = "80,6", out_dir;
   std::string calibrated = "granite-coarse,granite-paper,granite-fine", knobs_text = "all";
-  std::string radii_text, safety_text, speeds_text, dampings_text = "0.5,0.85",
-              margins_text = "0.5,1.5", steady_text;
+  std::string radii_text, safety_text, speeds_text, dampings_text = "0.5,0.85", margins_text = "0.5,1.5", steady_text;
   std::size_t seeds = 3;
   double steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   int threads = tbb::info::default_concurrency();
@@ -518,7 +518,7 @@ int run_fidelity(const std::vector<std::string>& args) {
   const auto base_path = models::resolve_preset_file(material_file, models::PresetKind::Material);
   const models::DemMaterial base = models::load_dem_material(base_path);
   std::vector<models::DemMaterial> calibrated_materials;
-  std::vector<std::string> missing;  // warned about once the inputs are accepted
+  std::vector<std::string> missing;                             // warned about once the inputs are accepted
   std::vector<std::filesystem::path> read_files = {base_path};  // what the results depend on (the resume key)
   for (const auto& name : word_list(calibrated)) {
     try {
@@ -556,7 +556,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   if (knobs == std::vector<std::string>{"all"}) knobs = all;
   for (const auto& k : knobs)
     if (std::find(all.begin(), all.end(), k) == all.end())
-      throw InputError("--knobs = " + knobs_text + " is not allowed: it must be all or some of radius, safety, speed, "
+      throw InputError("--knobs = " + knobs_text +
+                       " is not allowed: it must be all or some of radius, safety, speed, "
                        "damping, margins, sleeping, steady.");
   auto wants = [&](const char* k) { return std::find(knobs.begin(), knobs.end(), k) != knobs.end(); };
   auto scaled = [](double v, std::initializer_list<double> factors) {
@@ -565,19 +566,23 @@ int run_fidelity(const std::vector<std::string>& args) {
     return out;
   };
   if (wants("radius")) {
-    o.radii = radii_text.empty() ? scaled(o.reference_radius, {1.25, 0.8, 0.675}) : number_list(radii_text, "--radii-mm");
+    o.radii =
+        radii_text.empty() ? scaled(o.reference_radius, {1.25, 0.8, 0.675}) : number_list(radii_text, "--radii-mm");
     if (!radii_text.empty())
       for (double& r : o.radii) r = models::units::from_mm(r);
   }
   if (wants("safety"))
-    o.safety_factors = safety_text.empty() ? std::vector<double>{0.5 * ref.safety_factor, std::min(0.95, 1.6 * ref.safety_factor)}
-                                           : number_list(safety_text, "--safety-factors");
-  if (wants("speed")) o.speeds = speeds_text.empty() ? scaled(ref.speed, {0.5, 2.0}) : number_list(speeds_text, "--speeds-m-s");
+    o.safety_factors = safety_text.empty()
+                           ? std::vector<double>{0.5 * ref.safety_factor, std::min(0.95, 1.6 * ref.safety_factor)}
+                           : number_list(safety_text, "--safety-factors");
+  if (wants("speed"))
+    o.speeds = speeds_text.empty() ? scaled(ref.speed, {0.5, 2.0}) : number_list(speeds_text, "--speeds-m-s");
   if (wants("damping")) o.dampings = number_list(dampings_text, "--dampings");
   if (wants("margins")) o.margin_factors = number_list(margins_text, "--margin-factors");
   o.vary_sleeping = wants("sleeping");
   if (wants("steady")) {
-    o.steady_lengths = steady_text.empty() ? scaled(ref.margins.steady_length, {0.5, 2.0}) : number_list(steady_text, "--steady-mm");
+    o.steady_lengths =
+        steady_text.empty() ? scaled(ref.margins.steady_length, {0.5, 2.0}) : number_list(steady_text, "--steady-mm");
     if (!steady_text.empty())
       for (double& l : o.steady_lengths) l = models::units::from_mm(l);
   }
@@ -586,7 +591,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   for (const auto& name : missing)
     std::fprintf(stderr, "tbm study: warning: calibrated material '%s' was not found; not used.\n", name.c_str());
   const ResolutionMaterial reference_material = material_for(o.reference_radius);
-  if (!reference_material.note.empty()) std::fprintf(stderr, "tbm study: warning: %s\n", reference_material.note.c_str());
+  if (!reference_material.note.empty())
+    std::fprintf(stderr, "tbm study: warning: %s\n", reference_material.note.c_str());
 
   std::optional<SavedRuns> saved;
   if (!out_dir.empty()) {
@@ -604,7 +610,9 @@ int run_fidelity(const std::vector<std::string>& args) {
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(
-      [&] { return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved, only)); },
+      [&] {
+        return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved, only));
+      },
       json);
   if (!o.checkpoint_dir.empty()) {
     std::error_code ignored;
@@ -618,8 +626,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
         << preset.name << " (" << o.reference_radius * 1e3 << " mm spheres, " << ref.speed << " m/s, steady "
         << ref.margins.steady_length * 1e3 << " mm, side " << ref_margins.side * 1e3 << " / below "
-        << ref_margins.below * 1e3 << " mm), " << (single_pass ? "unrelieved pass" : "relieved pass") << ", "
-        << threads << " thread(s)";
+        << ref_margins.below * 1e3 << " mm), " << (single_pass ? "unrelieved pass" : "relieved pass") << ", " << threads
+        << " thread(s)";
   nlohmann::ordered_json j = table_json(table);
   j["study"] = "fidelity";
   j["spacing_mm"] = sp[0];
@@ -673,8 +681,8 @@ int run_lab_study(const std::vector<std::string>& args) {
   const models::DemMaterial dem = models::load_dem_material(path);
   std::optional<SavedRuns> saved;
   if (!out_dir.empty())
-    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "lab", study_key("lab", args, lab_study_settings(o), {path}),
-                      resume};
+    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "lab",
+                      study_key("lab", args, lab_study_settings(o), {path}), resume};
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(

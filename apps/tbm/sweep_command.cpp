@@ -33,7 +33,8 @@ std::vector<double> parse_list_mm(const std::string& text, const char* flag) {
       used = 0;
     }
     if (used == 0 || item.find_first_not_of(" ", used) != std::string::npos)
-      throw InputError(std::string(flag) + " = " + text + " is not allowed: it must be numbers in mm separated by commas.");
+      throw InputError(std::string(flag) + " = " + text +
+                       " is not allowed: it must be numbers in mm separated by commas.");
     v.push_back(units::from_mm(x));
   }
   return v;
@@ -68,13 +69,14 @@ int run_sweep_command(const std::vector<std::string>& args) {
     throw InputError("--spacings-mm is not allowed with --spacing-count: give the list or the count.");
   if (vm.count("penetrations-mm") && vm.count("penetration-count"))
     throw InputError("--penetrations-mm is not allowed with --penetration-count: give the list or the count.");
-  const DesignSetup setup = load_design_setup(vm, flags, design::parse_fidelity(flags.fidelity, flags.preset).is_dem(), "sweep");
+  const DesignSetup setup =
+      load_design_setup(vm, flags, design::parse_fidelity(flags.fidelity, flags.preset).is_dem(), "sweep");
   design::SweepGrid grid = design::SweepGrid::paper();
   if (vm.count("spacings-mm")) grid.spacings = parse_list_mm(spacings, "--spacings-mm");
   if (vm.count("penetrations-mm")) grid.penetrations = parse_list_mm(penetrations, "--penetrations-mm");
   if (vm.count("spacing-count"))
-    grid.spacings = design::SweepGrid::even(setup.bounds.spacing_min, setup.bounds.spacing_max, spacing_count,
-                                            "--spacing-count");
+    grid.spacings =
+        design::SweepGrid::even(setup.bounds.spacing_min, setup.bounds.spacing_max, spacing_count, "--spacing-count");
   if (vm.count("penetration-count"))
     grid.penetrations = design::SweepGrid::even(setup.bounds.penetration_min, setup.bounds.penetration_max,
                                                 penetration_count, "--penetration-count");
@@ -85,17 +87,19 @@ int run_sweep_command(const std::vector<std::string>& args) {
   }
   auto& out = std::cout;
   const bool dem = setup.fidelity.is_dem();
-  out << "tbm sweep: " << j.at("points").size() << " points, CFM" << (dem ? " and DEM (" + setup.fidelity.key() + ")" : "")
-      << "; forces in kN, SE in kWh/m³\n\n";
+  out << "tbm sweep: " << j.at("points").size() << " points, CFM"
+      << (dem ? " and DEM (" + setup.fidelity.key() + ")" : "") << "; forces in kN, SE in kWh/m³\n\n";
   out << "  " << pad("S mm", 7, true) << pad("p mm", 7, true) << pad("S/p", 7, true) << pad("F_N", 9, true)
       << pad("F_R", 9, true) << pad("SE", 9, true);
   if (dem) out << pad("DEM F_N", 9, true) << pad("DEM F_R", 9, true) << pad("DEM SE", 9, true) << pad("ΔSE %", 8, true);
   out << "\n";
   for (const auto& p : j.at("points")) {
     const auto& c = p.at("cfm");
-    out << "  " << pad(table_number(p.at("spacing_mm"), 4), 7, true) << pad(table_number(p.at("penetration_mm"), 3), 7, true)
-        << pad(table_number(p.at("spacing_to_penetration"), 3), 7, true) << pad(table_number(c.at("normal_kN")), 9, true)
-        << pad(table_number(c.at("rolling_kN")), 9, true) << pad(table_number(c.at("specific_energy_kWh_m3")), 9, true);
+    out << "  " << pad(table_number(p.at("spacing_mm"), 4), 7, true)
+        << pad(table_number(p.at("penetration_mm"), 3), 7, true)
+        << pad(table_number(p.at("spacing_to_penetration"), 3), 7, true)
+        << pad(table_number(c.at("normal_kN")), 9, true) << pad(table_number(c.at("rolling_kN")), 9, true)
+        << pad(table_number(c.at("specific_energy_kWh_m3")), 9, true);
     if (p.contains("dem")) {
       const auto& d = p.at("dem");
       out << pad(table_number(d.at("normal_kN")), 9, true) << pad(table_number(d.at("rolling_kN")), 9, true)

@@ -1,9 +1,10 @@
 #include "tbmdem/models/atomic_write.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 #include "tbmdem/models/validation.hpp"
 
@@ -17,7 +18,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   const fs::path temporary = path.string() + ".partial." + std::to_string(::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("the file " + path.string() + " cannot be written: its folder must exist and be writable.");
+    if (!out)
+      throw InputError("the file " + path.string() + " cannot be written: its folder must exist and be writable.");
     out.write(content.data(), std::streamsize(content.size()));
     out.flush();
     if (!out) {

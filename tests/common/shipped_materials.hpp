@@ -13,10 +13,8 @@ struct ShippedMaterialFile {
   double radius_mm;  ///< its preset's sphere radius
 };
 
-inline constexpr std::array<ShippedMaterialFile, 4> kShippedMaterials{{{"granite-coarse", 4.0},
-                                                                       {"granite-paper", 2.7},
-                                                                       {"granite-fine", 2.0},
-                                                                       {"granite-coarse-parallel-bond", 4.0}}};
+inline constexpr std::array<ShippedMaterialFile, 4> kShippedMaterials{
+    {{"granite-coarse", 4.0}, {"granite-paper", 2.7}, {"granite-fine", 2.0}, {"granite-coarse-parallel-bond", 4.0}}};
 
 /// The material's file in the source tree.
 inline std::filesystem::path shipped_material_file(const char* name) {

@@ -4,8 +4,8 @@
 // same scene as tests/lab/linear_cutting_test.cpp, which may use this header).
 
 #include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/scenes/platen_loading.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
+#include "tbmdem/scenes/platen_loading.hpp"
 
 namespace tbmdem::test {
 

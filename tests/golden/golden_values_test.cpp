@@ -23,12 +23,12 @@
 #include <string>
 
 #include "common/small_cutting_scene.hpp"
+#include "tbmdem/engine/simulation.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/scenes/benchmark_scene.hpp"
 #include "tbmdem/scenes/brazilian_disc.hpp"
-#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/scenes/disc_indentation.hpp"
 #include "tbmdem/scenes/linear_cutting.hpp"
-#include "tbmdem/engine/simulation.hpp"
 #include "tbmdem/scenes/triaxial_compression.hpp"
 #include "tbmdem/scenes/uniaxial_compression.hpp"
 
@@ -66,8 +66,8 @@ ContactLawPtr law_named(const std::string& name) {
     p["rolling_friction"] = 0.3;
     return make_contact_law("parallel-bond", p);
   }
-  if (name == "frictional") p = {{"youngs_modulus_Pa", 60e9}, {"stiffness_ratio", 0.3}, {"friction", 0.879},
-                                 {"damping_ratio", 0.05}};
+  if (name == "frictional")
+    p = {{"youngs_modulus_Pa", 60e9}, {"stiffness_ratio", 0.3}, {"friction", 0.879}, {"damping_ratio", 0.05}};
   return make_contact_law(name, p);
 }
 const char* const kBondedLaws[] = {"elastic-brittle", "mohr-coulomb", "parallel-bond", "parallel-bond-rolling"};
@@ -175,12 +175,9 @@ Record cut(const std::string& law) {
   if (law != "elastic-brittle") m.law = law_named(law);
   tbb::task_arena arena(2);
   const auto r = run_linear_cutting_test(m, tbmdem::test::small_cutter(), small_cut_scene(), &arena);
-  return {{"pass1_normal_N", exact(r.pass1.normal.mean)},
-          {"pass1_rolling_N", exact(r.pass1.rolling.mean)},
-          {"pass2_normal_N", exact(r.pass2.normal.mean)},
-          {"pass2_rolling_N", exact(r.pass2.rolling.mean)},
-          {"pass2_side_N", exact(r.pass2.side.mean)},
-          {"steps", exact(std::uint64_t(r.steps))},
+  return {{"pass1_normal_N", exact(r.pass1.normal.mean)}, {"pass1_rolling_N", exact(r.pass1.rolling.mean)},
+          {"pass2_normal_N", exact(r.pass2.normal.mean)}, {"pass2_rolling_N", exact(r.pass2.rolling.mean)},
+          {"pass2_side_N", exact(r.pass2.side.mean)},     {"steps", exact(std::uint64_t(r.steps))},
           {"state_hash", hash_text(r.state_hash)}};
 }
 

@@ -22,7 +22,8 @@ struct SmallCutScene {
   std::string args(const std::string& out) const {
     return "cut --cutter " + (dir / "small-disc.toml").string() +
            " --preset coarse --spacing-mm 30 --penetration-mm 4 --speed-m-s 10 --steady-mm 30"
-           " --side-margin-mm 20 --depth-margin-mm 30 --threads 2 --json --out " + (dir / out).string();
+           " --side-margin-mm 20 --depth-margin-mm 30 --threads 2 --json --out " +
+           (dir / out).string();
   }
 };
 
@@ -34,9 +35,9 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   const ProgramRun run = tbm(scene.args("run"));
   const nlohmann::json j = parse_json_allowing_warnings(run);
   expect_finite_numbers(j);
-  for (const char* key : {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "rolling_peak_kN",
-                          "specific_energy_kWh_m3", "pass1", "broken_bonds", "particles", "steps", "wall_seconds",
-                          "cpu_seconds", "cfm", "state_hash", "resumed"})
+  for (const char* key :
+       {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "rolling_peak_kN", "specific_energy_kWh_m3", "pass1",
+        "broken_bonds", "particles", "steps", "wall_seconds", "cpu_seconds", "cfm", "state_hash", "resumed"})
     EXPECT_TRUE(j.contains(key)) << key;
   for (const char* key : {"normal_kN", "rolling_kN", "side_kN", "normal_peak_kN", "specific_energy_kWh_m3"})
     EXPECT_TRUE(j["pass1"].contains(key)) << key;

@@ -2,12 +2,13 @@
 // cannot break, linear elasticity (the force at a depth ∝ every stiffness, the force
 // rising with the depth); on breakable rock, damage under the tip; the same run on one
 // and two threads; bad options refused by name.
+#include "tbmdem/scenes/disc_indentation.hpp"
+
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
 #include "common/small_cutting_scene.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/scenes/disc_indentation.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;
@@ -18,8 +19,7 @@ constexpr double kNeverBreaks = 1e15;  // Pa: bonds that never break
 
 LabMaterial indented_rock(double bond_modulus, double strength) {
   LabMaterial m;
-  m.law = make_elastic_brittle_law({bond_modulus, 0.19, strength, 2.0 * strength}, {bond_modulus, 0.19, 0.879},
-                                   {0.05});
+  m.law = make_elastic_brittle_law({bond_modulus, 0.19, strength, 2.0 * strength}, {bond_modulus, 0.19, 0.879}, {0.05});
   m.assembly.radii = {3e-3, 0.1};
   m.local_damping = 0.7;
   return m;

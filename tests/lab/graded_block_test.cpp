@@ -9,13 +9,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/small_cutting_scene.hpp"
+#include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/scenes/container.hpp"
 #include "tbmdem/scenes/cutting_block.hpp"
 #include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/scenes/material.hpp"
 #include "tbmdem/scenes/packing.hpp"
-#include "tbmdem/models/preset_files.hpp"
-#include "common/small_cutting_scene.hpp"
 
 namespace graded_block_test {  // each suite in its own namespace: the suites are compiled in batches
 
@@ -27,7 +27,9 @@ constexpr double kFine = 1.0e-3, kCoarse = 2.5e-3, kGradient = 0.15;  // m, m, d
 constexpr double kFineUntil = 0.02;                                   // m: x below this is fine
 const Eigen::Vector3d kLower(0, 0, 0), kUpper(0.07, 0.03, 0.03);
 
-double field_at(const Eigen::Vector3d& x) { return std::min(kCoarse, kFine + kGradient * std::max(0.0, x.x() - kFineUntil)); }
+double field_at(const Eigen::Vector3d& x) {
+  return std::min(kCoarse, kFine + kGradient * std::max(0.0, x.x() - kFineUntil));
+}
 
 Packing graded_box(std::uint64_t seed) {
   PackingOptions o;
@@ -71,9 +73,10 @@ TEST(GradedPacking, RadiiFollowTheFieldWithoutOverlaps) {
       const double d = (p.centres[i] - p.centres[j]).norm();
       closest = std::min(closest, d / (p.radii[i] + p.radii[j]));
     }
-  std::printf("graded packing: %zu spheres (%zu fine, %zu coarse), density ratio %.1f, |r/r(x) - 1| mean %.3f, "
-              "99 %% %.3f, max %.3f; closest d/(ri+rj) %.6f\n",
-              p.size(), fine, coarse, density_ratio, mean_mismatch, p99, mismatch.back(), closest);
+  std::printf(
+      "graded packing: %zu spheres (%zu fine, %zu coarse), density ratio %.1f, |r/r(x) - 1| mean %.3f, "
+      "99 %% %.3f, max %.3f; closest d/(ri+rj) %.6f\n",
+      p.size(), fine, coarse, density_ratio, mean_mismatch, p99, mismatch.back(), closest);
   EXPECT_GE(closest, 1.0 - 1e-12);
 }
 
@@ -91,7 +94,8 @@ TEST(GradedPacking, SolidFractionAndCoordinationHaveNoDipAtTheZoneBorders) {
   // Spheres sorted by x, for the point test.
   std::vector<std::size_t> by_x(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) by_x[i] = i;
-  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return p.centres[a].x() < p.centres[b].x(); });
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t a, std::size_t b) { return p.centres[a].x() < p.centres[b].x(); });
   auto solid_at = [&](const Eigen::Vector3d& point) {
     auto it = std::lower_bound(by_x.begin(), by_x.end(), point.x() - kCoarse * 1.2,
                                [&](std::size_t i, double x) { return p.centres[i].x() < x; });
@@ -213,17 +217,19 @@ TEST(GradedBlock, FineSpheresFillTheCuttingBandAndCoarsenAwayFromIt) {
 // pre-stressed packing would burst). 2 ms here: a hundred wave transits across the block;
 // `tbm cut --at-rest` runs the whole duration of a cut.
 TEST(BlockAtRest, EveryShippedMaterialStandsWithoutLocalDamping) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data" / "materials")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(TBMDEM_SOURCE_DIR) / "data" / "materials")) {
     if (entry.path().extension() != ".toml") continue;
     const std::string name = entry.path().stem().string();
     const LabMaterial material = shipped_material(name);
     LinearCuttingOptions o = small_cut();
     const BlockAtRest r = run_block_at_rest(material, small_disc(), o, kAtRestSeconds);
-    std::printf("%-30s %5zu spheres %6zu bonds: %zu broken, %llu ejected, max speed %.2e m/s after %.3f s "
-                "(at %.1f %.1f %.1f mm, %u bonds)\n",
-                name.c_str(), r.spheres, r.bonds, r.broken_bonds, static_cast<unsigned long long>(r.ejected),
-                r.max_speed, r.simulated_seconds, 1e3 * r.fastest_position.x(), 1e3 * r.fastest_position.y(),
-                1e3 * r.fastest_position.z(), r.fastest_bonds);
+    std::printf(
+        "%-30s %5zu spheres %6zu bonds: %zu broken, %llu ejected, max speed %.2e m/s after %.3f s "
+        "(at %.1f %.1f %.1f mm, %u bonds)\n",
+        name.c_str(), r.spheres, r.bonds, r.broken_bonds, static_cast<unsigned long long>(r.ejected), r.max_speed,
+        r.simulated_seconds, 1e3 * r.fastest_position.x(), 1e3 * r.fastest_position.y(), 1e3 * r.fastest_position.z(),
+        r.fastest_bonds);
     EXPECT_GT(r.bonds, r.spheres) << name;
     EXPECT_EQ(r.broken_bonds, 0u) << name;
     EXPECT_EQ(r.ejected, 0u) << name;

@@ -8,8 +8,10 @@ using namespace tbmdem::test;
 TEST(LabCommand, AllReportsTheFourPropertiesAndWritesTheCurves) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_lab_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const ProgramRun r = tbm("lab all --material granite-initial --particles-across 8 --strain-rate 1 --threads 2 --json"
-                           " --curve " + (dir / "curve.csv").string() + " --cracks " + (dir / "cracks.csv").string());
+  const ProgramRun r =
+      tbm("lab all --material granite-initial --particles-across 8 --strain-rate 1 --threads 2 --json"
+          " --curve " +
+          (dir / "curve.csv").string() + " --cracks " + (dir / "cracks.csv").string());
   const nlohmann::json j = parse_json(r);
   expect_finite_numbers(j);
   for (const char* key : {"ucs_MPa", "bts_MPa", "youngs_modulus_GPa", "poisson_ratio", "broken_bonds_tension",
@@ -37,9 +39,10 @@ TEST(LabCommand, SingleTestPutsItsKeysOnTop) {
 TEST(LabCommand, TriaxialReportsTheFrictionAngleOfBothPeaks) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_triaxial_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const nlohmann::json j = parse_json(tbm("lab triaxial --material granite-initial --particles-across 6 --strain-rate 2"
-                                          " --confining-mpa 5 --threads 2 --json --curve " +
-                                          (dir / "curve.csv").string()));
+  const nlohmann::json j =
+      parse_json(tbm("lab triaxial --material granite-initial --particles-across 6 --strain-rate 2"
+                     " --confining-mpa 5 --threads 2 --json --curve " +
+                     (dir / "curve.csv").string()));
   expect_finite_numbers(j);
   EXPECT_EQ(j["test"], "triaxial");
   EXPECT_EQ(j["confining_MPa"].get<double>(), 5.0);

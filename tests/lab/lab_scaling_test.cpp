@@ -7,10 +7,10 @@
 
 #include <cstdio>
 
-#include "tbmdem/scenes/brazilian_disc.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/scenes/uniaxial_compression.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/brazilian_disc.hpp"
+#include "tbmdem/scenes/uniaxial_compression.hpp"
 
 using namespace tbmdem::dem;
 
@@ -53,7 +53,7 @@ TEST(LabScaling, YoungsModulusDoublesWithBondModulus) {
   std::printf("E(E_c) = %.3f GPa, E(2 E_c) = %.3f GPa, ratio %.4f\n", a.youngs_modulus / 1e9, b.youngs_modulus / 1e9,
               b.youngs_modulus / a.youngs_modulus);
   EXPECT_NEAR(b.youngs_modulus / a.youngs_modulus, 2.0, 0.04);  // within 2 %
-  EXPECT_NEAR(b.ucs / a.ucs, 1.0, 0.05);                         // strength set by σ_b, τ_b
+  EXPECT_NEAR(b.ucs / a.ucs, 1.0, 0.05);                        // strength set by σ_b, τ_b
 }
 
 // Doubling σ_b and τ_b (fixed τ_b/σ_b, fixed E_c) doubles the strain at which bonds
@@ -63,8 +63,8 @@ TEST(LabScaling, StrengthsDoubleWithBondStrengthsAtFixedRatios) {
   const auto ub = ucs(material(kEc, 0.3, 2 * kSigma, 2 * kTau), 8);
   const auto ba = brazilian(material(kEc, 0.3, kSigma, kTau), 10);
   const auto bb = brazilian(material(kEc, 0.3, 2 * kSigma, 2 * kTau), 10);
-  std::printf("UCS %.2f -> %.2f MPa (x%.4f), BTS %.3f -> %.3f MPa (x%.4f)\n", ua.ucs / 1e6, ub.ucs / 1e6, ub.ucs / ua.ucs,
-              ba.bts / 1e6, bb.bts / 1e6, bb.bts / ba.bts);
+  std::printf("UCS %.2f -> %.2f MPa (x%.4f), BTS %.3f -> %.3f MPa (x%.4f)\n", ua.ucs / 1e6, ub.ucs / 1e6,
+              ub.ucs / ua.ucs, ba.bts / 1e6, bb.bts / 1e6, bb.bts / ba.bts);
   EXPECT_NEAR(ub.ucs / ua.ucs, 2.0, 0.1);  // 5 %
   EXPECT_NEAR(bb.bts / ba.bts, 2.0, 0.1);
   EXPECT_NEAR(ub.youngs_modulus / ua.youngs_modulus, 1.0, 0.03);

@@ -1,9 +1,10 @@
 // The linear cutting test on small coarse scenes (seconds each): the forces, their
 // directions and the contact point in the frame of DESIGN.md, the rise with p,
 // bonded rock against an unbonded bed.
+#include "tbmdem/scenes/linear_cutting.hpp"
+
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -12,9 +13,8 @@
 #include <string>
 #include <utility>
 
-#include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/scenes/linear_cutting.hpp"
 #include "common/small_cutting_scene.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/units.hpp"
 
 using namespace tbmdem::dem;
@@ -41,7 +41,8 @@ LinearCuttingOptions scene(double penetration) {
   o.speed = 10.0;
   o.margins.steady_length = 0.03;
   o.margins.side = 0.02;
-  o.margins.below = 0.03;  // small and fast; a base this close props the cut up (docs/studies/2026-12-12-cut-shortcuts/README.md)
+  o.margins.below =
+      0.03;  // small and fast; a base this close props the cut up (docs/studies/2026-12-12-cut-shortcuts/README.md)
   return o;
 }
 
@@ -106,9 +107,10 @@ TEST(LinearCutting, EquivalentRollingForceTimesTravelIsTheCuttersWork) {
         rolling_work += s.rolling * travel_per_sample;
       }
     const PassResult& p = pass == 1 ? r.pass1 : r.pass2;
-    std::printf("pass %d: cutter work %.3f J, (F_R - T/R)·x %.3f J, F_R·x %.3f J; steady F_R %.3f kN, "
-                "F_R - T/R %.3f kN\n", pass, p.cutter_work, equivalent_work, rolling_work, p.rolling.mean / 1e3,
-                p.rolling_equivalent.mean / 1e3);
+    std::printf(
+        "pass %d: cutter work %.3f J, (F_R - T/R)·x %.3f J, F_R·x %.3f J; steady F_R %.3f kN, "
+        "F_R - T/R %.3f kN\n",
+        pass, p.cutter_work, equivalent_work, rolling_work, p.rolling.mean / 1e3, p.rolling_equivalent.mean / 1e3);
     ASSERT_GT(p.cutter_work, 0.0);
     EXPECT_NEAR(equivalent_work / p.cutter_work, 1.0, 1e-6) << pass;
     EXPECT_GT(std::abs(rolling_work - p.cutter_work), 1e-3 * p.cutter_work) << "the spin does work too";
@@ -160,7 +162,8 @@ TEST(LinearCutting, ResumedRunEqualsUninterruptedBitwise) {
   ASSERT_FALSE(whole.interrupted);
   ASSERT_EQ(whole.checkpoints_written, 0u);
 
-  const auto file = std::filesystem::temp_directory_path() / ("tbmdem_cut_resume_" + std::to_string(::getpid()) + ".chk");
+  const auto file =
+      std::filesystem::temp_directory_path() / ("tbmdem_cut_resume_" + std::to_string(::getpid()) + ".chk");
   std::filesystem::remove(file);
   LinearCuttingOptions k = o;
   k.checkpoint.file = file;
@@ -224,7 +227,8 @@ TEST(LinearCutting, ResumedRunEqualsUninterruptedBitwise) {
 TEST(LinearCutting, CheckpointOfAnotherSceneIsRefused) {
   LinearCuttingOptions k = scene(0.004);
   k.second_pass = false;
-  const auto file = std::filesystem::temp_directory_path() / ("tbmdem_cut_other_" + std::to_string(::getpid()) + ".chk");
+  const auto file =
+      std::filesystem::temp_directory_path() / ("tbmdem_cut_other_" + std::to_string(::getpid()) + ".chk");
   std::filesystem::remove(file);
   k.checkpoint.file = file;
   k.checkpoint.resume = true;

@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/scenes/triaxial_compression.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/triaxial_compression.hpp"
 
 using namespace tbmdem::dem;
 

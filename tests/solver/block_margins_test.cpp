@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/preset_files.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 
 namespace tbmdem::dem::block_margins_test {  // each suite in its own namespace: the suites are compiled in batches
 namespace {

@@ -5,9 +5,12 @@
 // budget, bond counts and boundary loads — whatever the step it was saved at and
 // the thread count it resumes on. And every file that is not such a checkpoint is
 // refused with one sentence, leaving the Simulation as it was.
+#include "checkpoint.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
@@ -17,12 +20,10 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
-#include "tbmdem/scenes/benchmark_scene.hpp"
 #include "tbmdem/engine/boundary.hpp"
-#include "checkpoint.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
 #include "tbmdem/tools/disc_cutter_tool.hpp"
 #include "test_scenes.hpp"
 
@@ -87,12 +88,13 @@ void expect_identical(const Simulation& a, const Simulation& b, const std::strin
   EXPECT_TRUE(same_bits(a.skin(), b.skin()));
   const ParticleArrays &p = a.particles(), &q = b.particles();
 #define TBMDEM_SAME(x, y, field) EXPECT_TRUE(same_bits(x.field, y.field)) << #field
-  for (auto field : {&ParticleArrays::x, &ParticleArrays::y, &ParticleArrays::z, &ParticleArrays::vx,
-                     &ParticleArrays::vy, &ParticleArrays::vz, &ParticleArrays::wx, &ParticleArrays::wy,
-                     &ParticleArrays::wz, &ParticleArrays::fx, &ParticleArrays::fy, &ParticleArrays::fz,
-                     &ParticleArrays::tx, &ParticleArrays::ty, &ParticleArrays::tz, &ParticleArrays::radius,
-                     &ParticleArrays::mass, &ParticleArrays::inv_mass, &ParticleArrays::inv_inertia,
-                     &ParticleArrays::x_ref, &ParticleArrays::y_ref, &ParticleArrays::z_ref})
+  for (auto field :
+       {&ParticleArrays::x,     &ParticleArrays::y,        &ParticleArrays::z,           &ParticleArrays::vx,
+        &ParticleArrays::vy,    &ParticleArrays::vz,       &ParticleArrays::wx,          &ParticleArrays::wy,
+        &ParticleArrays::wz,    &ParticleArrays::fx,       &ParticleArrays::fy,          &ParticleArrays::fz,
+        &ParticleArrays::tx,    &ParticleArrays::ty,       &ParticleArrays::tz,          &ParticleArrays::radius,
+        &ParticleArrays::mass,  &ParticleArrays::inv_mass, &ParticleArrays::inv_inertia, &ParticleArrays::x_ref,
+        &ParticleArrays::y_ref, &ParticleArrays::z_ref})
     EXPECT_TRUE(same_bits(p.*field, q.*field)) << "a particle array";
   TBMDEM_SAME(p, q, id);
   TBMDEM_SAME(p, q, motion);
@@ -155,11 +157,11 @@ void expect_identical(const Simulation& a, const Simulation& b, const std::strin
     EXPECT_EQ(x.wakes_sleepers, y.wakes_sleepers) << "boundary " << k;
   }
   const EnergyBudget &e = a.energy(), &f = b.energy();
-  for (auto field : {&EnergyBudget::kinetic, &EnergyBudget::elastic, &EnergyBudget::gravity_potential,
-                     &EnergyBudget::damping_dissipated, &EnergyBudget::friction_dissipated,
-                     &EnergyBudget::local_damping_dissipated, &EnergyBudget::bond_breakage,
-                     &EnergyBudget::ejected_kinetic, &EnergyBudget::sleeping_kinetic, &EnergyBudget::boundary_work,
-                     &EnergyBudget::prescribed_work})
+  for (auto field :
+       {&EnergyBudget::kinetic, &EnergyBudget::elastic, &EnergyBudget::gravity_potential,
+        &EnergyBudget::damping_dissipated, &EnergyBudget::friction_dissipated, &EnergyBudget::local_damping_dissipated,
+        &EnergyBudget::bond_breakage, &EnergyBudget::ejected_kinetic, &EnergyBudget::sleeping_kinetic,
+        &EnergyBudget::boundary_work, &EnergyBudget::prescribed_work})
     EXPECT_TRUE(same_bits(e.*field, f.*field)) << "an energy term";
   EXPECT_EQ(a.bond_counts().intact, b.bond_counts().intact);
   EXPECT_EQ(a.bond_counts().broken_tension, b.bond_counts().broken_tension);
@@ -322,8 +324,8 @@ struct ResumeResult {
 };
 
 struct ResumeOptions {
-  bool run_straight = true;    ///< also run the straight reference
-  bool split_straight = false; ///< ... as two drives, to `at` and on (see the sleeping test)
+  bool run_straight = true;     ///< also run the straight reference
+  bool split_straight = false;  ///< ... as two drives, to `at` and on (see the sleeping test)
   tbb::task_arena* save_arena = nullptr;
   tbb::task_arena* resume_arena = nullptr;
   Driver drive = run_plain;
@@ -439,8 +441,7 @@ TEST(Checkpoint, MovingBoundarySceneResumedEqualsTheStraightRunWithTheSameLoads)
   EXPECT_GT(s.boundary(2).loads().contacts, 0u) << "the cutter touches the block";
   EXPECT_GT(s.boundary(2).loads().force.z(), 0.0);
   EXPECT_GT(s.boundary(2).loads().work, 0.0);
-  EXPECT_GT(s.statistics().boundary_rebuilds + s.statistics().rebuilds,
-            half.boundary_rebuilds + half.rebuilds + 2);
+  EXPECT_GT(s.statistics().boundary_rebuilds + s.statistics().rebuilds, half.boundary_rebuilds + half.rebuilds + 2);
   EXPECT_GT(s.bond_counts().broken(), r.bonds_at_checkpoint.broken()) << "bonds break after the checkpoint";
   EXPECT_GT(s.statistics().ejected, half.ejected) << "spheres leave the domain after the checkpoint";
   expect_identical(s, *r.resumed, "resumed at 700");
@@ -449,20 +450,21 @@ TEST(Checkpoint, MovingBoundarySceneResumedEqualsTheStraightRunWithTheSameLoads)
     EXPECT_TRUE(same_bits(s.boundary(k).pivot(), r.resumed->boundary(k).pivot())) << k;
   }
   const Eigen::Vector3d f = s.boundary(2).loads().force;
-  std::printf("boundary scene: cutter F = (%.3g, %.3g, %.3g) N on %zu spheres, press %zu, %zu bonds broken, "
-              "%llu spheres ejected (%llu after the checkpoint), %llu + %llu boundary-only rebuilds\n",
-              f.x(), f.y(), f.z(), s.boundary(2).loads().contacts, s.boundary(1).loads().contacts,
-              s.bond_counts().broken(), static_cast<unsigned long long>(s.statistics().ejected),
-              static_cast<unsigned long long>(s.statistics().ejected - half.ejected),
-              static_cast<unsigned long long>(s.statistics().rebuilds),
-              static_cast<unsigned long long>(s.statistics().boundary_rebuilds));
+  std::printf(
+      "boundary scene: cutter F = (%.3g, %.3g, %.3g) N on %zu spheres, press %zu, %zu bonds broken, "
+      "%llu spheres ejected (%llu after the checkpoint), %llu + %llu boundary-only rebuilds\n",
+      f.x(), f.y(), f.z(), s.boundary(2).loads().contacts, s.boundary(1).loads().contacts, s.bond_counts().broken(),
+      static_cast<unsigned long long>(s.statistics().ejected),
+      static_cast<unsigned long long>(s.statistics().ejected - half.ejected),
+      static_cast<unsigned long long>(s.statistics().rebuilds),
+      static_cast<unsigned long long>(s.statistics().boundary_rebuilds));
 }
 
 namespace {
 /// A run of `steps`, one step at a time, and its rebuild counters after each step.
 struct Timeline {
   std::vector<std::uint64_t> rebuilds, resorts, boundary_rebuilds;  // [s]: after s steps
-  std::unique_ptr<Simulation> end;                                   // the Simulation after `steps`
+  std::unique_ptr<Simulation> end;                                  // the Simulation after `steps`
 };
 Timeline timeline(const SceneFactory& make, std::size_t steps) {
   Timeline t;
@@ -520,9 +522,9 @@ TEST(Checkpoint, CheckpointsEvery137StepsAndAroundRebuildsEqualTheStraightRun) {
   const std::size_t before_resort = first_before(t.resorts, before_rebuild + 2);
   ASSERT_GT(t.rebuilds[before_rebuild + 1], t.rebuilds[before_rebuild]);
   ASSERT_GT(t.resorts[before_resort + 1], t.resorts[before_resort]);
-  for (const auto& [at, label] : {std::pair{before_rebuild, "right before a rebuild"},
-                                  std::pair{before_rebuild + 1, "right after a rebuild"},
-                                  std::pair{before_resort, "right before a re-sort"}}) {
+  for (const auto& [at, label] :
+       {std::pair{before_rebuild, "right before a rebuild"}, std::pair{before_rebuild + 1, "right after a rebuild"},
+        std::pair{before_resort, "right before a re-sort"}}) {
     const ResumeResult r = straight_and_resumed(breaking_scene, kBreakingTag, at, kProbe, {.run_straight = false});
     expect_identical(*t.end, *r.resumed, std::string(label) + " (step " + std::to_string(at) + ")");
   }
@@ -531,14 +533,15 @@ TEST(Checkpoint, CheckpointsEvery137StepsAndAroundRebuildsEqualTheStraightRun) {
   // (boundary_rebuilds counts the boundary-only rebuilds: steps without a full one)
   const std::size_t before_boundary = first_before(b.boundary_rebuilds, 1);
   ASSERT_EQ(b.rebuilds[before_boundary + 1], b.rebuilds[before_boundary]);
-  const ResumeResult r = straight_and_resumed(boundary_scene, kBoundaryTag, before_boundary, kProbe,
-                                                {.run_straight = false});
-  expect_identical(*b.end, *r.resumed, "right before a boundary-only rebuild (step " +
-                                           std::to_string(before_boundary) + ")");
+  const ResumeResult r =
+      straight_and_resumed(boundary_scene, kBoundaryTag, before_boundary, kProbe, {.run_straight = false});
+  expect_identical(*b.end, *r.resumed,
+                   "right before a boundary-only rebuild (step " + std::to_string(before_boundary) + ")");
   expect_identical(*b.end, *chained(boundary_scene, kBoundaryTag, 137, kProbe), "boundary scene, 137-step chain");
-  std::printf("checkpoints at steps %zu (before a rebuild), %zu (after), %zu (before a re-sort), %zu (before a "
-              "boundary-only rebuild) and every 137 steps resume exactly\n",
-              before_rebuild, before_rebuild + 1, before_resort, before_boundary);
+  std::printf(
+      "checkpoints at steps %zu (before a rebuild), %zu (after), %zu (before a re-sort), %zu (before a "
+      "boundary-only rebuild) and every 137 steps resume exactly\n",
+      before_rebuild, before_rebuild + 1, before_resort, before_boundary);
 }
 
 // (3b) Sleeping: the boundary scene with sleeping on, checkpointed between two sleep
@@ -553,8 +556,8 @@ TEST(Checkpoint, CheckpointsEvery137StepsAndAroundRebuildsEqualTheStraightRun) {
 // same steps as the checkpointed ones (as a scene that checkpoints between its
 // sampling runs does).
 TEST(Checkpoint, SleepingSceneResumedBetweenDecisionsEqualsTheStraightRun) {
-  ResumeResult r = straight_and_resumed(sleeping_scene, kSleepingTag, 710, 1400,
-                                        {.split_straight = true, .drive = drive_sleeping});
+  ResumeResult r =
+      straight_and_resumed(sleeping_scene, kSleepingTag, 710, 1400, {.split_straight = true, .drive = drive_sleeping});
   const RunStatistics& half = r.statistics_at_checkpoint;
   const RunStatistics& end = r.straight->statistics();
   ASSERT_LT(half.awake_sphere_steps, 0.9 * half.free_sphere_steps) << "spheres sleep before the checkpoint";
@@ -574,12 +577,13 @@ TEST(Checkpoint, SleepingSceneResumedBetweenDecisionsEqualsTheStraightRun) {
   for (std::size_t done = 0; done < 1400; done += 137) drive_sleeping(*split, std::min<std::size_t>(137, 1400 - done));
   expect_identical(*split, *chained(sleeping_scene, kSleepingTag, 137, 1400, drive_sleeping),
                    "sleeping, 137-step chain");
-  std::printf("sleeping scene: %.0f %% of free sphere-steps integrated before the checkpoint, %.0f %% after; "
-              "%zu spheres asleep and %zu counting calm checks at the checkpoint, %zu asleep at the end; the "
-              "137-step split %s the trajectory\n",
-              100.0 * half.awake_sphere_steps / half.free_sphere_steps, 100.0 * awake_after / free_after,
-              r.asleep_at_checkpoint, r.calming_at_checkpoint, asleep,
-              split->state_hash() == r.straight->state_hash() ? "does not change" : "changes");
+  std::printf(
+      "sleeping scene: %.0f %% of free sphere-steps integrated before the checkpoint, %.0f %% after; "
+      "%zu spheres asleep and %zu counting calm checks at the checkpoint, %zu asleep at the end; the "
+      "137-step split %s the trajectory\n",
+      100.0 * half.awake_sphere_steps / half.free_sphere_steps, 100.0 * awake_after / free_after,
+      r.asleep_at_checkpoint, r.calming_at_checkpoint, asleep,
+      split->state_hash() == r.straight->state_hash() ? "does not change" : "changes");
 }
 
 // (3c) Sleeping shares only the chunks with moving spheres among the threads (the
@@ -602,9 +606,9 @@ TEST(Checkpoint, SleepingSceneGivesTheSameBitsOnOneTwoAndFourThreads) {
   for (int k = 1; k < 3; ++k) {
     expect_identical(*runs[0], *runs[k], std::to_string(threads[k]) + " threads against 1");
     const EnergyBudget &a = runs[0]->energy(), &b = runs[k]->energy();
-    for (auto field : {&EnergyBudget::kinetic, &EnergyBudget::elastic, &EnergyBudget::damping_dissipated,
-                       &EnergyBudget::local_damping_dissipated, &EnergyBudget::friction_dissipated,
-                       &EnergyBudget::boundary_work})
+    for (auto field :
+         {&EnergyBudget::kinetic, &EnergyBudget::elastic, &EnergyBudget::damping_dissipated,
+          &EnergyBudget::local_damping_dissipated, &EnergyBudget::friction_dissipated, &EnergyBudget::boundary_work})
       EXPECT_TRUE(same_bits(a.*field, b.*field)) << threads[k] << " threads: an energy differs";
   }
 }
@@ -624,9 +628,9 @@ TEST(Checkpoint, SphereSetMovingInARestingChunkMovesAtTheNextStep) {
       const std::size_t end = std::min(p.size(), (c + 1) * kChunk);
       bool resting = true;
       for (std::size_t i = c * kChunk; i < end; ++i)
-        resting = resting && (p.motion[i] == std::uint8_t(Motion::Free)
-                                  ? p.asleep[i] != 0
-                                  : p.motion[i] != std::uint8_t(Motion::Prescribed));
+        resting =
+            resting && (p.motion[i] == std::uint8_t(Motion::Free) ? p.asleep[i] != 0
+                                                                  : p.motion[i] != std::uint8_t(Motion::Prescribed));
       if (resting)
         for (std::size_t i = c * kChunk; i < end; ++i)
           if (p.motion[i] == std::uint8_t(Motion::Free)) return i;
@@ -660,10 +664,10 @@ TEST(Checkpoint, ResumeOnAnotherThreadCountGivesTheSameBits) {
     straight->run(1200);
   });
   const ResumeResult a = straight_and_resumed(breaking_scene, kBreakingTag, 600, 1200,
-                                                {.run_straight = false, .save_arena = &one, .resume_arena = &two});
+                                              {.run_straight = false, .save_arena = &one, .resume_arena = &two});
   expect_identical(*straight, *a.resumed, "saved on 1 thread, resumed on 2");
   const ResumeResult b = straight_and_resumed(breaking_scene, kBreakingTag, 600, 1200,
-                                                {.run_straight = false, .save_arena = &two, .resume_arena = &one});
+                                              {.run_straight = false, .save_arena = &two, .resume_arena = &one});
   expect_identical(*straight, *b.resumed, "saved on 2 threads, resumed on 1");
 }
 
@@ -680,7 +684,8 @@ std::unique_ptr<Simulation> small_scene(std::size_t drop_spheres = 0, bool extra
   const auto wall_law = make_frictional_contact_law({60e9, 0.3, 0.5}, {0.05});
   sim->add_boundary(std::make_unique<PlanarWall>("floor", wall_law, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
   if (extra_wall)
-    sim->add_boundary(std::make_unique<PlanarWall>("roof", wall_law, Eigen::Vector3d(0, 0, 0.1), -Eigen::Vector3d::UnitZ()));
+    sim->add_boundary(
+        std::make_unique<PlanarWall>("roof", wall_law, Eigen::Vector3d(0, 0, 0.1), -Eigen::Vector3d::UnitZ()));
   return sim;
 }
 
@@ -728,7 +733,8 @@ TEST(Checkpoint, RefusesCheckpointsOfOtherScenesAndDamagedFiles) {
                    "the checkpoint holds " + std::to_string(source->size()) + " spheres but the simulation has " +
                        std::to_string(fewer->size()) + ": it belongs to another scene.");
     auto more_walls = small_scene(0, true);
-    expect_refused(*more_walls, good, tag, "the checkpoint holds 1 boundary but the simulation has 2: it belongs to another scene.");
+    expect_refused(*more_walls, good, tag,
+                   "the checkpoint holds 1 boundary but the simulation has 2: it belongs to another scene.");
   }
   auto target = small_scene();
   expect_refused(*target, good, "scene-b", "the checkpoint's scene tag is \"scene-a\" but this scene's is \"scene-b\"");

@@ -80,10 +80,11 @@ TEST(CriticalTimeStep, EstimateBoundsTheExactLimitAndTwoSpheresStayBoundedJustBe
   }
   EXPECT_NEAR(stretch_max / stretch_amplitude, 1.0, 0.01);
   EXPECT_NEAR(shear_max / shear_amplitude, 1.0, 0.01);
-  std::printf("critical step: estimate/exact = %.12f; at 0.95×: stretch %.4f, shear %.4f of the discrete "
-              "amplitudes after %llu steps\n",
-              estimate / exact_limit, stretch_max / stretch_amplitude, shear_max / shear_amplitude,
-              static_cast<unsigned long long>(sim.step()));
+  std::printf(
+      "critical step: estimate/exact = %.12f; at 0.95×: stretch %.4f, shear %.4f of the discrete "
+      "amplitudes after %llu steps\n",
+      estimate / exact_limit, stretch_max / stretch_amplitude, shear_max / shear_amplitude,
+      static_cast<unsigned long long>(sim.step()));
 }
 
 }  // namespace critical_time_step_test

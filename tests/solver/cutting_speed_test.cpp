@@ -1,14 +1,15 @@
 // The cutting speed number v/v*: closed forms.
+#include "tbmdem/scenes/cutting_speed.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
-#include "tbmdem/scenes/cutting_presets.hpp"
-#include "tbmdem/scenes/cutting_speed.hpp"
-#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/preset_files.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 #include "test_scenes.hpp"
 
 namespace tbmdem::dem::cutting_speed_test {  // each suite in its own namespace: the suites are compiled in batches
@@ -38,7 +39,7 @@ TEST(CuttingSpeed, NumberIsTravelPerContactPeriodOverBreakingStretchAtAnyRadius)
     const double area = kPi * r * r;
     const double kn = test::normal_stiffness(m.bond_youngs_modulus, r, 2.0 * r);
     const double mass = m.density * 4.0 / 3.0 * kPi * r * r * r;
-    const double contact_period = std::sqrt(mass / kn);                // s
+    const double contact_period = std::sqrt(mass / kn);                   // s
     const double breaking_stretch = m.bond_tensile_strength * area / kn;  // m
     EXPECT_NEAR(speed * contact_period / breaking_stretch / cutting_speed_number(speed, m), std::sqrt(2.0 / 3.0), 1e-12)
         << "r = " << r;
@@ -112,8 +113,8 @@ TEST(CuttingPresets, HelpNamesEveryPresetWithItsPurposeInOrder) {
   const auto& presets = cutting_presets();
   ASSERT_EQ(presets.size(), 3u);
   for (const auto& p : presets) EXPECT_FALSE(p.purpose.empty()) << p.name;
-  const std::string expected = "coarse (" + presets[0].purpose + "), paper (" + presets[1].purpose + ") or fine (" +
-                               presets[2].purpose + ")";
+  const std::string expected =
+      "coarse (" + presets[0].purpose + "), paper (" + presets[1].purpose + ") or fine (" + presets[2].purpose + ")";
   EXPECT_EQ(cutting_presets_help(), expected);
 }
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "tbmdem/scenes/benchmark_scene.hpp"
 #include "tbmdem/engine/boundary.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
 #include "test_scenes.hpp"
 
 namespace determinism_test {  // each suite in its own namespace: the suites are compiled in batches
@@ -159,11 +159,11 @@ void expect_skin_independent(const ContactLawPtr& law) {
   EXPECT_GT(wall_friction, 0.0);
   EXPECT_GT(torque_max, 0.0);
   EXPECT_EQ(thin->bond_counts().broken(), 0u);
-  std::printf("skin 0.05 vs 0.5 r: %llu vs %llu rebuilds, max position difference %.2e of the cluster size, "
-              "spin %.2e relative; wall friction up to %.3g N\n",
-              static_cast<unsigned long long>(thin->statistics().rebuilds),
-              static_cast<unsigned long long>(thick->statistics().rebuilds), worst, worst_spin / spin_scale,
-              wall_friction);
+  std::printf(
+      "skin 0.05 vs 0.5 r: %llu vs %llu rebuilds, max position difference %.2e of the cluster size, "
+      "spin %.2e relative; wall friction up to %.3g N\n",
+      static_cast<unsigned long long>(thin->statistics().rebuilds),
+      static_cast<unsigned long long>(thick->statistics().rebuilds), worst, worst_spin / spin_scale, wall_friction);
 }
 }  // namespace
 

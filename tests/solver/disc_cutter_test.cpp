@@ -3,6 +3,8 @@
 // profile built independently here, closed-form distances, the conservative
 // may_touch filter, input validation, and the cutter in the engine (the reaction
 // it measures and the rolling spin's sign). SI units throughout.
+#include "tbmdem/models/disc_cutter.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -19,10 +21,9 @@
 #include <utility>
 #include <vector>
 
+#include "tbmdem/models/validation.hpp"
 #include "tbmdem/tools/disc_cutter_profile.hpp"
 #include "tbmdem/tools/disc_cutter_tool.hpp"
-#include "tbmdem/models/disc_cutter.hpp"
-#include "tbmdem/models/validation.hpp"
 #include "test_scenes.hpp"
 
 namespace disc_cutter_test {  // each suite in its own namespace: the suites are compiled in batches
@@ -59,11 +60,11 @@ const std::vector<Shape> kShapes{
 /// of perpendiculars), not from DiscCutterProfile's formulas. Both halves (ζ of
 /// either sign), from the axle on one side round the tip to the axle on the other.
 struct SampledProfile {
-  std::vector<double> rho, zeta, nrho, nzeta;  // samples and the outward normal there
-  double spacing = 0.0;   // largest arc length between neighbouring samples, m
-  double fillet = 0.0;    // r_f (0: no arcs)
+  std::vector<double> rho, zeta, nrho, nzeta;            // samples and the outward normal there
+  double spacing = 0.0;                                  // largest arc length between neighbouring samples, m
+  double fillet = 0.0;                                   // r_f (0: no arcs)
   Vec2 corner, centre, tip_tangent, flank_tangent, hub;  // K, C, A, B, D (ζ ≥ 0)
-  std::vector<Vec2> vertices;  // sharp corners (normal fans): K if r_f = 0, D if α > 0
+  std::vector<Vec2> vertices;                            // sharp corners (normal fans): K if r_f = 0, D if α > 0
 
   void add(const Vec2& p, const Vec2& n) {
     rho.push_back(p.x());
@@ -124,14 +125,14 @@ SampledProfile sample(const Shape& s, std::size_t total) {
   out.fillet = s.fillet;
   const double R = s.radius;
   const Vec2 K(R, 0.5 * s.tip_width);
-  const Vec2 down(0.0, -1.0);                              // from K along the tip towards the mid-plane
+  const Vec2 down(0.0, -1.0);                               // from K along the tip towards the mid-plane
   const Vec2 flank(-std::cos(s.angle), std::sin(s.angle));  // from K along the flank, inwards
   // The fillet's centre lies on the bisector of the corner's interior angle β
   // (between `down` and `flank`), r_f/sin(β/2) from K.
   const double beta = std::acos(down.dot(flank));
   const Vec2 C = K + s.fillet / std::sin(0.5 * beta) * (down + flank).normalized();
-  const Vec2 A(R, C.y());                               // foot of C on the tip line
-  const Vec2 B = K + (C - K).dot(flank) * flank;        // foot of C on the flank line
+  const Vec2 A(R, C.y());                                      // foot of C on the tip line
+  const Vec2 B = K + (C - K).dot(flank) * flank;               // foot of C on the flank line
   const Vec2 D = K + s.hub_depth / std::cos(s.angle) * flank;  // H below the tip
   const Vec2 axle_end(0.0, D.y());
   out.corner = K;
@@ -194,7 +195,8 @@ std::vector<Vec2> test_points(const Shape& s, const SampledProfile& ref, std::si
       const std::size_t j = std::size_t(u(random) * double(ref.size() - 2));
       const double f = u(random);
       const Vec2 on = (1 - f) * Vec2(ref.rho[j], ref.zeta[j]) + f * Vec2(ref.rho[j + 1], ref.zeta[j + 1]);
-      const Vec2 n = ((1 - f) * Vec2(ref.nrho[j], ref.nzeta[j]) + f * Vec2(ref.nrho[j + 1], ref.nzeta[j + 1])).normalized();
+      const Vec2 n =
+          ((1 - f) * Vec2(ref.nrho[j], ref.nzeta[j]) + f * Vec2(ref.nrho[j + 1], ref.nzeta[j + 1])).normalized();
       const double offset = (u(random) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -8.0 + 6.5 * u(random));
       points.emplace_back(std::abs(on.x() + offset * n.x()), on.y() + offset * n.y());
     } else if (kind < 0.85) {  // around the ring, inside and out
@@ -356,10 +358,10 @@ TEST(DiscCutterProfile, ExactDistanceMatchesBruteForceOverSampledProfile) {
     }
     EXPECT_GT(inside, points.size() / 10);
     EXPECT_GT(signs_checked, points.size() / 2);
-    std::printf("%-40s h = %.2e m: max(brute − exact) = %.2e m (%.3f of the bound), min = %.1e m, normal error "
-                "%.1e, 3D point error %.1e m, %zu points (%zu inside, %zu ties)\n",
-                s.label, h, worst_excess, worst_ratio, worst_below, worst_normal, worst_point, points.size(), inside,
-                ties);
+    std::printf(
+        "%-40s h = %.2e m: max(brute − exact) = %.2e m (%.3f of the bound), min = %.1e m, normal error "
+        "%.1e, 3D point error %.1e m, %zu points (%zu inside, %zu ties)\n",
+        s.label, h, worst_excess, worst_ratio, worst_below, worst_normal, worst_point, points.size(), inside, ties);
   }
 }
 
@@ -599,11 +601,10 @@ TEST(DiscCutterTool, EngineReactionOfAPressedSphereIsKnTimesOverlap) {
     SCOPED_TRACE(cs.label);
     SimulationOptions options;
     options.time_step = kDt;
-    auto sim = std::make_unique<Simulation>(
-        std::vector<SphereSpec>{make_sphere(cs.sphere, kR, kRockDensity, Motion::Fixed)}, cutter_law(kEc, 0.0),
-        options);
-    auto cutter =
-        std::make_unique<DiscCutterTool>("cutter", cutter_law(kEc, 0.0), Eigen::Vector3d::Zero(), profile);
+    auto sim =
+        std::make_unique<Simulation>(std::vector<SphereSpec>{make_sphere(cs.sphere, kR, kRockDensity, Motion::Fixed)},
+                                     cutter_law(kEc, 0.0), options);
+    auto cutter = std::make_unique<DiscCutterTool>("cutter", cutter_law(kEc, 0.0), Eigen::Vector3d::Zero(), profile);
     cutter->set_velocity({0, 0, -kSpeed});
     Boundary& b = sim->add_boundary(std::move(cutter));
     const auto steps_to_contact = std::size_t(kGap / cs.closing / (kSpeed * kDt));
@@ -653,10 +654,12 @@ TEST(DiscCutterTool, RollingSpinLeavesTheLowestPointAtRest) {
   EXPECT_NEAR(tool.angular_velocity().y(), kSpeed / 0.216, 1e-12);
   EXPECT_LT(tool.surface_velocity(tool.lowest_point()).norm(), 1e-15);
   const double R = tool.radius();
-  EXPECT_NEAR((tool.surface_velocity(tool.pivot() + R * Eigen::Vector3d::UnitZ()) -
-               Eigen::Vector3d(2 * kSpeed, 0, 0)).norm(), 0.0, 1e-14);
-  EXPECT_NEAR((tool.surface_velocity(tool.pivot() + R * Eigen::Vector3d::UnitX()) -
-               Eigen::Vector3d(kSpeed, 0, -kSpeed)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR(
+      (tool.surface_velocity(tool.pivot() + R * Eigen::Vector3d::UnitZ()) - Eigen::Vector3d(2 * kSpeed, 0, 0)).norm(),
+      0.0, 1e-14);
+  EXPECT_NEAR(
+      (tool.surface_velocity(tool.pivot() + R * Eigen::Vector3d::UnitX()) - Eigen::Vector3d(kSpeed, 0, -kSpeed)).norm(),
+      0.0, 1e-14);
 
   // Slow enough that sliding stays below the Coulomb limit: k_t v t ≈ 470 N < μ k_n δ ≈ 1570 N.
   constexpr double kR = 0.005, kEc = 1e9, kDt = 1e-6, kOverlap = 1e-4, kPass = 0.5;
@@ -665,14 +668,16 @@ TEST(DiscCutterTool, RollingSpinLeavesTheLowestPointAtRest) {
   for (const bool rolling : {true, false}) {
     SimulationOptions options;
     options.time_step = kDt;
-    auto sim = std::make_unique<Simulation>(
-        std::vector<SphereSpec>{make_sphere({0, 0, 0}, kR, kRockDensity, Motion::Fixed)}, cutter_law(kEc, 1.0),
-        options);
-    auto cutter = std::make_unique<DiscCutterTool>(
-        "cutter", cutter_law(kEc, 1.0), Eigen::Vector3d(-kPass * kDt * kSteps / 2, 0, kR + R - kOverlap),
-        k17Inch.profile());
-    if (rolling) cutter->set_rolling({kPass, 0, 0});
-    else cutter->set_velocity({kPass, 0, 0});
+    auto sim =
+        std::make_unique<Simulation>(std::vector<SphereSpec>{make_sphere({0, 0, 0}, kR, kRockDensity, Motion::Fixed)},
+                                     cutter_law(kEc, 1.0), options);
+    auto cutter = std::make_unique<DiscCutterTool>("cutter", cutter_law(kEc, 1.0),
+                                                   Eigen::Vector3d(-kPass * kDt * kSteps / 2, 0, kR + R - kOverlap),
+                                                   k17Inch.profile());
+    if (rolling)
+      cutter->set_rolling({kPass, 0, 0});
+    else
+      cutter->set_velocity({kPass, 0, 0});
     Boundary& b = sim->add_boundary(std::move(cutter));
     sim->run(kSteps);
     const Eigen::Vector3d f = b.loads().force;
@@ -689,8 +694,8 @@ TEST(DiscCutterTool, RollingSpinLeavesTheLowestPointAtRest) {
   const double expected_drag = 0.3 * normal_stiffness(kEc, kR, kR) * kPass * kDt * (kSteps - 1);
   EXPECT_NEAR(tangential[1] / expected_drag, 1.0, 0.02);
   EXPECT_LT(tangential[0], 1e-6 * tangential[1]);
-  std::printf("pass over a sphere: tangential load rolling %.3e N, sliding %.3e N (k_t v t = %.3e N)\n",
-              tangential[0], tangential[1], expected_drag);
+  std::printf("pass over a sphere: tangential load rolling %.3e N, sliding %.3e N (k_t v t = %.3e N)\n", tangential[0],
+              tangential[1], expected_drag);
 }
 
 }  // namespace disc_cutter_test

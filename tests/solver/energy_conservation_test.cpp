@@ -87,10 +87,10 @@ std::unique_ptr<Simulation> released_stretched_block(double damping_ratio, doubl
 }
 
 struct DampedRun {
-  double mechanical0 = 0.0;        ///< J, at release
-  double largest_rise = 0.0;       ///< largest sample-to-sample rise of the mechanical energy / mechanical0
-  double total_error = 0.0;        ///< largest |total − total0| / mechanical0
-  double dissipated_share = 0.0;   ///< damping dissipation / mechanical0 at the end
+  double mechanical0 = 0.0;       ///< J, at release
+  double largest_rise = 0.0;      ///< largest sample-to-sample rise of the mechanical energy / mechanical0
+  double total_error = 0.0;       ///< largest |total − total0| / mechanical0
+  double dissipated_share = 0.0;  ///< damping dissipation / mechanical0 at the end
 };
 
 /// Runs a released block for `duration` seconds, sampling every 100 steps.
@@ -142,9 +142,10 @@ TEST(EnergyConservation, DampedBondedBlockLosesMechanicalEnergyMonotonicallyAndB
   const DampedRun b = run_damped(*fine, kDuration);
   EXPECT_LE(b.largest_rise, 1e-9);
   EXPECT_LT(b.total_error, a.total_error / 3.0);
-  std::printf("damped block (released from a stretch): |total − E0|/E0 = %.3e at 0.5·Δt_crit, %.3e at "
-              "0.25·Δt_crit (ratio %.2f); dissipated %.3f of E0\n",
-              a.total_error, b.total_error, a.total_error / b.total_error, a.dissipated_share);
+  std::printf(
+      "damped block (released from a stretch): |total − E0|/E0 = %.3e at 0.5·Δt_crit, %.3e at "
+      "0.25·Δt_crit (ratio %.2f); dissipated %.3f of E0\n",
+      a.total_error, b.total_error, a.total_error / b.total_error, a.dissipated_share);
 }
 
 // The same law from a harsh start — random velocities and spins, every mode

@@ -23,16 +23,16 @@ constexpr double kTip = 0.019;         // m
 constexpr double kOverlap = 0.1e-3;    // m, the disc's tip below the bed's top
 constexpr double kSpeed = 0.5;         // m/s
 constexpr double kFriction = 0.5;
-constexpr double kInertia = 0.05;      // kg·m², light, so that the spin settles within the run
-constexpr double kModulus = 1e9;       // Pa, soft contacts: a long time step
+constexpr double kInertia = 0.05;  // kg·m², light, so that the spin settles within the run
+constexpr double kModulus = 1e9;   // Pa, soft contacts: a long time step
 
 /// What a run of the free disc over the bed measured over its second half.
 struct Rolling {
-  double mean_spin = 0.0;            ///< rad/s
-  double mean_moment = 0.0;          ///< the rock's T_y on the disc, N·m
-  double mean_bearing = 0.0;         ///< c_b |F| R, N·m
-  double mean_normal = 0.0;          ///< F_z on the disc, N
-  double largest_slip_speed = 0.0;   ///< |ω R − v| at the end, m/s
+  double mean_spin = 0.0;           ///< rad/s
+  double mean_moment = 0.0;         ///< the rock's T_y on the disc, N·m
+  double mean_bearing = 0.0;        ///< c_b |F| R, N·m
+  double mean_normal = 0.0;         ///< F_z on the disc, N
+  double largest_slip_speed = 0.0;  ///< |ω R − v| at the end, m/s
 };
 
 /// A flat bed: fixed spheres on a square lattice, tops at z = 0, five rows across the
@@ -45,7 +45,8 @@ Rolling roll_over_bed(double bearing_coefficient, double start_spin) {
                                 Motion::Fixed));
   Simulation sim(bed, make_frictional_contact_law(CoulombContact{kModulus, 0.3, kFriction}, NormalViscousDamping{0.2}),
                  SimulationOptions{});
-  const auto disc_law = make_frictional_contact_law(CoulombContact{kModulus, 0.3, kFriction}, NormalViscousDamping{0.2});
+  const auto disc_law =
+      make_frictional_contact_law(CoulombContact{kModulus, 0.3, kFriction}, NormalViscousDamping{0.2});
   const DiscCutterProfile profile(kDiscRadius, kTip, 3e-3, 20.0 * kPi / 180.0, 0.06);
   auto& disc = static_cast<DiscCutterTool&>(sim.add_boundary(
       std::make_unique<DiscCutterTool>("disc", disc_law, Eigen::Vector3d(0.0, 0.0, kDiscRadius - kOverlap), profile)));

@@ -90,8 +90,10 @@ TEST(InputValidation, NanVelocityIsRefusedAtConstructionAndInSetVelocity) {
   expect_names(refusal([&] { Simulation sim(spheres, good_law()); }), "velocity[2]", "NaN");
   Simulation sim(two_spheres(), good_law());
   expect_names(refusal([&] { sim.set_velocity(1, {kNaN, 0, 0}); }), "velocity[0]", "NaN");
-  expect_names(refusal([&] { sim.set_spin(1, {0, std::numeric_limits<double>::infinity(), 0}); }), "spin[1]",
-               "infinity");
+  expect_names(refusal([&] {
+                 sim.set_spin(1, {0, std::numeric_limits<double>::infinity(), 0});
+               }),
+               "spin[1]", "infinity");
   EXPECT_EQ(sim.velocity(1), Eigen::Vector3d::Zero());  // the refused value was not stored
 }
 
@@ -121,19 +123,26 @@ TEST(InputValidation, TimeStepAboveCriticalIsRefusedNamingBothNumbers) {
 }
 
 TEST(InputValidation, BadLawParametersAreRefusedNamingFieldAndValue) {
-  expect_names(refusal([] { make_elastic_brittle_law({kEc, 2.0, 1e6, 1e6}, {kEc, 0.3, 0.5}, {0.0}); }),
+  expect_names(refusal([] {
+                 make_elastic_brittle_law({kEc, 2.0, 1e6, 1e6}, {kEc, 0.3, 0.5}, {0.0});
+               }),
                "stiffness_ratio", "= 2 ");
   expect_names(refusal([] { make_frictional_contact_law({kEc, 0.3, -0.5}, {0.0}); }), "friction", "-0.5");
-  expect_names(refusal([] { make_elastic_brittle_law({-kEc, 0.3, 1e6, 1e6}, {kEc, 0.3, 0.5}, {0.0}); }),
+  expect_names(refusal([] {
+                 make_elastic_brittle_law({-kEc, 0.3, 1e6, 1e6}, {kEc, 0.3, 0.5}, {0.0});
+               }),
                "youngs_modulus", tbmdem::format_number(-kEc));
   expect_names(refusal([] { make_frictional_contact_law({kEc, 0.3, 0.5}, {1.5}); }), "damping", "1.5");
-  expect_names(refusal([] { make_contact_law("frictional", {{"youngs_modulus_Pa", kEc}, {"stiffness_ratio", 0.3}}); }),
+  expect_names(refusal([] {
+                 make_contact_law("frictional", {{"youngs_modulus_Pa", kEc}, {"stiffness_ratio", 0.3}});
+               }),
                "friction", "missing");
 }
 
 TEST(InputValidation, ZeroLengthWallNormalIsRefusedNamingTheWall) {
   const auto law = make_frictional_contact_law({kEc, 0.3, 0.5}, {0.0});
-  const std::string m = refusal([&] { PlanarWall wall("floor", law, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()); });
+  const std::string m =
+      refusal([&] { PlanarWall wall("floor", law, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()); });
   expect_names(m, "normal", "0");
   EXPECT_NE(m.find("floor"), std::string::npos) << m;
   expect_names(refusal([&] { PlanarWall w("roof", law, Eigen::Vector3d::Zero(), {0, kNaN, 1}); }), "roof", "NaN");

@@ -2,8 +2,8 @@
 // sanitizer build covers the lab code (tests/lab holds the physics, Release only).
 #include <gtest/gtest.h>
 
-#include "tbmdem/scenes/brazilian_disc.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/brazilian_disc.hpp"
 #include "tbmdem/scenes/uniaxial_compression.hpp"
 
 namespace lab_smoke_test {  // each suite in its own namespace: the suites are compiled in batches

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/engine/simulation.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace mohr_coulomb_bond_test {  // each suite in its own namespace: the suites are compiled in batches
@@ -23,8 +23,11 @@ struct ShearRun {
 };
 
 ShearRun shear_after_squeeze(double friction_coefficient, double squeeze) {
-  LawParameters p{{"youngs_modulus_Pa", kEc},  {"stiffness_ratio", kRatio},   {"tensile_strength_Pa", kSigma},
-                  {"shear_strength_Pa", kTau}, {"bond_friction_coefficient", friction_coefficient},
+  LawParameters p{{"youngs_modulus_Pa", kEc},
+                  {"stiffness_ratio", kRatio},
+                  {"tensile_strength_Pa", kSigma},
+                  {"shear_strength_Pa", kTau},
+                  {"bond_friction_coefficient", friction_coefficient},
                   {"friction", 0.5}};
   const auto law = make_contact_law("mohr-coulomb", p);
   std::vector<SphereSpec> s(2);
@@ -69,7 +72,7 @@ TEST(MohrCoulombBond, CompressionRaisesTheShearStrengthByTanPhiTimesTheNormalStr
 }
 
 TEST(MohrCoulombBond, BadFrictionCoefficientIsRefused) {
-  LawParameters p{{"youngs_modulus_Pa", kEc}, {"stiffness_ratio", kRatio}, {"tensile_strength_Pa", kSigma},
+  LawParameters p{{"youngs_modulus_Pa", kEc},  {"stiffness_ratio", kRatio},         {"tensile_strength_Pa", kSigma},
                   {"shear_strength_Pa", kTau}, {"bond_friction_coefficient", -1.0}, {"friction", 0.5}};
   try {
     make_contact_law("mohr-coulomb", p);

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "test_scenes.hpp"
-#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/material.hpp"
+#include "test_scenes.hpp"
 
 namespace parallel_bond_test {  // each suite in its own namespace: the suites are compiled in batches
 
@@ -62,7 +62,7 @@ BondSection section(double lambda, double ratio = kRatio) {
   return b;
 }
 
-constexpr double kDt = 1e-8;  // s, far below Δt_crit of these pairs (~1e-7 s)
+constexpr double kDt = 1e-8;    // s, far below Δt_crit of these pairs (~1e-7 s)
 constexpr double kOmega = 0.5;  // rad/s: 2ω·Δt = 1e-8 rad of relative rotation per step
 
 /// Spins ±ω about axis `axis` (0 = x, the centre line: twist; 1 = y: bending) for N
@@ -240,8 +240,10 @@ TEST(ParallelBond, RotationalOscillationHasTheClosedFormPeriodAndConservesEnergy
   EXPECT_LT(l_drift, 1e-10);
   EXPECT_GT(elastic_share, 0.2);
   EXPECT_EQ(free_pair.bond_counts().intact, 1u);
-  std::printf("parallel bond pair: period %.6g s (closed form %.6g s), max |ΔE|/E0 = %.2e, |ΔL|/L0 = %.2e, "
-              "elastic share up to %.2f\n", measured, period, drift, l_drift, elastic_share);
+  std::printf(
+      "parallel bond pair: period %.6g s (closed form %.6g s), max |ΔE|/E0 = %.2e, |ΔL|/L0 = %.2e, "
+      "elastic share up to %.2f\n",
+      measured, period, drift, l_drift, elastic_share);
 }
 
 // The critical time step counts the rotational springs. Two equal spheres bonded with
@@ -253,8 +255,8 @@ TEST(ParallelBond, CriticalTimeStepCountsBendingAndTwisting) {
   const double lambda = 2.0, ratio = 0.1;
   const BondSection b = section(lambda, ratio);
   const double m = sphere_mass(kR), inertia = sphere_inertia(kR);
-  const double w2 = std::max({2 * b.kn / m, b.kt * (2 / m + 2 * kR * kR / inertia), 2 * b.bending / inertia,
-                              2 * b.twisting / inertia});
+  const double w2 = std::max(
+      {2 * b.kn / m, b.kt * (2 / m + 2 * kR * kR / inertia), 2 * b.bending / inertia, 2 * b.twisting / inertia});
   ASSERT_DOUBLE_EQ(w2, 2 * b.bending / inertia);
   std::vector<SphereSpec> s{make_sphere({0, 0, 0}, kR), make_sphere({kL0, 0, 0}, kR)};
   Simulation sim(s, parallel_law(lambda, kUnbreakable, kUnbreakable, 0.0, ratio));

@@ -22,8 +22,8 @@ TEST(RemoveSpheres, ASphereLeavesItsPairsAndItsEnergyIsBooked) {
   ASSERT_EQ(sim.bond_pairs_within(1.01), 2u);
   sim.run(10);
   const Eigen::Vector3d where = sim.position(2);
-  const double kinetic = 0.5 * sim.mass(2) * sim.velocity(2).squaredNorm() +
-                         0.5 * 0.4 * sim.mass(2) * r * r * sim.spin(2).squaredNorm();
+  const double kinetic =
+      0.5 * sim.mass(2) * sim.velocity(2).squaredNorm() + 0.5 * 0.4 * sim.mass(2) * r * r * sim.spin(2).squaredNorm();
   const double booked = sim.energy().ejected_kinetic;
   EXPECT_EQ(sim.remove_spheres({0, 2}), 1u);  // the fixed sphere 0 stays
   EXPECT_NEAR(sim.energy().ejected_kinetic - booked, kinetic, 1e-12 * kinetic + 1e-300);

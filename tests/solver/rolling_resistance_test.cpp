@@ -67,8 +67,8 @@ TEST(RollingResistance, ElasticThenPlasticAtTheLimitMoment) {
   for (std::size_t k = 2; k < to_limit / 2; ++k) EXPECT_NEAR(m[k] - m[k - 1], per_step, 1e-9 * per_step) << k;
   // Plastic: the cap, exactly.
   for (std::size_t k = 2 * to_limit; k < m.size(); ++k) EXPECT_NEAR(m[k], limit, 1e-9 * limit) << k;
-  std::printf("rolling resistance: k_r = %.4e N m/rad, limit %.4e N m reached after ~%zu steps (%.3e per step)\n",
-              kr, limit, to_limit, per_step);
+  std::printf("rolling resistance: k_r = %.4e N m/rad, limit %.4e N m reached after ~%zu steps (%.3e per step)\n", kr,
+              limit, to_limit, per_step);
 }
 
 // Without rolling friction the contact carries no moment at all (the law's bonds do,

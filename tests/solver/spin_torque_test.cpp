@@ -61,8 +61,8 @@ TEST(SpinAndTorque, BondedPairTorquesAreLeverCrossForceAndConserveAngularMomentu
     ASSERT_NEAR((sim.force(1) + f).norm(), 0.0, 1e-12 * f.norm());
     const Eigen::Vector3d ti = (d * ri / (ri + rj) * n).cross(f), tj = (d * rj / (ri + rj) * n).cross(f);
     torque_scale = std::max(torque_scale, ti.norm());
-    worst_torque = std::max(worst_torque, std::max((sim.torque(0) - ti).norm(), (sim.torque(1) - tj).norm()) /
-                                              std::max(ti.norm(), 1e-300));
+    worst_torque = std::max(
+        worst_torque, std::max((sim.torque(0) - ti).norm(), (sim.torque(1) - tj).norm()) / std::max(ti.norm(), 1e-300));
     worst_l = std::max(worst_l, (angular_momentum(sim) - l0).norm() / l0.norm());
   }
   EXPECT_GT(torque_scale, 0.0);
@@ -70,12 +70,12 @@ TEST(SpinAndTorque, BondedPairTorquesAreLeverCrossForceAndConserveAngularMomentu
   EXPECT_LT(worst_l, 1e-10);
   const Eigen::Vector3d p = sim.mass(0) * sim.velocity(0) + sim.mass(1) * sim.velocity(1);
   EXPECT_LT((p - p0).norm(), 1e-12 * p0.norm());
-  std::printf("bonded pair: worst |T − a n × F|/|T| = %.2e, |ΔL|/|L| = %.2e over %llu steps\n", worst_torque,
-              worst_l, static_cast<unsigned long long>(sim.step()));
+  std::printf("bonded pair: worst |T − a n × F|/|T| = %.2e, |ΔL|/|L| = %.2e over %llu steps\n", worst_torque, worst_l,
+              static_cast<unsigned long long>(sim.step()));
 }
 
 namespace {
-constexpr double kRadius = 0.01;   // m
+constexpr double kRadius = 0.01;  // m
 constexpr double kFriction = 0.4, kRatio = 0.3;
 // A soft wall: the static overlap is 1 % of the radius, so the arm d = r − δ
 // differs measurably from r (the closed forms below use d).
@@ -162,10 +162,11 @@ TEST(SpinAndTorque, SpinningSphereOnWallSlowsAtFrictionTorqueThenRolls) {
   const double v_expected = omega0 * d / (1.0 + m * d * d / inertia);
   EXPECT_NEAR(v_roll / v_expected, 1.0, 0.002);
   EXPECT_NEAR(v_roll / (w_roll * d), 1.0, 0.002);
-  std::printf("spinning sphere: ω̇ ratio %.6f, v̇ ratio %.6f, v_f/(ω0 d/(1+md²/I)) = %.6f, v_f/(2/7 ω0 r) = %.6f, "
-              "v/(ω d) = %.6f\n",
-              spin_rate / (-kFriction * normal * d / inertia), accel / (kFriction * kGravity), v_roll / v_expected,
-              v_roll / (2.0 / 7.0 * omega0 * kRadius), v_roll / (w_roll * d));
+  std::printf(
+      "spinning sphere: ω̇ ratio %.6f, v̇ ratio %.6f, v_f/(ω0 d/(1+md²/I)) = %.6f, v_f/(2/7 ω0 r) = %.6f, "
+      "v/(ω d) = %.6f\n",
+      spin_rate / (-kFriction * normal * d / inertia), accel / (kFriction * kGravity), v_roll / v_expected,
+      v_roll / (2.0 / 7.0 * omega0 * kRadius), v_roll / (w_roll * d));
 }
 
 }  // namespace spin_torque_test

@@ -10,11 +10,11 @@
 #include <random>
 #include <vector>
 
-#include "tbmdem/scenes/container.hpp"
-#include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/scenes/packing.hpp"
 #include "tbmdem/engine/particles.hpp"
 #include "tbmdem/engine/simulation.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
+#include "tbmdem/scenes/container.hpp"
+#include "tbmdem/scenes/packing.hpp"
 
 namespace tbmdem::dem::test {
 
@@ -74,8 +74,8 @@ inline Packing cube_packing(std::size_t count, double mean_radius, std::uint64_t
   o.radii = {mean_radius, 0.1};
   o.porosity = 0.4;
   o.seed = seed;
-  const double mean_volume = 4.0 / 3.0 * kPi * std::pow(mean_radius, 3) * (1.0 + o.radii.relative_spread *
-                                                                                      o.radii.relative_spread);
+  const double mean_volume =
+      4.0 / 3.0 * kPi * std::pow(mean_radius, 3) * (1.0 + o.radii.relative_spread * o.radii.relative_spread);
   const double side = std::cbrt(double(count) * mean_volume / (1.0 - o.porosity));
   return generate_packing(BoxContainer(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(side)), o);
 }

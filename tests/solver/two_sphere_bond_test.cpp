@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/engine/simulation.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
 
 namespace two_sphere_bond_test {  // each suite in its own namespace: the suites are compiled in batches
 
@@ -29,7 +29,7 @@ TEST(TwoSphereBond, AxialOscillationPeriodMatchesClosedForm) {
   const auto law = make_elastic_brittle_law({kEc, 0.3, 1e12, 1e12}, {kEc, 0.3, 0.5}, {0.0});
   const double mass = kDensity * 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
   const double kn = kEc * kPi * kRadius * kRadius / (2 * kRadius);  // E_c·A/L0
-  const double period = 2 * kPi * std::sqrt(0.5 * mass / kn);        // m_eff = m/2
+  const double period = 2 * kPi * std::sqrt(0.5 * mass / kn);       // m_eff = m/2
   SimulationOptions options;
   options.time_step = period / 400;
   Simulation sim(spheres, law, options);

@@ -5,7 +5,10 @@
 // exact profile (every vertex on it, every triangle facing out, the surface closed
 // and consistently wound, its volume that of the ring), the .pvd as well-formed XML
 // naming files that exist, and unwritable paths refused. SI units throughout.
+#include "tbmdem/io/vtk_output.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -24,16 +27,14 @@
 #include <sstream>
 #include <string>
 #include <tuple>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
-#include "tbmdem/scenes/benchmark_scene.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/tools/disc_cutter_tool.hpp"
-#include "tbmdem/io/vtk_output.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/benchmark_scene.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 
 namespace vtk_output_test {  // each suite in its own namespace: the suites are compiled in batches
 
@@ -117,7 +118,8 @@ bool parse_tag(const std::string& text, Tag& out) {
     if (value.find('<') != std::string::npos) return false;
     for (std::size_t amp = value.find('&'); amp != std::string::npos; amp = value.find('&', amp + 1)) {
       bool entity = false;
-      for (const std::string e : {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"}) entity |= value.compare(amp, e.size(), e) == 0;
+      for (const std::string e : {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"})
+        entity |= value.compare(amp, e.size(), e) == 0;
       if (!entity) return false;
     }
     if (!out.attributes.emplace(text.substr(a, k - a), value).second) return false;  // no repeats
@@ -192,13 +194,20 @@ Vtp read_vtp(const fs::path& path) {
     const std::size_t size = type_size(a.type);
     if (bytes % size != 0 || offset + 8 + bytes > blob.size()) throw std::runtime_error("bad block size");
     const std::size_t count = bytes / size, at_data = offset + 8;
-    if (a.type == "Float64") decode<double>(blob, at_data, count, a, false);
-    else if (a.type == "Int32") decode<std::int32_t>(blob, at_data, count, a, true);
-    else if (a.type == "Int64") decode<std::int64_t>(blob, at_data, count, a, true);
-    else if (a.type == "UInt8") decode<std::uint8_t>(blob, at_data, count, a, true);
-    else if (a.type == "UInt32") decode<std::uint32_t>(blob, at_data, count, a, true);
-    else if (a.type == "UInt64") decode<std::uint64_t>(blob, at_data, count, a, true);
-    else throw std::runtime_error("unread type " + a.type);
+    if (a.type == "Float64")
+      decode<double>(blob, at_data, count, a, false);
+    else if (a.type == "Int32")
+      decode<std::int32_t>(blob, at_data, count, a, true);
+    else if (a.type == "Int64")
+      decode<std::int64_t>(blob, at_data, count, a, true);
+    else if (a.type == "UInt8")
+      decode<std::uint8_t>(blob, at_data, count, a, true);
+    else if (a.type == "UInt32")
+      decode<std::uint32_t>(blob, at_data, count, a, true);
+    else if (a.type == "UInt64")
+      decode<std::uint64_t>(blob, at_data, count, a, true);
+    else
+      throw std::runtime_error("unread type " + a.type);
     if (count % std::size_t(a.components) != 0) throw std::runtime_error("partial tuple");
     extents.push_back({offset, 8 + bytes});
     blob_used += 8 + bytes;
@@ -419,9 +428,9 @@ TEST(VtkOutput, ParticlesRoundTripTheSimulationState) {
 
   // Each array: its type and component count.
   const std::vector<std::tuple<std::string, std::string, int>> expected{
-      {"radius", "Float64", 1},       {"displacement", "Float64", 3}, {"velocity", "Float64", 3},
-      {"damage", "Float64", 1},       {"broken_bonds", "Int32", 1},   {"initial_bonds", "Int32", 1},
-      {"detached", "UInt8", 1},       {"motion", "UInt8", 1},         {"sphere_id", "UInt32", 1}};
+      {"radius", "Float64", 1}, {"displacement", "Float64", 3}, {"velocity", "Float64", 3},
+      {"damage", "Float64", 1}, {"broken_bonds", "Int32", 1},   {"initial_bonds", "Int32", 1},
+      {"detached", "UInt8", 1}, {"motion", "UInt8", 1},         {"sphere_id", "UInt32", 1}};
   ASSERT_EQ(vtp.sections.at("PointData").size(), expected.size());
   for (const auto& [name, type, components] : expected) {
     const Array& a = vtp.array("PointData", name);
@@ -488,9 +497,10 @@ TEST(VtkOutput, ParticlesRoundTripTheSimulationState) {
   const std::size_t bytes = fs::file_size(file);
   EXPECT_GE(bytes, 110 * n);
   EXPECT_LE(bytes, 110 * n + 4096);
-  std::printf("[ size     ] %zu spheres: %zu bytes (%.1f kB per 1,000 spheres), %zu damaged, %zu detached, %zu "
-              "broken bonds\n",
-              n, bytes, double(bytes) / double(n), damaged, detached_count, sim.broken_bonds().size());
+  std::printf(
+      "[ size     ] %zu spheres: %zu bytes (%.1f kB per 1,000 spheres), %zu damaged, %zu detached, %zu "
+      "broken bonds\n",
+      n, bytes, double(bytes) / double(n), damaged, detached_count, sim.broken_bonds().size());
 }
 
 TEST(VtkOutput, DetachedSpheresAreThoseThatLostEveryBond) {
@@ -501,7 +511,8 @@ TEST(VtkOutput, DetachedSpheresAreThoseThatLostEveryBond) {
   auto detached_now = [&] {
     const auto broken = broken_bonds_per_sphere(sim);
     std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) count += b.reference.initial_bonds[i] > 0 && broken[i] == b.reference.initial_bonds[i];
+    for (std::size_t i = 0; i < n; ++i)
+      count += b.reference.initial_bonds[i] > 0 && broken[i] == b.reference.initial_bonds[i];
     return count;
   };
   while (detached_now() < 3 && sim.step() < 40000) sim.run(100);
@@ -640,8 +651,7 @@ TEST(VtkOutput, CutterSurfaceLiesOnTheProfileFacesOutAndIsClosed) {
     std::vector<std::int64_t> unique(n);
     for (std::size_t k = 0; k < n; ++k) {
       const Eigen::Vector3d p = points.vec(k);
-      unique[k] = merged.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, std::int64_t(merged.size()))
-                      .first->second;
+      unique[k] = merged.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, std::int64_t(merged.size())).first->second;
     }
     std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
     for (std::size_t t = 0; t < m; ++t)

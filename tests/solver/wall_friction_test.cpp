@@ -27,10 +27,10 @@ std::unique_ptr<Simulation> sphere_on_floor(double gap, const Eigen::Vector3d& v
   SimulationOptions options;
   options.gravity = {0, 0, -kGravity};
   options.time_step = time_step;
-  std::vector<SphereSpec> spheres = {
-      make_sphere({0, 0, kRadius + gap}, kRadius, kRockDensity, Motion::Free, velocity)};
+  std::vector<SphereSpec> spheres = {make_sphere({0, 0, kRadius + gap}, kRadius, kRockDensity, Motion::Free, velocity)};
   auto sim = std::make_unique<Simulation>(spheres, wall_law(), options);
-  sim->add_boundary(std::make_unique<PlanarWall>("floor", wall_law(), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
+  sim->add_boundary(
+      std::make_unique<PlanarWall>("floor", wall_law(), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
   return sim;
 }
 

@@ -5,6 +5,7 @@
 // checkpoint. (Spheres ten times smaller: tiny_scene_test.cpp.)
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -13,12 +14,11 @@
 #include <sstream>
 #include <string>
 #include <vector>
-#include <unistd.h>
 
 #include "common/small_cutting_scene.hpp"
+#include "tbmdem/models/validation.hpp"
 #include "tbmdem/scenes/cutting_speed.hpp"
 #include "tbmdem/scenes/linear_cutting.hpp"
-#include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::dem;
 
@@ -59,10 +59,10 @@ std::string refusal(const LinearCuttingOptions& o) {
 }
 
 void print(const char* what, const LinearCuttingResult& r) {
-  std::printf("%s: %zu spheres, block %.0f x %.0f x %.0f mm; pass 1 F_N %.3f F_R %.3f kN; pass 2 F_N %.3f F_R %.3f kN\n",
-              what, r.particles, r.block_length * 1e3, r.block_width * 1e3, r.block_depth * 1e3,
-              r.pass1.normal.mean / 1e3, r.pass1.rolling.mean / 1e3, r.pass2.normal.mean / 1e3,
-              r.pass2.rolling.mean / 1e3);
+  std::printf(
+      "%s: %zu spheres, block %.0f x %.0f x %.0f mm; pass 1 F_N %.3f F_R %.3f kN; pass 2 F_N %.3f F_R %.3f kN\n", what,
+      r.particles, r.block_length * 1e3, r.block_width * 1e3, r.block_depth * 1e3, r.pass1.normal.mean / 1e3,
+      r.pass1.rolling.mean / 1e3, r.pass2.normal.mean / 1e3, r.pass2.rolling.mean / 1e3);
 }
 
 }  // namespace
@@ -218,14 +218,14 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
   double sum_n = 0.0, sum_r = 0.0, sq_n = 0.0, sq_r = 0.0, wall = 0.0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const auto r = cut_seed(seed);
-    std::printf("%.3g m/s, seed %llu: F_N %.3f kN, F_R %.3f kN, %zu steps, %.1f s\n", o.speed,
-                (unsigned long long)seed, r.pass1.normal.mean / 1e3, r.pass1.rolling.mean / 1e3, r.steps,
-                r.wall_seconds);
+    std::printf("%.3g m/s, seed %llu: F_N %.3f kN, F_R %.3f kN, %zu steps, %.1f s\n", o.speed, (unsigned long long)seed,
+                r.pass1.normal.mean / 1e3, r.pass1.rolling.mean / 1e3, r.steps, r.wall_seconds);
     sum_n += r.pass1.normal.mean, sum_r += r.pass1.rolling.mean, wall += r.wall_seconds / 3.0;
     sq_n += r.pass1.normal.mean * r.pass1.normal.mean, sq_r += r.pass1.rolling.mean * r.pass1.rolling.mean;
   }
   const double mean_n = sum_n / 3.0, mean_r = sum_r / 3.0;
-  const double sd_n = std::sqrt((sq_n - 3.0 * mean_n * mean_n) / 2.0), sd_r = std::sqrt((sq_r - 3.0 * mean_r * mean_r) / 2.0);
+  const double sd_n = std::sqrt((sq_n - 3.0 * mean_n * mean_n) / 2.0),
+               sd_r = std::sqrt((sq_r - 3.0 * mean_r * mean_r) / 2.0);
   std::vector<std::uint64_t> slow_seeds;
   {
     const char* list = std::getenv("TBMDEM_SLOW_SEEDS");
@@ -243,9 +243,10 @@ TEST(CuttingExtremes, DISABLED_SlowCutterAgreesWithTheDefaultWithinTheSeedScatte
     slow_n += slow.pass1.normal.mean / double(slow_seeds.size());
     slow_r += slow.pass1.rolling.mean / double(slow_seeds.size());
   }
-  std::printf("default 3 seeds: F_N %.3f ± %.3f kN, F_R %.3f ± %.3f kN, %.1f s each; slow, mean of %zu seed(s): "
-              "F_N %.3f kN, F_R %.3f kN\n",
-              mean_n / 1e3, sd_n / 1e3, mean_r / 1e3, sd_r / 1e3, wall, slow_seeds.size(), slow_n / 1e3, slow_r / 1e3);
+  std::printf(
+      "default 3 seeds: F_N %.3f ± %.3f kN, F_R %.3f ± %.3f kN, %.1f s each; slow, mean of %zu seed(s): "
+      "F_N %.3f kN, F_R %.3f kN\n",
+      mean_n / 1e3, sd_n / 1e3, mean_r / 1e3, sd_r / 1e3, wall, slow_seeds.size(), slow_n / 1e3, slow_r / 1e3);
   EXPECT_LT(std::abs(slow_n - mean_n), 2.0 * sd_n);
   EXPECT_LT(std::abs(slow_r - mean_r), 2.0 * sd_r);
 }

@@ -3,17 +3,17 @@
 // paper-case table takes hours).
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "common/small_cutting_scene.hpp"
-#include "tbmdem/studies/cutting_fidelity_study.hpp"
-#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
+#include "tbmdem/studies/cutting_fidelity_study.hpp"
 
 using namespace tbmdem::dem;
 

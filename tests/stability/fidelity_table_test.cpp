@@ -1,13 +1,14 @@
 // The fidelity table's arithmetic against hand-computed values: errors against the
 // reference, the seeds' relative scatter, the "within scatter" label, the Pareto
 // front of CPU time against error, and its refusals.
+#include "tbmdem/studies/fidelity_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "tbmdem/studies/fidelity_table.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace fidelity_table_test {  // each suite in its own namespace: the suites are compiled in batches
@@ -33,8 +34,8 @@ TEST(FidelityTable, ErrorsScatterAndParetoFrontMatchHandComputedValues) {
   t.add(run("reference", "4 mm", 10.0, {10.0, 20.0}));
   t.add(run("seed", "2", 10.0, {11.0, 20.0}));
   t.add(run("seed", "3", 10.0, {9.0, 20.0}));
-  t.add(run("radius", "5 mm", 5.0, {10.5, 21.0}));   // +5 %, +5 %: cheaper, within F's scatter
-  t.add(run("radius", "3 mm", 40.0, {13.0, 20.0}));  // +30 %: dearer and worse → beaten by the reference
+  t.add(run("radius", "5 mm", 5.0, {10.5, 21.0}));        // +5 %, +5 %: cheaper, within F's scatter
+  t.add(run("radius", "3 mm", 40.0, {13.0, 20.0}));       // +30 %: dearer and worse → beaten by the reference
   t.add(run("speed", "10 m/s, fast", 2.0, {7.0, 14.0}));  // −30 %: the cheapest (a comma in a setting)
   t.finish();
   EXPECT_EQ(t.seeds(), 3u);
@@ -89,12 +90,12 @@ TEST(FidelityTable, EachKnobAllowsItsCheapestSettingInScatterOnEveryMetricThatSa
   FidelityTable t({"F", "G"}, {"kN", "kN"});
   t.add(run("reference", "4 mm", 10.0, {10.0, 20.0}));
   t.add(run("seed", "2", 12.0, {11.0, 22.0}));
-  t.add(run("seed", "3", 11.0, {9.0, 18.0}));  // scatter 10 % on both: the bound is ±20 %; saving: ≤ 9 s
-  t.add(run("speed", "2 m/s", 6.0, {11.0, 21.0}));   // in scatter, cheaper
-  t.add(run("speed", "4 m/s", 3.0, {11.9, 23.9}));   // in scatter (+19 %, +19.5 %), the cheapest → allowed
-  t.add(run("speed", "3 m/s", 5.0, {10.0, 20.0}));   // exact and cheaper, but dearer than 4 m/s
-  t.add(run("speed", "8 m/s", 1.5, {15.0, 20.0}));   // cheaper still but F +50 %: not allowed
-  t.add(run("steady", "60 mm", 5.0, {10.0, 25.0}));  // G +25 %: beyond the bound on one metric
+  t.add(run("seed", "3", 11.0, {9.0, 18.0}));          // scatter 10 % on both: the bound is ±20 %; saving: ≤ 9 s
+  t.add(run("speed", "2 m/s", 6.0, {11.0, 21.0}));     // in scatter, cheaper
+  t.add(run("speed", "4 m/s", 3.0, {11.9, 23.9}));     // in scatter (+19 %, +19.5 %), the cheapest → allowed
+  t.add(run("speed", "3 m/s", 5.0, {10.0, 20.0}));     // exact and cheaper, but dearer than 4 m/s
+  t.add(run("speed", "8 m/s", 1.5, {15.0, 20.0}));     // cheaper still but F +50 %: not allowed
+  t.add(run("steady", "60 mm", 5.0, {10.0, 25.0}));    // G +25 %: beyond the bound on one metric
   t.add(run("steady", "240 mm", 20.0, {10.0, 20.0}));  // exact, but dearer than the reference
   t.add(run("damping", "0.5", 9.0, {10.1, 19.0}));     // in scatter, saves exactly 10 %
   t.add(run("damping", "0.85", 8.0, {10.1, 15.0}));    // cheaper, but G −25 %

@@ -17,9 +17,9 @@ using namespace tbmdem::dem::test;
 
 namespace {
 
-constexpr double kRadius = 1e-3;  // m
-constexpr double kEc = 50e9;      // Pa
-constexpr double kGravity = 9.81; // m/s²
+constexpr double kRadius = 1e-3;   // m
+constexpr double kEc = 50e9;       // Pa
+constexpr double kGravity = 9.81;  // m/s²
 
 /// Undamped bonded block moving at random: relative change of its total energy over `steps`.
 double bonded_block_energy_drift(double stiffness_ratio, std::size_t steps) {
@@ -53,9 +53,9 @@ TEST(MaterialExtremes, StiffnessRatioZeroAndOneConserveEnergy) {
 // k_t/k_n = 0: a bond sheared sideways carries no tangential force, only the normal
 // one along the line of centres (closed form: F ∥ n).
 TEST(MaterialExtremes, ZeroStiffnessRatioBondCarriesNoShearForce) {
-  std::vector<SphereSpec> spheres = {make_sphere({0, 0, 0}, kRadius, kRockDensity, Motion::Fixed),
-                                     make_sphere({2 * kRadius, 0, 0}, kRadius, kRockDensity, Motion::Free,
-                                                 {0, 0.01, 0})};
+  std::vector<SphereSpec> spheres = {
+      make_sphere({0, 0, 0}, kRadius, kRockDensity, Motion::Fixed),
+      make_sphere({2 * kRadius, 0, 0}, kRadius, kRockDensity, Motion::Free, {0, 0.01, 0})};
   Simulation sim(spheres, unbreakable_bond_law(kEc, 0.0), {});
   ASSERT_EQ(sim.bond_pairs_within(1.05), 1u);
   sim.run(200);
@@ -96,8 +96,8 @@ TEST(MaterialExtremes, FrictionZeroSlidesForeverAndFrictionTenRollsAtFiveSeventh
       worst = std::max(worst, std::abs(momentum / momentum0 - 1.0));
       if (k >= 3000) v_mean += sim.velocity(0).x() / 1000.0, roll_mean += sim.spin(0).y() * d / 1000.0;
     }
-    std::printf("mu = %g: mean v = %.6f m/s, mean omega d = %.6f m/s (5/7 v0 = %.6f), worst momentum change %.2g\n",
-                mu, v_mean, roll_mean, 5.0 / 7.0 * kV0, worst);
+    std::printf("mu = %g: mean v = %.6f m/s, mean omega d = %.6f m/s (5/7 v0 = %.6f), worst momentum change %.2g\n", mu,
+                v_mean, roll_mean, 5.0 / 7.0 * kV0, worst);
     EXPECT_LT(worst, 1e-6);
     if (mu == 0.0) {
       EXPECT_NEAR(sim.velocity(0).x(), kV0, 1e-9);
@@ -105,7 +105,7 @@ TEST(MaterialExtremes, FrictionZeroSlidesForeverAndFrictionTenRollsAtFiveSeventh
       EXPECT_EQ(sim.energy().friction_dissipated, 0.0);  // nothing slid against a force
     } else {
       const double rolling = kV0 * m * d * d / (m * d * d + inertia);
-      EXPECT_NEAR(v_mean / rolling, 1.0, 5e-3);  // measured +0.12 %: the rocking does not average out exactly
+      EXPECT_NEAR(v_mean / rolling, 1.0, 5e-3);     // measured +0.12 %: the rocking does not average out exactly
       EXPECT_NEAR(roll_mean / rolling, 1.0, 5e-3);  // measured −0.37 %
     }
   }

@@ -14,8 +14,10 @@ using namespace tbmdem::test;
 
 TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_" + std::to_string(::getpid()));
-  const auto r = tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 --seeds 3 "
-                     "--threads 2 --json --out '" + dir.string() + "'");
+  const auto r =
+      tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 --seeds 3 "
+          "--threads 2 --json --out '" +
+          dir.string() + "'");
   // gnuplot may warn on stderr about fonts; only the exit code and stdout matter here.
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -26,7 +28,7 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
   EXPECT_EQ(j["seeds"], 3);
   for (std::size_t k = 0; k < 4; ++k) EXPECT_GT(j["seed_scatter"][k].get<double>(), 0.0) << k;  // packings differ
   for (const auto& run : j["runs"]) {
-    EXPECT_GT(run["values"][0].get<double>(), 0.0);  // UCS
+    EXPECT_GT(run["values"][0].get<double>(), 0.0);                             // UCS
     EXPECT_GT(run["values"][0].get<double>(), run["values"][1].get<double>());  // UCS > BTS
   }
   // The one knob's allowance: its setting when it is in scatter on all four metrics and
@@ -72,8 +74,10 @@ TEST(StudyCommand, SmallestLabStudyWritesItsTableAndPlot) {
 TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
   if (std::system("command -v gnuplot > /dev/null") != 0) GTEST_SKIP() << "gnuplot is not installed";
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_seeds_" + std::to_string(::getpid()));
-  const auto r = tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates '' --seeds 3 "
-                     "--threads 2 --out '" + dir.string() + "'");
+  const auto r =
+      tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates '' --seeds 3 "
+          "--threads 2 --out '" +
+          dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir / "lab.svg")) << r.err;
   const std::string svg = slurp(dir / "lab.svg");
@@ -96,8 +100,10 @@ TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
 
   // One packing, no knob: nothing to draw. No svg, a sentence, and the tables as usual.
   const fs::path one = dir / "one";
-  const auto single = tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates '' "
-                          "--seeds 1 --threads 2 --out '" + one.string() + "'");
+  const auto single =
+      tbm("study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates '' "
+          "--seeds 1 --threads 2 --out '" +
+          one.string() + "'");
   ASSERT_EQ(single.exit_code, 0) << single.err;
   EXPECT_TRUE(fs::exists(one / "lab.md"));
   EXPECT_FALSE(fs::exists(one / "lab.svg"));
@@ -111,8 +117,10 @@ TEST(StudyCommand, StudyOfSeedsOnlyDrawsThePackingsOrNoPlotAtAll) {
 // inputs, and gives the same table.
 TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_resume_" + std::to_string(::getpid()));
-  const std::string study = "study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 --seeds 3 "
-                            "--json --out '" + dir.string() + "'";
+  const std::string study =
+      "study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 --seeds 3 "
+      "--json --out '" +
+      dir.string() + "'";
   const auto first = tbm(study + " --threads 2");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   for (int k = 0; k < 4; ++k) EXPECT_TRUE(fs::exists(dir / "runs" / ("lab-" + std::to_string(k) + ".json"))) << k;
@@ -124,7 +132,8 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   // What a run measured (its wall and CPU times aside, which a run made again changes).
   const auto runs_of = [](const std::string& out) {
     nlohmann::json runs = nlohmann::json::parse(out)["runs"];
-    for (auto& run : runs) run.erase("wall_seconds"), run.erase("cpu_seconds"), run.erase("pareto");  // the front weighs CPU times
+    for (auto& run : runs)
+      run.erase("wall_seconds"), run.erase("cpu_seconds"), run.erase("pareto");  // the front weighs CPU times
     return runs;
   };
 
@@ -165,8 +174,10 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   // table; a run file of other inputs where a run is missing is not taken for it; the
   // second share makes the rest, reads the first's, and gives the same table.
   const fs::path shares = dir / "shares";
-  const std::string shared = "study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 "
-                             "--seeds 3 --json --out '" + shares.string() + "'";
+  const std::string shared =
+      "study lab --particles-across 6 --strain-rate 2 --resolutions '' --strain-rates 4 "
+      "--seeds 3 --json --out '" +
+      shares.string() + "'";
   const auto share1 = tbm(shared + " --threads 1 --runs 1,3");
   ASSERT_EQ(share1.exit_code, 0) << share1.err;
   EXPECT_NE(share1.err.find("2 of 4 runs are in"), std::string::npos) << share1.err;
@@ -189,7 +200,8 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
   ASSERT_EQ(none.exit_code, 0) << none.err;
   EXPECT_EQ(count(none.err, "done before"), 0u) << none.err;
   EXPECT_NE(none.err.find("still to make: --runs 2,4 (the files of runs 2 were made with other inputs"),
-            std::string::npos) << none.err;
+            std::string::npos)
+      << none.err;
   EXPECT_EQ(nlohmann::json::parse(none.out)["runs_other_inputs"], nlohmann::json::array({2}));
   const auto share2 = tbm(shared + " --threads 2 --runs 2-4 --resume");  // run 3 is there: read, not made again
   ASSERT_EQ(share2.exit_code, 0) << share2.err;
@@ -216,9 +228,10 @@ TEST(StudyCommand, ResumedStudyReadsItsFinishedRunsAndRunsTheRest) {
 // then the default 45 mm below (2.5 s).
 TEST(StudyCommand, StudyReportsTheMarginsItsReferenceCutWithGivenOrDefault) {
   const fs::path dir = fs::temp_directory_path() / ("tbmdem_study_margins_" + std::to_string(::getpid()));
-  const std::string study = "study fidelity --preset coarse --material granite-coarse --calibrated granite-coarse "
-                            "--case 30,2 --disc-diameter-mm 100 --single-pass --knobs '' --seeds 1 "
-                            "--reference-steady-mm 10 --reference-side-margin-mm 20 --threads 2 --json";
+  const std::string study =
+      "study fidelity --preset coarse --material granite-coarse --calibrated granite-coarse "
+      "--case 30,2 --disc-diameter-mm 100 --single-pass --knobs '' --seeds 1 "
+      "--reference-steady-mm 10 --reference-side-margin-mm 20 --threads 2 --json";
   const auto given = tbm(study + " --reference-depth-margin-mm 22.5 --out '" + (dir / "given").string() + "'");
   ASSERT_EQ(given.exit_code, 0) << given.err;
   const auto j = nlohmann::json::parse(given.out);
@@ -250,7 +263,8 @@ TEST(StudyCommand, BadInputIsRefusedWithASentence) {
   const std::string four = "study lab --resolutions '' --strain-rates 4 --out '" + never.string() + "' --runs ";
   const std::string allowed = " is not allowed: it must be none or run numbers from 1 to 4 (this study has 4 runs)";
   for (const char* runs : {"5", "0", "3-2", "x", "1-", "''", ","})
-    expect_refused(tbm(four + runs), "tbm study: --runs = " + std::string(runs == std::string("''") ? "" : runs) + allowed);
+    expect_refused(tbm(four + runs),
+                   "tbm study: --runs = " + std::string(runs == std::string("''") ? "" : runs) + allowed);
   EXPECT_FALSE(fs::exists(never));  // refused before anything ran
   expect_refused(tbm("study"), "tbm study: tbm study needs the study as its first word");
   expect_refused(tbm("study fidelity --case 80"), "tbm study: --case = 80 is not allowed");

@@ -19,10 +19,10 @@ using namespace tbmdem::dem::test;
 
 namespace {
 
-constexpr double kRadius = 1e-3;   // m
-constexpr double kEc = 50e9;       // Pa
-constexpr double kRatio = 0.4;     // k_t/k_n
-constexpr double kSpeed = 0.01;    // m/s, thermal speeds of the block
+constexpr double kRadius = 1e-3;  // m
+constexpr double kEc = 50e9;      // Pa
+constexpr double kRatio = 0.4;    // k_t/k_n
+constexpr double kSpeed = 0.01;   // m/s, thermal speeds of the block
 
 /// About 60 spheres bonded into one block, moving at random (no damping).
 std::unique_ptr<Simulation> bonded_block(const SimulationOptions& options) {
@@ -47,8 +47,7 @@ TEST(TimeStepLimit, BondedBlockAtNinetyFivePercentOfTheCriticalStepStaysBoundedF
   options.safety_factor = 0.95;
   auto sim = bonded_block(options);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-  for (std::size_t k = 0; k < sim->size(); ++k)
-    lo = lo.cwiseMin(sim->position(k)), hi = hi.cwiseMax(sim->position(k));
+  for (std::size_t k = 0; k < sim->size(); ++k) lo = lo.cwiseMin(sim->position(k)), hi = hi.cwiseMax(sim->position(k));
   sim->run(1);
   const double e0 = sim->energy().total();
   ASSERT_GT(e0, 0.0);

@@ -65,10 +65,11 @@ TEST(TinyScene, SpheresTenTimesSmallerAreTheSameSystemScaled) {
   const std::size_t before_break = big.first_break / 10;
   for (std::size_t k = 0; k < before_break; ++k)
     worst = std::max(worst, std::abs(tiny.reaction[k] / 0.01 - big.reaction[k]) / peak);
-  std::printf("dt %.4g s and %.4g s (ratio %.12f); first break at step %llu and %llu; broken %zu and %zu; "
-              "reaction peak %.4g N; worst scaled difference before the break %.2g of it\n",
-              big.time_step, tiny.time_step, tiny.time_step / big.time_step, (unsigned long long)big.first_break,
-              (unsigned long long)tiny.first_break, big.broken, tiny.broken, peak, worst);
+  std::printf(
+      "dt %.4g s and %.4g s (ratio %.12f); first break at step %llu and %llu; broken %zu and %zu; "
+      "reaction peak %.4g N; worst scaled difference before the break %.2g of it\n",
+      big.time_step, tiny.time_step, tiny.time_step / big.time_step, (unsigned long long)big.first_break,
+      (unsigned long long)tiny.first_break, big.broken, tiny.broken, peak, worst);
   ASSERT_GT(big.first_break, 0u) << "the pull broke nothing: the test shows nothing";
   EXPECT_NEAR(tiny.time_step / big.time_step, 0.1, 1e-9);
   EXPECT_EQ(tiny.first_break, big.first_break);

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <tuple>
 #include <cmath>
 #include <numeric>
+#include <tuple>
 
 #include "tbmdem/calibration/lab_objective.hpp"
 #include "tbmdem/models/validation.hpp"
@@ -42,8 +42,8 @@ class LabCostFunction final : public ceres::CostFunction {
       for (std::size_t j = 0; j < n; ++j) {
         const Unknown u = objective_.parameters().unknowns()[j].unknown;
         if (MicroParameters::is_scale(u) && options_.scale_jacobian == ScaleJacobian::Dimensional) continue;
-        const double h = x[j] + options_.difference_step <= upper_[j] ? options_.difference_step
-                                                                       : -options_.difference_step;
+        const double h =
+            x[j] + options_.difference_step <= upper_[j] ? options_.difference_step : -options_.difference_step;
         std::vector<double> p = x;
         p[j] += h;
         points.push_back(p);
@@ -123,11 +123,10 @@ std::pair<double, double> scale_factors(const CalibrationTargets& targets, const
   const double we = targets.weights[int(Property::YoungsModulus)];
   const double wu = targets.weights[int(Property::Ucs)], wb = targets.weights[int(Property::Bts)];
   const double modulus = we > 0.0 ? targets.target.youngs_modulus / measured.youngs_modulus : 1.0;
-  const double strength = wu * wu + wb * wb > 0.0
-                              ? std::exp((wu * wu * std::log(targets.target.ucs / measured.ucs) +
-                                          wb * wb * std::log(targets.target.bts / measured.bts)) /
-                                         (wu * wu + wb * wb))
-                              : 1.0;
+  const double strength = wu * wu + wb * wb > 0.0 ? std::exp((wu * wu * std::log(targets.target.ucs / measured.ucs) +
+                                                              wb * wb * std::log(targets.target.bts / measured.bts)) /
+                                                             (wu * wu + wb * wb))
+                                                  : 1.0;
   return {modulus, strength};
 }
 
@@ -254,8 +253,9 @@ CalibrationResult calibrate(const MicroParameters& parameters, const Calibration
   std::vector<std::uint64_t> batch = options.scale_seeds;  // seeds measured side by side
   const bool fitted = options.max_iterations > 0;          // then x is in the objective's cache
   if (!fitted) batch.insert(batch.begin(), options.lab.seed);
-  std::vector<dem::LabProperties> measured =
-      batch.empty() ? std::vector<dem::LabProperties>{} : measure_on_seeds(result.material, options.lab, batch, arena, ranks);
+  std::vector<dem::LabProperties> measured = batch.empty()
+                                                 ? std::vector<dem::LabProperties>{}
+                                                 : measure_on_seeds(result.material, options.lab, batch, arena, ranks);
   result.achieved = fitted ? objective.evaluate(x) : measured.front();
   result.relative_error = targets.relative_errors(result.achieved);
   result.within_tolerance = targets.within_tolerance(result.achieved);
@@ -276,8 +276,9 @@ CalibrationResult calibrate(const MicroParameters& parameters, const Calibration
   result.wall_seconds = seconds_since(t0);
   if (!options.held_out_seeds.empty()) {
     const auto t1 = Clock::now();
-    result.held_out = held_out_statistics(targets, options.held_out_seeds,
-                                          measure_on_seeds(result.material, options.lab, options.held_out_seeds, arena, ranks));
+    result.held_out =
+        held_out_statistics(targets, options.held_out_seeds,
+                            measure_on_seeds(result.material, options.lab, options.held_out_seeds, arena, ranks));
     result.held_out_wall_seconds = seconds_since(t1);
   }
   return result;

@@ -14,10 +14,14 @@ const std::array<std::string, kPropertyCount>& property_keys() {
 
 double in_key_unit(const dem::LabProperties& p, Property property) {
   switch (property) {
-    case Property::Ucs: return p.ucs / 1e6;
-    case Property::Bts: return p.bts / 1e6;
-    case Property::YoungsModulus: return p.youngs_modulus / 1e9;
-    case Property::PoissonRatio: return p.poisson_ratio;
+    case Property::Ucs:
+      return p.ucs / 1e6;
+    case Property::Bts:
+      return p.bts / 1e6;
+    case Property::YoungsModulus:
+      return p.youngs_modulus / 1e9;
+    case Property::PoissonRatio:
+      return p.poisson_ratio;
   }
   return 0.0;
 }

@@ -5,14 +5,15 @@
 #include <cstring>
 #include <type_traits>
 
-#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/distributed/case_distribution.hpp"
+#include "tbmdem/scenes/material.hpp"
 
 namespace tbmdem::calibration {
 
 static_assert(std::is_trivially_copyable_v<dem::LabProperties>, "lab results travel between ranks as their bytes");
 
-std::vector<dem::LabProperties> run_lab_batch(std::size_t n, const std::function<dem::LabProperties(std::size_t)>& simulate,
+std::vector<dem::LabProperties> run_lab_batch(std::size_t n,
+                                              const std::function<dem::LabProperties(std::size_t)>& simulate,
                                               tbb::task_arena& arena, const distributed::RankGroup* ranks) {
   std::vector<dem::LabProperties> results(n);
   if (ranks == nullptr || ranks->size() <= 1) {

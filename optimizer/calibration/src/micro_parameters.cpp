@@ -11,15 +11,24 @@ namespace {
 
 double& member(models::DemMaterial& m, Unknown u) {
   switch (u) {
-    case Unknown::BondModulus: return m.bond_youngs_modulus;
-    case Unknown::StiffnessRatio: return m.stiffness_ratio;
-    case Unknown::TensileStrength: return m.bond_tensile_strength;
-    case Unknown::BondFriction: return m.bond_friction_coefficient;
-    case Unknown::ContactFriction: return m.friction;
-    case Unknown::BondRange: return m.bond_range;
-    case Unknown::BondRadiusFactor: return m.bond_radius_factor;
-    case Unknown::BondMomentFactor: return m.bond_moment_factor;
-    case Unknown::ShearToTensile: break;  // a ratio, no member
+    case Unknown::BondModulus:
+      return m.bond_youngs_modulus;
+    case Unknown::StiffnessRatio:
+      return m.stiffness_ratio;
+    case Unknown::TensileStrength:
+      return m.bond_tensile_strength;
+    case Unknown::BondFriction:
+      return m.bond_friction_coefficient;
+    case Unknown::ContactFriction:
+      return m.friction;
+    case Unknown::BondRange:
+      return m.bond_range;
+    case Unknown::BondRadiusFactor:
+      return m.bond_radius_factor;
+    case Unknown::BondMomentFactor:
+      return m.bond_moment_factor;
+    case Unknown::ShearToTensile:
+      break;  // a ratio, no member
   }
   throw std::logic_error("unknown without a material member");
 }
@@ -28,15 +37,24 @@ double& member(models::DemMaterial& m, Unknown u) {
 
 std::string unknown_key(Unknown u) {
   switch (u) {
-    case Unknown::BondModulus: return "bond_youngs_modulus_GPa";
-    case Unknown::StiffnessRatio: return "stiffness_ratio";
-    case Unknown::TensileStrength: return "bond_tensile_strength_MPa";
-    case Unknown::ShearToTensile: return "shear_to_tensile_ratio";
-    case Unknown::BondFriction: return "bond_friction_coefficient";
-    case Unknown::ContactFriction: return "friction";
-    case Unknown::BondRange: return "bond_range";
-    case Unknown::BondRadiusFactor: return "bond_radius_factor";
-    case Unknown::BondMomentFactor: return "bond_moment_factor";
+    case Unknown::BondModulus:
+      return "bond_youngs_modulus_GPa";
+    case Unknown::StiffnessRatio:
+      return "stiffness_ratio";
+    case Unknown::TensileStrength:
+      return "bond_tensile_strength_MPa";
+    case Unknown::ShearToTensile:
+      return "shear_to_tensile_ratio";
+    case Unknown::BondFriction:
+      return "bond_friction_coefficient";
+    case Unknown::ContactFriction:
+      return "friction";
+    case Unknown::BondRange:
+      return "bond_range";
+    case Unknown::BondRadiusFactor:
+      return "bond_radius_factor";
+    case Unknown::BondMomentFactor:
+      return "bond_moment_factor";
   }
   return "";
 }

@@ -22,12 +22,10 @@ nlohmann::ordered_json cutting_scene_json(const dem::LinearCuttingOptions& o) {
   s["seed"] = o.seed;
   s["safety_factor"] = o.safety_factor;
   if (o.graded.enabled)  // absent when off: the keys of ungraded cuts stay what they were
-    s["graded_block"] = {{"fine_radius_m", o.graded.fine_radius},
-                         {"penetration_diameters", o.graded.penetration_diameters},
-                         {"coarse_radius_m", o.graded.coarse_radius},
-                         {"band_depth_m", o.graded.band_depth},
-                         {"band_side_m", o.graded.band_side},
-                         {"gradient", o.graded.gradient}};
+    s["graded_block"] = {
+        {"fine_radius_m", o.graded.fine_radius},     {"penetration_diameters", o.graded.penetration_diameters},
+        {"coarse_radius_m", o.graded.coarse_radius}, {"band_depth_m", o.graded.band_depth},
+        {"band_side_m", o.graded.band_side},         {"gradient", o.graded.gradient}};
   if (o.spin == dem::DiscSpin::Free) s["free_spin_inertia_kg_m2"] = o.spin_inertia;
   return s;
 }

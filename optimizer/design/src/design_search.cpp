@@ -1,10 +1,9 @@
 #include "tbmdem/design/design_search.hpp"
 
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <nlopt.hpp>
 
 #include "tbmdem/models/cutting_geometry.hpp"
 #include "tbmdem/models/units.hpp"
@@ -19,9 +18,7 @@ namespace {
 constexpr double kInvalidPointViolation = 1.0;
 }  // namespace
 
-std::string design_goal_key(DesignGoal goal) {
-  return goal == DesignGoal::MinimumSpecificEnergy ? "min-se" : "max-pr";
-}
+std::string design_goal_key(DesignGoal goal) { return goal == DesignGoal::MinimumSpecificEnergy ? "min-se" : "max-pr"; }
 
 DesignGoal parse_design_goal(const std::string& text, const std::string& label) {
   if (text == "min-se") return DesignGoal::MinimumSpecificEnergy;
@@ -45,7 +42,8 @@ void DesignBounds::validate(const models::DiscCutter& cutter) const {
   corner(spacing_max, penetration_max);
   if (!(spacing_min < spacing_max))
     throw InputError("spacing bounds [" + format_number(units::to_mm(spacing_min)) + ", " +
-                     format_number(units::to_mm(spacing_max)) + "] mm are not allowed: the minimum must be below the maximum.");
+                     format_number(units::to_mm(spacing_max)) +
+                     "] mm are not allowed: the minimum must be below the maximum.");
   if (!(penetration_min < penetration_max))
     throw InputError("penetration bounds [" + format_number(units::to_mm(penetration_min)) + ", " +
                      format_number(units::to_mm(penetration_max)) +
@@ -88,26 +86,46 @@ double scaled_objective(const DesignProblem& problem, const DesignPoint& d) {
 
 std::string nlopt_result_text(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stop value reached";
-    case nlopt::FTOL_REACHED: return "objective tolerance reached";
-    case nlopt::XTOL_REACHED: return "step tolerance reached";
-    case nlopt::MAXEVAL_REACHED: return "evaluation budget used";
-    case nlopt::MAXTIME_REACHED: return "time budget used";
-    default: return "stopped (code " + std::to_string(int(r)) + ")";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "objective tolerance reached";
+    case nlopt::XTOL_REACHED:
+      return "step tolerance reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget used";
+    case nlopt::MAXTIME_REACHED:
+      return "time budget used";
+    default:
+      return "stopped (code " + std::to_string(int(r)) + ")";
   }
 }
 
 std::string limit_sentence(const models::LimitCheck& c) {
-  struct U { const char* unit; double (*f)(double); };
+  struct U {
+    const char* unit;
+    double (*f)(double);
+  };
   U u{"", units::identity};
   switch (c.limit) {
     case models::SizingLimit::CutterLoad:
-    case models::SizingLimit::Thrust: u = {"kN", units::to_kN}; break;
-    case models::SizingLimit::Torque: u = {"kN·m", units::to_kNm}; break;
-    case models::SizingLimit::InstalledPower: u = {"kW", units::to_kW}; break;
-    case models::SizingLimit::RimSpeed: u = {"m/min", units::to_m_per_min}; break;
-    case models::SizingLimit::MachineSpeed: u = {"rpm", units::to_rpm}; break;
+    case models::SizingLimit::Thrust:
+      u = {"kN", units::to_kN};
+      break;
+    case models::SizingLimit::Torque:
+      u = {"kN·m", units::to_kNm};
+      break;
+    case models::SizingLimit::InstalledPower:
+      u = {"kW", units::to_kW};
+      break;
+    case models::SizingLimit::RimSpeed:
+      u = {"m/min", units::to_m_per_min};
+      break;
+    case models::SizingLimit::MachineSpeed:
+      u = {"rpm", units::to_rpm};
+      break;
   }
   return std::string(models::sizing_limit_key(c.limit)) + " (" + format_number(std::round(u.f(c.demand) * 10) / 10) +
          " " + u.unit + " against " + format_number(std::round(u.f(c.capacity) * 10) / 10) + " " + u.unit + ")";
@@ -212,7 +230,8 @@ StageReport global_search(const DesignProblem& problem, const Objective& cheap, 
   require_in_range("direct evaluations", options.direct_evaluations, 10, 1000000);
   require_in_range("polish evaluations", options.polish_evaluations, 0, 1000000);
   (void)sizing_limit_count(problem);  // refuses a layout the bounds cannot hold, before any search
-  SearchSpace space(problem, [&](const DesignCase& c) { return cheap.evaluate(c); }, false);
+  SearchSpace space(
+      problem, [&](const DesignCase& c) { return cheap.evaluate(c); }, false);
 
   nlopt::opt direct(nlopt::GN_ORIG_DIRECT, 2);
   space.attach(direct);
@@ -250,8 +269,8 @@ StageReport global_search(const DesignProblem& problem, const Objective& cheap, 
                      format_number(units::to_mm(b.penetration_min)) + ", " +
                      format_number(units::to_mm(b.penetration_max)) +
                      "] mm meets the cutter's and the machine's limits: the least violating point found, S = " +
-                     format_number(std::round(units::to_mm(w->evaluation.at.spacing) * 100) / 100) + " mm, p = " +
-                     format_number(std::round(units::to_mm(w->evaluation.at.penetration) * 100) / 100) +
+                     format_number(std::round(units::to_mm(w->evaluation.at.spacing) * 100) / 100) +
+                     " mm, p = " + format_number(std::round(units::to_mm(w->evaluation.at.penetration) * 100) / 100) +
                      " mm, still exceeds the " + limit_sentence(worst) + ".");
   }
   return report;
@@ -286,10 +305,13 @@ StageReport local_search(const DesignProblem& problem, const Objective& objectiv
   require_positive("local spacing step (m)", options.spacing_step);
   require_positive("local penetration step (m)", options.penetration_step);
   const std::size_t simulations_before = objective.simulations();
-  SearchSpace space(problem, [&](const DesignCase& c) {
-    const DesignCase one[] = {c};
-    return evaluate_cases(objective, one, cache, runner).front();
-  }, true);
+  SearchSpace space(
+      problem,
+      [&](const DesignCase& c) {
+        const DesignCase one[] = {c};
+        return evaluate_cases(objective, one, cache, runner).front();
+      },
+      true);
   StageReport report;
   report.fidelity = objective.fidelity().key();
   report.algorithm = "LN_COBYLA";

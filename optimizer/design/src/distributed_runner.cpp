@@ -46,7 +46,7 @@ CaseRunner distributed_runner(const distributed::RankGroup& ranks, int threads_p
                               std::function<void(const BatchProgress&)> progress) {
   require_in_range("threads", threads_per_rank, 1, 1024);
   return [&ranks, threads_per_rank, progress](const Objective& objective, std::span<const CanonicalCase> cases,
-                                               const CaseSink& sink) {
+                                              const CaseSink& sink) {
     // Every rank must be working on the same batch: rank 0's keys decide.
     std::string keys;
     for (const auto& c : cases) keys += c.key + "\n";

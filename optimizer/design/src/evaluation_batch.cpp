@@ -40,11 +40,12 @@ CaseRunner local_runner(int threads, std::function<void(const BatchProgress&)> p
     } else {
       tbb::task_arena outer(shape.concurrent);
       outer.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cases.size(), 1),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                            for (std::size_t i = r.begin(); i != r.end(); ++i) run_one(i);
-                          },
-                          tbb::simple_partitioner());
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, cases.size(), 1),
+            [&](const tbb::blocked_range<std::size_t>& r) {
+              for (std::size_t i = r.begin(); i != r.end(); ++i) run_one(i);
+            },
+            tbb::simple_partitioner());
       });
     }
     return results;

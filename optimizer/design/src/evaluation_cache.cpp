@@ -60,8 +60,8 @@ std::string force_history_csv(const std::vector<dem::ForceSample>& history) {
       << "pass,time_s,cutter_x_mm,normal_kN,rolling_kN,side_kN,broken_bonds,contacts,contact_dx_mm,contact_z_mm,"
          "spin_torque_kNm,spin_rad_s\n";
   for (const auto& s : history)
-    out << s.pass << ',' << s.time << ',' << s.cutter_x * 1e3 << ',' << s.normal / 1e3 << ',' << s.rolling / 1e3
-        << ',' << s.side / 1e3 << ',' << s.broken_bonds << ',' << s.contacts << ',' << s.contact_dx * 1e3 << ','
+    out << s.pass << ',' << s.time << ',' << s.cutter_x * 1e3 << ',' << s.normal / 1e3 << ',' << s.rolling / 1e3 << ','
+        << s.side / 1e3 << ',' << s.broken_bonds << ',' << s.contacts << ',' << s.contact_dx * 1e3 << ','
         << s.contact_z * 1e3 << ',' << s.spin_torque / 1e3 << ',' << s.spin << '\n';
   return out.str();
 }

@@ -1,7 +1,7 @@
 #include "tbmdem/design/fidelity.hpp"
 
-#include "tbmdem/scenes/cutting_presets.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
 
 namespace tbmdem::design {
 

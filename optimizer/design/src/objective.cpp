@@ -4,12 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include "tbmdem/design/cutting_scene_json.hpp"
-#include "tbmdem/scenes/cutting_presets.hpp"
-#include "tbmdem/scenes/material.hpp"
 #include "tbmdem/models/cutting_geometry.hpp"
 #include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/specific_energy.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/material.hpp"
 
 namespace tbmdem::design {
 
@@ -45,7 +45,8 @@ std::string code_version() { return std::string("tbmdem ") + TBMDEM_VERSION + " 
 
 double percent_difference(double value, double reference) { return 100.0 * (value - reference) / reference; }
 
-Objective::Objective(DesignInputs inputs, Fidelity fidelity) : inputs_(std::move(inputs)), fidelity_(std::move(fidelity)) {
+Objective::Objective(DesignInputs inputs, Fidelity fidelity)
+    : inputs_(std::move(inputs)), fidelity_(std::move(fidelity)) {
   inputs_.cutter.validate("cutter");
   if (fidelity_.is_dem()) {
     const dem::CuttingPreset& preset = dem::cutting_preset(fidelity_.preset);

@@ -60,7 +60,8 @@ RankGroup::RankGroup() {
   const int local = local_size_from_environment();
   local_size_ = local > 0 ? local : size_;
 #else
-  if (started_by_a_launcher() && std::getenv("OMPI_COMM_WORLD_RANK") && std::atoi(std::getenv("OMPI_COMM_WORLD_RANK")) == 0)
+  if (started_by_a_launcher() && std::getenv("OMPI_COMM_WORLD_RANK") &&
+      std::atoi(std::getenv("OMPI_COMM_WORLD_RANK")) == 0)
     std::fprintf(stderr, "tbm: this program was built without MPI: every rank runs the whole job on its own\n");
 #endif
 }

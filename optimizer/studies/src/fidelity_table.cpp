@@ -46,9 +46,7 @@ const FidelityRun& FidelityTable::reference() const {
   throw InputError("the fidelity table has no reference run: add one with knob \"reference\".");
 }
 
-std::size_t FidelityTable::seeds() const {
-  return std::size_t(std::count_if(runs_.begin(), runs_.end(), in_scatter));
-}
+std::size_t FidelityTable::seeds() const { return std::size_t(std::count_if(runs_.begin(), runs_.end(), in_scatter)); }
 
 void FidelityTable::finish() {
   const FidelityRun ref = reference();
@@ -113,8 +111,7 @@ void FidelityTable::find_allowances() {
 }
 
 bool FidelityTable::bounded() const {
-  return !scatter_.empty() &&
-         std::all_of(scatter_.begin(), scatter_.end(), [](double s) { return std::isfinite(s); });
+  return !scatter_.empty() && std::all_of(scatter_.begin(), scatter_.end(), [](double s) { return std::isfinite(s); });
 }
 
 std::string FidelityTable::csv() const {
@@ -257,9 +254,9 @@ std::string FidelityTable::gnuplot_script(const std::string& data_file, const st
 
 namespace tbmdem::dem {
 
-std::vector<FidelityRun> map_fidelity_runs(std::size_t count, const std::function<FidelityRun(std::size_t)>& run,
-                                           const FidelityRunMapper& map,
-                                           const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done) {
+std::vector<FidelityRun> map_fidelity_runs(
+    std::size_t count, const std::function<FidelityRun(std::size_t)>& run, const FidelityRunMapper& map,
+    const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done) {
   std::vector<FidelityRun> runs;
   if (map) {
     runs = map(count, run);

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "tbmdem/engine/cpu_time.hpp"
+#include "tbmdem/models/validation.hpp"
 #include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/scenes/specimen.hpp"
-#include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
 
@@ -28,9 +28,7 @@ void LabFidelityOptions::validate() const {
   require_in_range("study seeds", double(seeds), 1.0, 100.0);
 }
 
-FidelityTable make_lab_fidelity_table() {
-  return FidelityTable({"UCS", "BTS", "E", "nu"}, {"MPa", "MPa", "GPa", "-"});
-}
+FidelityTable make_lab_fidelity_table() { return FidelityTable({"UCS", "BTS", "E", "nu"}, {"MPa", "MPa", "GPa", "-"}); }
 
 FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidelityOptions& o, tbb::task_arena* arena,
                                      const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done,
@@ -60,7 +58,8 @@ FidelityTable run_lab_fidelity_study(const LabMaterial& material, const LabFidel
     s.options.strain_rate = e;
     settings.push_back(s);
   }
-  if (settings.size() != o.run_count()) throw std::logic_error("lab fidelity study: run_count() disagrees with its runs");
+  if (settings.size() != o.run_count())
+    throw std::logic_error("lab fidelity study: run_count() disagrees with its runs");
   FidelityTable table = make_lab_fidelity_table();
   auto run_one = [&](std::size_t k) {
     const double cpu0 = process_cpu_seconds();

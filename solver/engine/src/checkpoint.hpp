@@ -37,8 +37,7 @@ inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 /// checkpoint or the new one, never half of one). `scene_tag`: an opaque string of
 /// the scene (e.g. a hash of its canonical input) that read_checkpoint must match.
 /// Throws InputError naming the path when it cannot be written.
-void write_checkpoint(const Simulation& simulation, const std::filesystem::path& path,
-                      std::string_view scene_tag = {});
+void write_checkpoint(const Simulation& simulation, const std::filesystem::path& path, std::string_view scene_tag = {});
 
 /// Restores the state saved at `path` into `simulation` (see above). Throws
 /// InputError naming the path and what differs; `simulation` is then unchanged.

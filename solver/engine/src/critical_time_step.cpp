@@ -66,7 +66,8 @@ double estimate_critical_time_step(const ParticleArrays& p, const PairList& pair
     const double partners = std::max<double>(1.0, near[i]);
     double floor = partners * pair_eigenvalue(law.stiffness(r, 2.0 * r, false), inv_m, inv_m, r, r, inv_I, inv_I);
     for (const auto& b : boundaries)
-      floor += pair_eigenvalue(b->law().stiffness(r, r, false), inv_m, 0.0, r, 0.0, inv_I, 0.0) / double(boundaries.size());
+      floor +=
+          pair_eigenvalue(b->law().stiffness(r, r, false), inv_m, 0.0, r, 0.0, inv_I, 0.0) / double(boundaries.size());
     w2_max = std::max(w2_max, std::max(omega2[i], floor));
   }
   if (!(w2_max > 0.0)) return INFINITY;

@@ -155,7 +155,8 @@ std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pa
     while (a < cand.size() || b < b_end) {
       if (b < b_end && (a == cand.size() || pairs.j[b] < cand[a])) {
         // Old bonded pairs stay however far apart, unless a sphere was removed.
-        if (pairs.bonded[b] && p.motion[i] != removed && p.motion[pairs.j[b]] != removed) emit(pairs.j[b], std::int64_t(b));
+        if (pairs.bonded[b] && p.motion[i] != removed && p.motion[pairs.j[b]] != removed)
+          emit(pairs.j[b], std::int64_t(b));
         ++b;
       } else if (b < b_end && pairs.j[b] == cand[a]) {
         emit(cand[a], std::int64_t(b));
@@ -183,7 +184,8 @@ std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pa
   });
   const std::uint64_t total = prefix_sum(count);  // count now holds offsets
   if (total >= (std::uint64_t(1) << 31))
-    throw SimulationError("the pair list would hold " + std::to_string(total) + " pairs, more than the engine's 2^31 limit.");
+    throw SimulationError("the pair list would hold " + std::to_string(total) +
+                          " pairs, more than the engine's 2^31 limit.");
 
   PairList rebuilt;
   rebuilt.rotational = pairs.rotational;

@@ -71,8 +71,8 @@ std::vector<std::vector<double>*> PairList::state_arrays() {
 std::size_t PairList::bytes() const {
   std::size_t b = (i.capacity() + j.capacity() + slot.capacity() + group_slots.capacity()) * sizeof(std::uint32_t) +
                   bonded.capacity() + fresh.capacity() + broke.capacity();
-  for (auto* v : {&rest_length, &utx, &uty, &utz, &twist, &bendx, &bendy, &bendz, &stiffness, &damping, &fx, &fy,
-                  &fz, &sx, &sy, &sz, &mx, &my, &mz})
+  for (auto* v : {&rest_length, &utx, &uty, &utz, &twist, &bendx, &bendy, &bendz, &stiffness, &damping, &fx, &fy, &fz,
+                  &sx, &sy, &sz, &mx, &my, &mz})
     b += v->capacity() * sizeof(double);
   return b;
 }

@@ -26,9 +26,9 @@ void permute_one(V& v, const std::vector<std::uint32_t>& order) {
 }
 template <class F>
 void for_each_array(ParticleArrays& p, F&& f) {
-  for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz,
-                  &p.tx, &p.ty, &p.tz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia, &p.x_ref,
-                  &p.y_ref, &p.z_ref})
+  for (auto* v :
+       {&p.x,  &p.y,  &p.z,  &p.vx, &p.vy,     &p.vz,   &p.wx,       &p.wy,          &p.wz,    &p.fx,    &p.fy,
+        &p.fz, &p.tx, &p.ty, &p.tz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia, &p.x_ref, &p.y_ref, &p.z_ref})
     f(*v);
   f(p.id);
   f(p.motion);
@@ -47,8 +47,7 @@ void ParticleArrays::permute(const std::vector<std::uint32_t>& order) {
 
 std::size_t ParticleArrays::bytes() const {
   std::size_t total = 0;
-  for_each_array(const_cast<ParticleArrays&>(*this),
-                 [&total](auto& v) { total += v.capacity() * sizeof(v[0]); });
+  for_each_array(const_cast<ParticleArrays&>(*this), [&total](auto& v) { total += v.capacity() * sizeof(v[0]); });
   return total;
 }
 

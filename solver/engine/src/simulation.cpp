@@ -70,8 +70,7 @@ void for_chunks(const std::vector<std::uint32_t>& chunks, std::size_t grain, Bod
 // chunk's gather or integration ~1–2 µs on one core), well above TBB's cost per task.
 constexpr std::size_t kPairChunksPerTask = 2;
 constexpr std::size_t kParticleChunksPerTask = 4;
-static_assert(kPairBlock % kSleepChunk == 0 && kParticleBlock % kSleepChunk == 0,
-              "a sleep chunk lies in one block");
+static_assert(kPairBlock % kSleepChunk == 0 && kParticleBlock % kSleepChunk == 0, "a sleep chunk lies in one block");
 
 }  // namespace
 
@@ -91,8 +90,8 @@ void SimulationOptions::validate() const {
     throw InputError("safety_factor = " + format_number(safety_factor) +
                      " is not allowed: it must be in (0, 1], since a time step above the critical step diverges "
                      "(allow_unstable_time_step forces it, for stability tests).");
-  require_in_range("safety_factor", safety_factor, 0.0, allow_unstable_time_step ? kMaxForcedSafetyFactor : 1.0,
-                   false, true);
+  require_in_range("safety_factor", safety_factor, 0.0, allow_unstable_time_step ? kMaxForcedSafetyFactor : 1.0, false,
+                   true);
   for (int k = 0; k < 3; ++k) require_finite("gravity[" + std::to_string(k) + "] (m/s2)", gravity[k]);
   require_in_range("local_damping", local_damping, 0.0, 1.0, true, false);
   require_non_negative("skin (m)", skin);
@@ -154,9 +153,7 @@ Boundary& Simulation::add_boundary(std::unique_ptr<Boundary> boundary) {
   return *boundaries_.back();
 }
 
-std::size_t Simulation::bond_pairs_within(double range_factor) {
-  return bond_pairs_filtered(range_factor, {});
-}
+std::size_t Simulation::bond_pairs_within(double range_factor) { return bond_pairs_filtered(range_factor, {}); }
 
 std::size_t Simulation::bond_pairs_filtered(double range_factor,
                                             const std::function<bool(std::uint32_t, std::uint32_t)>& accept) {
@@ -230,10 +227,9 @@ void Simulation::initialize() {
   rebuild_lists(true);
   if (options_.time_step > 0.0) {
     if (options_.time_step > dt_critical_ && !options_.allow_unstable_time_step)
-      throw InputError("time_step = " + format_number(options_.time_step) +
-                       " s is above the critical time step " + format_number(dt_critical_) +
-                       " s estimated from the stiffest sphere: it must be at most " + format_number(dt_critical_) +
-                       " s.");
+      throw InputError("time_step = " + format_number(options_.time_step) + " s is above the critical time step " +
+                       format_number(dt_critical_) + " s estimated from the stiffest sphere: it must be at most " +
+                       format_number(dt_critical_) + " s.");
     dt_ = options_.time_step;
   } else {
     if (!std::isfinite(dt_critical_))
@@ -483,7 +479,7 @@ void Simulation::gather() {
         ptz[i] = r * sz;
       }
       if (!moments) continue;
-      // Bond moments: +M on i, −M on j, summed in the same slot order.
+        // Bond moments: +M on i, −M on j, summed in the same slot order.
 #pragma omp simd
       for (std::size_t i = g; i < g_end; ++i) {
         const std::uint32_t* s = slot + i * K;
@@ -507,9 +503,8 @@ void Simulation::gather() {
   } else {
     // Sleeping, fixed and removed spheres are not integrated: their sums can wait (a
     // fixed sphere's reported reaction is then that of its last awake step).
-    for_chunks(awake_particle_chunks_, kParticleChunksPerTask, [&](std::size_t c) {
-      gather_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk));
-    });
+    for_chunks(awake_particle_chunks_, kParticleChunksPerTask,
+               [&](std::size_t c) { gather_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk)); });
   }
   // Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
   const auto& bp = boundary_pairs_;
@@ -539,7 +534,8 @@ void Simulation::breakage(const StepContext& context) {
       double ut_bond[3] = {pr.utx[q], pr.uty[q], pr.utz[q]};
       double ut_contact[3] = {pr.utx[q], pr.uty[q], pr.utz[q]};
       double rotation[4] = {0.0, 0.0, 0.0, 0.0};
-      if (pr.rotational) rotation[0] = pr.twist[q], rotation[1] = pr.bendx[q], rotation[2] = pr.bendy[q], rotation[3] = pr.bendz[q];
+      if (pr.rotational)
+        rotation[0] = pr.twist[q], rotation[1] = pr.bendx[q], rotation[2] = pr.bendy[q], rotation[3] = pr.bendz[q];
       double no_rotation[4] = {0.0, 0.0, 0.0, 0.0};
       const double e_bond = law_->respond(in, true, pr.rest_length[q], ut_bond, rotation, 0.0).elastic_energy;
       const double e_contact = law_->respond(in, false, 0.0, ut_contact, no_rotation, 0.0).elastic_energy;
@@ -614,8 +610,8 @@ void Simulation::integrate(bool measure_energy) {
         p.x[i] += dt * p.vx[i];  // eq. 9
         p.y[i] += dt * p.vy[i];
         p.z[i] += dt * p.vz[i];
-        if (limited && (p.x[i] < lo.x() || p.x[i] > hi.x() || p.y[i] < lo.y() || p.y[i] > hi.y() ||
-                        p.z[i] < lo.z() || p.z[i] > hi.z())) {
+        if (limited && (p.x[i] < lo.x() || p.x[i] > hi.x() || p.y[i] < lo.y() || p.y[i] > hi.y() || p.z[i] < lo.z() ||
+                        p.z[i] > hi.z())) {
           // Ejected: removed from the scene at the next list rebuild (now); its
           // kinetic energy is booked as gone.
           s.ejected_kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
@@ -626,8 +622,8 @@ void Simulation::integrate(bool measure_energy) {
         }
       } else if (motion == Motion::Prescribed) {
         // The agent holding the velocity does work −F·v on the rest of the system.
-        s.prescribed_power -= p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i] +
-                              p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
+        s.prescribed_power -= p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i] + p.tx[i] * p.wx[i] +
+                              p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
         if (measure_energy) {
           const double m = p.mass[i];
           s.kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
@@ -649,11 +645,11 @@ void Simulation::integrate(bool measure_energy) {
   const bool skip = options_.sleep.enabled && !dormant_particle_chunk_.empty();
   std::vector<Sums> sums(skip ? dormant_particle_chunk_.size() : blocks);
   if (!skip) {
-    for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t b, std::size_t e) { sums[blk] = integrate_range(b, e); });
+    for_blocks(n, kParticleBlock,
+               [&](std::size_t blk, std::size_t b, std::size_t e) { sums[blk] = integrate_range(b, e); });
   } else {
-    for_chunks(awake_particle_chunks_, kParticleChunksPerTask, [&](std::size_t c) {
-      sums[c] = integrate_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk));
-    });
+    for_chunks(awake_particle_chunks_, kParticleChunksPerTask,
+               [&](std::size_t c) { sums[c] = integrate_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk)); });
   }
   Sums total;
   for (const auto& s : sums) {
@@ -714,8 +710,8 @@ void Simulation::check_divergence() const {
   {  // where it is and what it touches, to find the cause
     const std::uint32_t i = slot_of_sphere_[sphere];
     m << " (at " << format_number(p.x[i]) << ", " << format_number(p.y[i]) << ", " << format_number(p.z[i])
-      << " m, from " << format_number(p.x[i] - dt_ * p.vx[i]) << ", " << format_number(p.y[i] - dt_ * p.vy[i])
-      << ", " << format_number(p.z[i] - dt_ * p.vz[i]) << " m; force on it "
+      << " m, from " << format_number(p.x[i] - dt_ * p.vx[i]) << ", " << format_number(p.y[i] - dt_ * p.vy[i]) << ", "
+      << format_number(p.z[i] - dt_ * p.vz[i]) << " m; force on it "
       << format_number(std::sqrt(p.fx[i] * p.fx[i] + p.fy[i] * p.fy[i] + p.fz[i] * p.fz[i])) << " N";
     for (std::size_t q = 0; q < boundary_pairs_.size(); ++q)
       if (boundary_pairs_.particle[q] == i)
@@ -766,7 +762,8 @@ void Simulation::update_sleep(bool decide) {
         if (p.motion[i] != free) continue;
         const Eigen::Vector3d c(p.x[i], p.y[i], p.z[i]);
         bool near = false;
-        for (const auto& b : boundaries_) near = near || (b->wakes_sleepers() && b->may_touch(c, p.radius[i], so.wake_distance));
+        for (const auto& b : boundaries_)
+          near = near || (b->wakes_sleepers() && b->may_touch(c, p.radius[i], so.wake_distance));
         if (p.asleep[i]) {
           bool woken = near;
           for (std::uint32_t k = 0; k < K && !woken; ++k) {
@@ -781,8 +778,9 @@ void Simulation::update_sleep(bool decide) {
           const std::uint16_t calm = still ? std::uint16_t(std::min<std::size_t>(p.calm[i] + 1u, 60000u)) : 0;
           next[i] = calm >= so.calm_checks ? 1 : 0;
           p.calm[i] = next[i] ? 0 : calm;
-          if (next[i]) stopped[blk] += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
-                                       0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+          if (next[i])
+            stopped[blk] += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                            0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
         }
       }
     });
@@ -849,14 +847,16 @@ double Simulation::mass(std::size_t s) const { return particles_.mass[slot(s)]; 
 Motion Simulation::motion(std::size_t s) const { return Motion(particles_.motion[slot(s)]); }
 
 void Simulation::set_velocity(std::size_t s, const Eigen::Vector3d& v) {
-  for (int k = 0; k < 3; ++k) require_finite("sphere " + std::to_string(s) + " velocity[" + std::to_string(k) + "] (m/s)", v[k]);
+  for (int k = 0; k < 3; ++k)
+    require_finite("sphere " + std::to_string(s) + " velocity[" + std::to_string(k) + "] (m/s)", v[k]);
   const auto k = slot(s);
   particles_.vx[k] = v.x();
   particles_.vy[k] = v.y();
   particles_.vz[k] = v.z();
 }
 void Simulation::set_spin(std::size_t s, const Eigen::Vector3d& w) {
-  for (int k = 0; k < 3; ++k) require_finite("sphere " + std::to_string(s) + " spin[" + std::to_string(k) + "] (rad/s)", w[k]);
+  for (int k = 0; k < 3; ++k)
+    require_finite("sphere " + std::to_string(s) + " spin[" + std::to_string(k) + "] (rad/s)", w[k]);
   const auto k = slot(s);
   particles_.wx[k] = w.x();
   particles_.wy[k] = w.y();

@@ -138,8 +138,7 @@ class Reader {
     apply();
   }
   void finish() const {
-    if (at_ != size_)
-      refuse_malformed("payload has " + std::to_string(size_ - at_) + " bytes beyond its last field");
+    if (at_ != size_) refuse_malformed("payload has " + std::to_string(size_ - at_) + " bytes beyond its last field");
   }
 
  private:
@@ -279,8 +278,8 @@ struct SimulationCheckpoint {
     ar(rotational);
     if (rotational != pr.rotational)
       throw InputError(std::string("the checkpoint's pairs ") + (rotational ? "carry" : "carry no") +
-                       " bond moments but the simulation's law " + s.law_->name() + (rotational ? " has none" : " has them") +
-                       ": it belongs to another scene.");
+                       " bond moments but the simulation's law " + s.law_->name() +
+                       (rotational ? " has none" : " has them") + ": it belongs to another scene.");
     if (rotational) {
       ar.array(pr.twist, pairs);
       ar.array(pr.bendx, pairs);
@@ -497,9 +496,9 @@ struct SimulationCheckpoint {
     for (std::size_t k = 0; k < p.size(); ++k) {
       const std::uint32_t u = p.id[k];
       const auto differs = [&](const char* what, double saved, double own, const char* unit) {
-        throw InputError("the checkpoint's sphere " + std::to_string(u) + " has " + what + " " +
-                         format_number(saved) + " " + unit + " but the simulation's has " + format_number(own) +
-                         " " + unit + ": the checkpoint belongs to another scene.");
+        throw InputError("the checkpoint's sphere " + std::to_string(u) + " has " + what + " " + format_number(saved) +
+                         " " + unit + " but the simulation's has " + format_number(own) + " " + unit +
+                         ": the checkpoint belongs to another scene.");
       };
       if (!(p.radius[k] == before.radius[u])) differs("radius", p.radius[k], before.radius[u], "m");
       if (!(p.mass[k] == before.mass[u])) differs("mass", p.mass[k], before.mass[u], "kg");
@@ -519,8 +518,9 @@ struct SimulationCheckpoint {
     if (!fill(in, bytes, kByteOrderAt)) throw InputError("the checkpoint is truncated: it ends inside its header.");
     const auto version = get<std::uint32_t>(bytes, kVersionAt);
     if (version != kCheckpointFormatVersion)
-      throw InputError("the checkpoint has format version " + std::to_string(version) + " but this build reads version " +
-                       std::to_string(kCheckpointFormatVersion) + ": it must be written again by this build.");
+      throw InputError("the checkpoint has format version " + std::to_string(version) +
+                       " but this build reads version " + std::to_string(kCheckpointFormatVersion) +
+                       ": it must be written again by this build.");
     if (!fill(in, bytes, kTagAt)) throw InputError("the checkpoint is truncated: it ends inside its header.");
     if (get<std::uint32_t>(bytes, kByteOrderAt) != kByteOrderMark)
       throw InputError("the checkpoint was written with another byte order or is damaged: it cannot be read here.");

@@ -28,13 +28,20 @@ constexpr const char* kByteOrder = std::endian::native == std::endian::little ? 
 
 template <class T>
 constexpr const char* vtk_type() {
-  if constexpr (std::is_same_v<T, double>) return "Float64";
-  else if constexpr (std::is_same_v<T, std::int32_t>) return "Int32";
-  else if constexpr (std::is_same_v<T, std::int64_t>) return "Int64";
-  else if constexpr (std::is_same_v<T, std::uint8_t>) return "UInt8";
-  else if constexpr (std::is_same_v<T, std::uint32_t>) return "UInt32";
-  else if constexpr (std::is_same_v<T, std::uint64_t>) return "UInt64";
-  else static_assert(sizeof(T) == 0, "no VTK name for this type");
+  if constexpr (std::is_same_v<T, double>)
+    return "Float64";
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return "Int32";
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return "Int64";
+  else if constexpr (std::is_same_v<T, std::uint8_t>)
+    return "UInt8";
+  else if constexpr (std::is_same_v<T, std::uint32_t>)
+    return "UInt32";
+  else if constexpr (std::is_same_v<T, std::uint64_t>)
+    return "UInt64";
+  else
+    static_assert(sizeof(T) == 0, "no VTK name for this type");
 }
 
 /// Shortest decimal text that reads back to the same double.
@@ -49,12 +56,23 @@ std::string xml_escaped(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -87,9 +105,9 @@ class PolyDataFile {
   /// connectivity and offsets, Int32 when they fit, else Int64.
   void add_cells(Section section, const std::vector<std::int64_t>& connectivity,
                  const std::vector<std::int64_t>& offsets) {
-    const std::int64_t largest = std::max(connectivity.empty() ? 0 : *std::max_element(connectivity.begin(),
-                                                                                         connectivity.end()),
-                                          offsets.empty() ? 0 : offsets.back());
+    const std::int64_t largest =
+        std::max(connectivity.empty() ? 0 : *std::max_element(connectivity.begin(), connectivity.end()),
+                 offsets.empty() ? 0 : offsets.back());
     if (largest <= std::numeric_limits<std::int32_t>::max()) {
       add(section, "connectivity", 1, std::vector<std::int32_t>(connectivity.begin(), connectivity.end()));
       add(section, "offsets", 1, std::vector<std::int32_t>(offsets.begin(), offsets.end()));
@@ -131,17 +149,20 @@ class PolyDataFile {
  private:
   std::string& text(Section s) {
     switch (s) {
-      case Section::Field: return field_;
-      case Section::Point: return point_;
-      case Section::Points: return points_;
-      case Section::Verts: return verts_;
-      case Section::Polys: break;
+      case Section::Field:
+        return field_;
+      case Section::Point:
+        return point_;
+      case Section::Points:
+        return points_;
+      case Section::Verts:
+        return verts_;
+      case Section::Polys:
+        break;
     }
     return polys_;
   }
-  void append_bytes(const void* data, std::size_t bytes) {
-    blob_.append(static_cast<const char*>(data), bytes);
-  }
+  void append_bytes(const void* data, std::size_t bytes) { blob_.append(static_cast<const char*>(data), bytes); }
 
   std::string field_, point_, points_, verts_, polys_;
   std::string blob_;
@@ -191,7 +212,7 @@ std::vector<std::vector<ProfileSample>> profile_polylines(const DiscCutterProfil
     }
     fillet.push_back({rB, zB, s, c});
   }
-  const std::vector<ProfileSample> flank{{rB, zB, s, c}, {rD, zD, s, c}};  // B → D
+  const std::vector<ProfileSample> flank{{rB, zB, s, c}, {rD, zD, s, c}};          // B → D
   const std::vector<ProfileSample> side{{rD, zD, 0.0, 1.0}, {0.0, zD, 0.0, 1.0}};  // D → axle
 
   std::vector<std::vector<ProfileSample>> pieces;
@@ -206,7 +227,8 @@ std::vector<std::vector<ProfileSample>> profile_polylines(const DiscCutterProfil
   pieces.push_back(mirrored_reversed(side));
   pieces.push_back(mirrored_reversed(flank));
   if (!fillet.empty()) pieces.push_back(mirrored_reversed(fillet));
-  if (zc > 0.0) pieces.push_back({{R, -zc, 1.0, 0.0}, {R, 0.0, 1.0, 0.0}, {R, zc, 1.0, 0.0}});  // through the lowest point
+  if (zc > 0.0)
+    pieces.push_back({{R, -zc, 1.0, 0.0}, {R, 0.0, 1.0, 0.0}, {R, zc, 1.0, 0.0}});  // through the lowest point
   if (!fillet.empty()) pieces.push_back(fillet);
   pieces.push_back(flank);
   pieces.push_back(side);
@@ -279,8 +301,8 @@ void write_particles_vtk(const fs::path& path, const Simulation& sim, const Part
     const std::uint32_t had = reference.initial_bonds[i], lost = broken[i];
     if (lost > had)
       throw InputError("the particle VTK file " + path.string() + " cannot be written: sphere " + std::to_string(i) +
-                       " lost " + std::to_string(lost) + " bonds but its reference has only " +
-                       std::to_string(had) + " (capture the reference after the bonds are made).");
+                       " lost " + std::to_string(lost) + " bonds but its reference has only " + std::to_string(had) +
+                       " (capture the reference after the bonds are made).");
     damage[i] = had > 0 ? double(lost) / double(had) : 0.0;
     broken_count[i] = std::int32_t(lost);
     initial_count[i] = std::int32_t(had);
@@ -390,9 +412,7 @@ void write_cutter_vtk(const fs::path& path, const DiscCutterTool& cutter, const 
       const std::size_t count = line[i].rho > 0.0 ? N : 1;
       for (std::size_t k = 0; k < count; ++k) add_vertex(line[i], two_pi * double(k) / double(N));
     }
-    auto vertex = [&](std::size_t i, std::size_t k) {
-      return base[i] + (line[i].rho > 0.0 ? std::int64_t(k % N) : 0);
-    };
+    auto vertex = [&](std::size_t i, std::size_t k) { return base[i] + (line[i].rho > 0.0 ? std::int64_t(k % N) : 0); };
     for (std::size_t i = 0; i + 1 < line.size(); ++i) {
       for (std::size_t k = 0; k < N; ++k) {
         // a = (i, φ_k), b = (i+1, φ_k), c = (i+1, φ_k+1), d = (i, φ_k+1). Walking the

@@ -74,7 +74,8 @@ class ParameterReader {
     for (const auto& [key, value] : p_) {
       bool known = false;
       for (const auto& u : used_) known = known || u == key;
-      if (!known) throw InputError("contact law " + law_ + " has no parameter " + key + " (value " + format_number(value) + ").");
+      if (!known)
+        throw InputError("contact law " + law_ + " has no parameter " + key + " (value " + format_number(value) + ").");
     }
   }
 
@@ -116,9 +117,12 @@ const std::map<std::string, Factory>& registry() {
       {"parallel-bond",
        [](const LawParameters& p) {
          ParameterReader r("parallel-bond", p);
-         ParallelBond bond{r.get("youngs_modulus_Pa"),      r.get("stiffness_ratio"),
-                           r.get("tensile_strength_Pa"),    r.get("shear_strength_Pa"),
-                           r.get_or("bond_friction_coefficient", 0.0), r.get_or("bond_radius_factor", 1.0),
+         ParallelBond bond{r.get("youngs_modulus_Pa"),
+                           r.get("stiffness_ratio"),
+                           r.get("tensile_strength_Pa"),
+                           r.get("shear_strength_Pa"),
+                           r.get_or("bond_friction_coefficient", 0.0),
+                           r.get_or("bond_radius_factor", 1.0),
                            r.get_or("bond_moment_factor", 1.0)};
          CoulombContact contact = read_contact(r, bond.youngs_modulus, bond.stiffness_ratio);
          contact.rolling_friction = r.get_or("rolling_friction", 0.0);  // its pairs keep a rotation state

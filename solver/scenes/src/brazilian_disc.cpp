@@ -13,7 +13,7 @@ namespace {
 constexpr double kLocalCrushing = 0.01;   // jaw breaks before the central crack, at most this share of bonds
 constexpr double kCentralZone = 0.5;      // the central zone: within half a radius of the centre along the load
 constexpr double kJawRadiusFactor = 1.5;  // ISRM: jaw radius of curvature 1.5 × the disc radius
-}
+}  // namespace
 
 void BrazilianTestOptions::validate() const {
   shape.validate();
@@ -37,7 +37,10 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
   // The disc's axis is y; the jaws load it along z. Moulded, so that the jaws meet a
   // smooth rim on a clean arc (a cored rim's protruding spheres load it off-centre).
   auto pack = [&] { disc = make_cylinder_specimen(material.assembly, o.shape, o.seed, 1, SpecimenMaking::Moulded); };
-  if (arena) arena->execute(pack); else pack();
+  if (arena)
+    arena->execute(pack);
+  else
+    pack();
   const std::vector<SphereSpec> spheres = make_spheres(disc.packing, material.assembly.density);
 
   PlatenLoadingOptions loading = o.loading;
@@ -85,7 +88,8 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
     return (szz * xu - sxz * zu) / det;
   };
   std::vector<double> unit_ix(spheres.size()), unit_iz(spheres.size());
-  for (auto k : gauge) elastic.unit_displacement_integrals(spheres[k].position.x(), spheres[k].position.z(), unit_ix[k], unit_iz[k]);
+  for (auto k : gauge)
+    elastic.unit_displacement_integrals(spheres[k].position.x(), spheres[k].position.z(), unit_ix[k], unit_iz[k]);
   const double h_x = fit_b([&](std::size_t k) { return unit_ix[k]; });
   const double h_z = fit_b([&](std::size_t k) { return unit_iz[k]; });
   auto gauge_reading = [&](const Simulation& sim) {

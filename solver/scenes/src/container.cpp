@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tbmdem/engine/pair_kinematics.hpp"
 #include "random.hpp"
+#include "tbmdem/engine/pair_kinematics.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {

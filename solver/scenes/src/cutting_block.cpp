@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tbmdem/scenes/container.hpp"
-#include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/tools/disc_cutter_tool.hpp"
-#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/engine/neighbour_search.hpp"
-#include "tbmdem/scenes/packing.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/container.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
+#include "tbmdem/scenes/packing.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 
 namespace tbmdem::dem {
 
@@ -20,7 +20,7 @@ constexpr double kClearance = 2.0;            // mean radii between the cutter a
 constexpr double kSleepSpeedFraction = 2e-3;  // at rest: slower than 0.2 % of the cutter speed
 constexpr double kWakeChords = 1.0;           // spheres within one contact chord of the cutter stay awake
 constexpr double kEjectionMargin = 0.25;      // spheres beyond R/4 of the block (54 mm for a 17-inch disc) are ejected
-constexpr double kZoneTolerance = 0.05;       // a sphere's local mean radius within 5 % of fine/coarse counts as that zone
+constexpr double kZoneTolerance = 0.05;  // a sphere's local mean radius within 5 % of fine/coarse counts as that zone
 constexpr double kDefaultBandDepthFactor = 3.0;  // graded band: 3 p below the top face ...
 constexpr double kDefaultBandSideFactor = 1.0;   // ... and p beyond each outer groove edge
 
@@ -274,10 +274,9 @@ BlockAtRest run_block_at_rest(const LabMaterial& material, const models::DiscCut
   // The cutter, parked high above the block: the same boundary (and so the same time
   // step) as in the cut, touching nothing.
   const DiscCutterProfile profile = DiscCutterTool::profile_from(cutter);
-  sim.add_boundary(std::make_unique<DiscCutterTool>("cutter", make_cutter_contact_law(material, o),
-                                                    Eigen::Vector3d(0.5 * block.geometry.length, block.geometry.first_cut_y,
-                                                                    4.0 * profile.max_radius()),
-                                                    profile));
+  sim.add_boundary(std::make_unique<DiscCutterTool>(
+      "cutter", make_cutter_contact_law(material, o),
+      Eigen::Vector3d(0.5 * block.geometry.length, block.geometry.first_cut_y, 4.0 * profile.max_radius()), profile));
   const PassTravel travel = cutting_pass_travel(cutter, o, block);
   const int passes = o.second_pass ? 2 : 1;
   r.simulated_seconds = seconds > 0.0 ? seconds : passes * (travel.end - travel.start) / o.speed;

@@ -1,10 +1,9 @@
 #include "tbmdem/scenes/cutting_presets.hpp"
 
+#include "tbmdem/models/validation.hpp"
 #include "tbmdem/scenes/cutting_speed.hpp"
 #include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/scenes/packing.hpp"
-
-#include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
 

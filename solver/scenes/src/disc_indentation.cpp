@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "tbmdem/models/validation.hpp"
 #include "tbmdem/scenes/cutting_block.hpp"
 #include "tbmdem/tools/disc_cutter_tool.hpp"
-#include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
 
@@ -42,9 +42,9 @@ DiscIndentationResult run_disc_indentation(const LabMaterial& material, const mo
 
     // The disc upright over the first groove's line at mid-length, its rim clear of every cap.
     const double start = block.highest_cap + kStartClearance * block.surface_radius;
-    auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(std::make_unique<DiscCutterTool>(
-        "cutter", make_cutter_contact_law(material, scene), Eigen::Vector3d(0.5 * g.length, g.first_cut_y, R + start),
-        profile)));
+    auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(
+        std::make_unique<DiscCutterTool>("cutter", make_cutter_contact_law(material, scene),
+                                         Eigen::Vector3d(0.5 * g.length, g.first_cut_y, R + start), profile)));
     tool.set_velocity(Eigen::Vector3d(0, 0, -o.speed));
 
     std::size_t since_progress = 0;

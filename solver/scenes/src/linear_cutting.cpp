@@ -10,19 +10,19 @@
 #include <sstream>
 #include <type_traits>
 
-#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/engine/cpu_time.hpp"
+#include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/atomic_write.hpp"
-#include "tbmdem/tools/disc_cutter_tool.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 
 namespace tbmdem::dem {
 
 namespace {
 using Clock = std::chrono::steady_clock;
 
-constexpr double kDefaultSideMargin = 0.04;   // m, at least, beyond each outer groove edge
-constexpr double kDefaultDepthFactor = 5.0;   // default margin below the cut: 5 p ...
+constexpr double kDefaultSideMargin = 0.04;  // m, at least, beyond each outer groove edge
+constexpr double kDefaultDepthFactor = 5.0;  // default margin below the cut: 5 p ...
 // ... but at least 45 mm. The edge-effect check at the paper's case (2.7 mm spheres,
 // S 80 / p 6 mm, docs/studies/2026-12-12-cut-shortcuts/README.md): with 30 mm (the old max(5p, 25 mm)) the fixed
 // base props the cut, relieved F_N +14 % against the paper's 0.4 x 0.2 x 0.05 m block;
@@ -52,7 +52,8 @@ struct CuttingState {
 };
 
 constexpr char kCutCheckpointMagic[8] = {'T', 'B', 'M', 'C', 'U', 'T', 'C', 'K'};
-constexpr std::uint32_t kCutCheckpointVersion = 4;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent; 3: CPU time; 4: free disc, damage outside the band
+constexpr std::uint32_t kCutCheckpointVersion = 4;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent; 3:
+                                                    // CPU time; 4: free disc, damage outside the band
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -140,7 +141,8 @@ void read_cutting_checkpoint(const std::filesystem::path& file, const std::strin
                      ", so it cannot be resumed; delete it to start the cut again.");
   std::uint64_t engine_size = 0;
   get(bytes, at, engine_size, name);
-  if (at + engine_size > bytes.size()) throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
+  if (at + engine_size > bytes.size())
+    throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
   std::istringstream engine(bytes.substr(at, engine_size), std::ios::binary);
   at += engine_size;
   CuttingState s;
@@ -403,10 +405,9 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
         spin /= double(o.sample_every);
         const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
         const BondCounts b = sim.bond_counts();
-        state.history.push_back({pass, sim.time(),
-                                 tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() * double(o.sample_every),
-                                 force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z(),
-                                 spin_torque, spin});
+        state.history.push_back(
+            {pass, sim.time(), tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() * double(o.sample_every),
+             force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z(), spin_torque, spin});
         since_progress += o.sample_every;
         if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= state.next_frame) {
           o.frame(sim, tool, pass);
@@ -416,7 +417,8 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
           since_progress = 0;
           const double done = (tool.lowest_point().x() - x_start) / (x_end - x_start);
           const double pass_wall = state.pass_wall + seconds_since(pass_clock);
-          const double eta = done > 0.0 ? pass_wall * (1.0 - done) / done + (pass < passes ? pass_wall / done : 0.0) : 0.0;
+          const double eta =
+              done > 0.0 ? pass_wall * (1.0 - done) / done + (pass < passes ? pass_wall / done : 0.0) : 0.0;
           progress({pass, tool.lowest_point().x(), x_end, sim.time(), state.wall + seconds_since(t0), eta,
                     std::size_t(sim.step())});
         }

@@ -6,15 +6,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-#include <cstdio>
-#include <cstdlib>
 
+#include "random.hpp"
 #include "tbmdem/engine/neighbour_search.hpp"
 #include "tbmdem/engine/pair_kinematics.hpp"
-#include "random.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
@@ -47,7 +47,7 @@ constexpr double kGrowMaxOverlap = 1e-2;     // ... and the largest overlap / ra
 constexpr std::size_t kJamSweeps = 1000;     // sweeps without growth: the packing is jammed
 constexpr std::size_t kFinalSweeps = 2000;   // final relaxation at full size, at most
 constexpr double kSkinFraction = 0.4;        // list skin, fraction of the scaled mean radius
-constexpr double kMomentum = 0.8;  // heavy-ball factor of the previous displacement
+constexpr double kMomentum = 0.8;            // heavy-ball factor of the previous displacement
 
 template <class Body>
 void for_blocks(std::size_t n, Body&& body) {
@@ -143,8 +143,9 @@ Packing generate_packing(const Container& container, const PackingOptions& o) {
       const Eigen::Vector3d c = container.sample(random);
       const double local = o.field.mean_at(c);
       if (!(local >= o.field.smallest * (1.0 - 1e-9) && local <= o.field.largest * (1.0 + 1e-9)))
-        throw InputError("the radius field gives " + format_number(local) + " m inside the container: it must stay in [" +
-                         format_number(o.field.smallest) + ", " + format_number(o.field.largest) + "] m.");
+        throw InputError("the radius field gives " + format_number(local) +
+                         " m inside the container: it must stay in [" + format_number(o.field.smallest) + ", " +
+                         format_number(o.field.largest) + "] m.");
       const double keep = std::pow(o.field.smallest / local, 3);
       if (random.uniform(0.0, 1.0) >= keep) continue;
       const double r = local * (1.0 + spread * random.uniform(-1.0, 1.0));
@@ -251,7 +252,9 @@ Packing generate_packing(const Container& container, const PackingOptions& o) {
       jammed = true;
       stall = 0;
     }
-    if (std::getenv("TBMDEM_PACKING_TRACE") && sweeps % 50 == 0) std::fprintf(stderr, "sweep %zu scale %.5f growth %d worst %.3e mean %.3e n %zu stall %zu\n", sweeps, scale, int(jammed), worst, mean, overlap_count, stall);
+    if (std::getenv("TBMDEM_PACKING_TRACE") && sweeps % 50 == 0)
+      std::fprintf(stderr, "sweep %zu scale %.5f growth %d worst %.3e mean %.3e n %zu stall %zu\n", sweeps, scale,
+                   int(jammed), worst, mean, overlap_count, stall);
     if (2.0 * max_disp + (scale - built_scale) * 2.0 * r_largest > skin) rebuild();
   }
 
@@ -352,8 +355,8 @@ void write_packing(const Packing& packing, const std::string& path) {
   {
     std::ofstream out(temporary);
     if (!out) throw InputError("packing file " + path + " cannot be written.");
-    out << "# tbmdem packing: " << packing.size() << " spheres, " << packing.container
-        << ", porosity " << packing.porosity << "\n# x y z r (m)\n";
+    out << "# tbmdem packing: " << packing.size() << " spheres, " << packing.container << ", porosity "
+        << packing.porosity << "\n# x y z r (m)\n";
     out << std::setprecision(17);
     for (std::size_t i = 0; i < packing.size(); ++i)
       out << packing.centres[i].x() << ' ' << packing.centres[i].y() << ' ' << packing.centres[i].z() << ' '

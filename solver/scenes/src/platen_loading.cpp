@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "curved_jaw.hpp"
 #include "tbmdem/engine/contact_law_model.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
-#include "curved_jaw.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
@@ -42,8 +42,7 @@ void PlatenLoadingOptions::validate() const {
 
 PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, const LabMaterial& material,
                                        const PlatenLoadingOptions& o,
-                                       const std::function<Gauges(const Simulation&)>& gauges,
-                                       tbb::task_arena* arena) {
+                                       const std::function<Gauges(const Simulation&)>& gauges, tbb::task_arena* arena) {
   material.validate();
   o.validate();
   const auto t0 = std::chrono::steady_clock::now();

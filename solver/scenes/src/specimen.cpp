@@ -46,7 +46,8 @@ Specimen make_cylinder_specimen(const SphereAssembly& assembly, const SpecimenSh
   // cylinder is cut. A cylindrical container would leave a looser, softer layer of
   // spheres along the mantle, which the rock does not have.
   const double margin = kCoringMargin * assembly.radii.mean;
-  Eigen::Vector3d lower = Eigen::Vector3d::Constant(-radius - margin), upper = Eigen::Vector3d::Constant(radius + margin);
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(-radius - margin),
+                  upper = Eigen::Vector3d::Constant(radius + margin);
   lower[axis] = 0.0;
   upper[axis] = s.length;
   const Packing slab = generate_packing(BoxContainer(lower, upper), options);

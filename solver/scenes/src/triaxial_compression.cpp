@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "tbmdem/scenes/uniaxial_compression.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/uniaxial_compression.hpp"
 
 namespace tbmdem::dem {
 
@@ -72,8 +72,7 @@ class TriaxialCell {
       Boundary& wall = high ? *axes_[k].high : *axes_[k].low;
       const double error = wall_stress(k, high) - target;
       const double contacts = double(std::max<std::size_t>(wall.loads().contacts, 1));
-      const double outward =
-          std::clamp(gain_ * face_area(k) * error / (k_n_ * contacts * dt), -max_speed_, max_speed_);
+      const double outward = std::clamp(gain_ * face_area(k) * error / (k_n_ * contacts * dt), -max_speed_, max_speed_);
       Eigen::Vector3d v = Eigen::Vector3d::Zero();
       v[k] = high ? outward : -outward;
       wall.set_velocity(v);
@@ -145,8 +144,8 @@ TriaxialTestResult run_triaxial_test(const LabMaterial& material, const Triaxial
         settled = within ? settled + 1 : 0;
         if (sim.step() > kMaxConsolidationSteps)
           throw SimulationError("the triaxial cell did not bring the specimen to the confining stress of " +
-                                mpa(sigma3) + " within " +
-                                std::to_string(kMaxConsolidationSteps) + " steps: lower the servo gain.");
+                                mpa(sigma3) + " within " + std::to_string(kMaxConsolidationSteps) +
+                                " steps: lower the servo gain.");
       }
     }
     r.consolidation_steps = sim.step();

@@ -8,7 +8,7 @@
 namespace tbmdem::dem {
 
 namespace {
-constexpr double kModulusWindowLow = 0.4;   // E and ν are fitted over 40–60 % of the peak
+constexpr double kModulusWindowLow = 0.4;  // E and ν are fitted over 40–60 % of the peak
 constexpr double kModulusWindowHigh = 0.6;
 constexpr double kCutLayer = 0.5;  // mean radii of the cored mantle that bear no load
 }  // namespace
@@ -18,8 +18,8 @@ void UniaxialTestOptions::validate() const {
   loading.validate();
 }
 
-double slope_in_stress_window(const std::vector<StressStrainPoint>& curve, std::size_t peak_index, double lo,
-                              double hi, bool lateral) {
+double slope_in_stress_window(const std::vector<StressStrainPoint>& curve, std::size_t peak_index, double lo, double hi,
+                              bool lateral) {
   const double peak = curve.at(peak_index).axial_stress;
   // The last rise to the peak: walk back from it until the stress drops below lo·peak
   // (the first samples may hold a contact transient that must not enter the fit).
@@ -51,7 +51,10 @@ UniaxialTestResult run_uniaxial_compression_test(const LabMaterial& material, co
   const auto t0 = std::chrono::steady_clock::now();
   Specimen specimen;
   auto pack = [&] { specimen = make_cylinder_specimen(material.assembly, o.shape, o.seed, 2); };
-  if (arena) arena->execute(pack); else pack();
+  if (arena)
+    arena->execute(pack);
+  else
+    pack();
   std::vector<SphereSpec> spheres = make_spheres(specimen.packing, material.assembly.density);
 
   // Gauges on the middle of the specimen, away from the platens' end effects, as
@@ -103,8 +106,7 @@ UniaxialTestResult run_uniaxial_compression_test(const LabMaterial& material, co
   r.ucs = r.curve.at(run.peak_index).axial_stress;
   r.peak_strain = r.curve[run.peak_index].axial_strain;
   r.youngs_modulus = slope_in_stress_window(r.curve, run.peak_index, kModulusWindowLow, kModulusWindowHigh, false);
-  r.poisson_ratio =
-      slope_in_stress_window(r.curve, run.peak_index, kModulusWindowLow, kModulusWindowHigh, true);
+  r.poisson_ratio = slope_in_stress_window(r.curve, run.peak_index, kModulusWindowLow, kModulusWindowHigh, true);
   r.broken_bonds = run.broken_bonds;
   for (const auto& b : r.broken_bonds) (b.mode == BreakMode::Tension ? r.broken_tension : r.broken_shear) += 1;
   r.particles = run.particles;

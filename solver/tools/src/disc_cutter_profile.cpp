@@ -13,11 +13,11 @@ constexpr double kHalfPi = 1.57079632679489661923;
 
 /// One piece's answer in the ζ ≥ 0 half, before the sign is known.
 struct Candidate {
-  double rho, zeta;   // closest point of the piece, m
-  double nr, nz;      // the piece's outward normal there
-  double distance2;   // squared distance, m² (one square root at the end, for the winner)
-  bool corner;        // the point is a sharp corner of the profile (a convex vertex):
-                      // outside, the normal is then the direction to the point
+  double rho, zeta;  // closest point of the piece, m
+  double nr, nz;     // the piece's outward normal there
+  double distance2;  // squared distance, m² (one square root at the end, for the winner)
+  bool corner;       // the point is a sharp corner of the profile (a convex vertex):
+                     // outside, the normal is then the direction to the point
 };
 
 /// Closest point of the segment a + s·e, s ∈ [0, length] (e unit), with outward
@@ -25,8 +25,8 @@ struct Candidate {
 /// profile. A smooth end (shared with an arc, or the mid-plane and axle where the
 /// mirror image continues the piece) keeps the piece's normal: the neighbour
 /// answers that region, and a tie must not turn the normal.
-Candidate segment(double pr, double pz, double ar, double az, double er, double ez, double length, double nr,
-                  double nz, bool sharp_start, bool sharp_end) {
+Candidate segment(double pr, double pz, double ar, double az, double er, double ez, double length, double nr, double nz,
+                  bool sharp_start, bool sharp_end) {
   const double s = (pr - ar) * er + (pz - az) * ez;
   const double t = std::clamp(s, 0.0, length);
   const double qr = ar + t * er, qz = az + t * ez;
@@ -35,9 +35,12 @@ Candidate segment(double pr, double pz, double ar, double az, double er, double 
 }
 }  // namespace
 
-DiscCutterProfile::DiscCutterProfile(double radius, double tip_width, double tip_fillet_radius,
-                                     double flank_half_angle, double hub_depth)
-    : radius_(radius), tip_width_(tip_width), fillet_(tip_fillet_radius), angle_(flank_half_angle),
+DiscCutterProfile::DiscCutterProfile(double radius, double tip_width, double tip_fillet_radius, double flank_half_angle,
+                                     double hub_depth)
+    : radius_(radius),
+      tip_width_(tip_width),
+      fillet_(tip_fillet_radius),
+      angle_(flank_half_angle),
       hub_depth_(hub_depth) {
   require_positive("disc cutter radius (m)", radius);
   require_positive("disc cutter tip width (m)", tip_width);
@@ -45,8 +48,7 @@ DiscCutterProfile::DiscCutterProfile(double radius, double tip_width, double tip
   // Two fillets wider than the tip would overlap: there would be no tip to round.
   if (!(tip_fillet_radius <= 0.5 * tip_width))
     throw InputError("disc cutter tip fillet radius (m) = " + format_number(tip_fillet_radius) +
-                     " is not allowed: it must be at most half the tip width, " + format_number(0.5 * tip_width) +
-                     ".");
+                     " is not allowed: it must be at most half the tip width, " + format_number(0.5 * tip_width) + ".");
   // At 90° the flanks would be parallel to the tip: no ring.
   require_in_range("disc cutter flank half-angle (rad)", flank_half_angle, 0.0, kHalfPi, true, false);
   sin_ = std::sin(flank_half_angle);
@@ -93,7 +95,7 @@ ProfilePoint DiscCutterProfile::closest(double rho, double zeta) const {
   // to a mirrored piece than to its own.
   const double rs = rho < 0.0 ? -1.0 : 1.0, zs = zeta < 0.0 ? -1.0 : 1.0;
   const double p = std::abs(rho), z = std::abs(zeta);
-  const double rc = radius_ - fillet_;  // fillet centre ρ
+  const double rc = radius_ - fillet_;     // fillet centre ρ
   const double rd = radius_ - hub_depth_;  // hub corner D
 
   Candidate best{0.0, 0.0, 0.0, 0.0, std::numeric_limits<double>::infinity(), false};
@@ -113,13 +115,13 @@ ProfilePoint DiscCutterProfile::closest(double rho, double zeta) const {
       // At C itself every arc point is r_f away: take A (the tip gives the same).
       const double ur = len > 0.0 ? wr / len : 1.0, uz = len > 0.0 ? wz / len : 0.0;
       // r_f = 0 leaves the sharp corner K, a vertex: its normal is the direction to the point.
-      consider({rc + fillet_ * ur, fillet_centre_zeta_ + fillet_ * uz, ur, uz, (len - fillet_) * (len - fillet_),
-                false});
+      consider(
+          {rc + fillet_ * ur, fillet_centre_zeta_ + fillet_ * uz, ur, uz, (len - fillet_) * (len - fillet_), false});
     }
   }
   // Flank: from B along (−cos α, sin α) to D.
-  consider(segment(p, z, flank_start_rho_, flank_start_zeta_, -cos_, sin_, flank_length_, sin_, cos_, sharp_tip,
-                   sharp_hub));
+  consider(
+      segment(p, z, flank_start_rho_, flank_start_zeta_, -cos_, sin_, flank_length_, sin_, cos_, sharp_tip, sharp_hub));
   // Hub corner D: a convex vertex with normals from the flank's (sin α, cos α) to the
   // side's (0, 1); with α = 0 the two are one line and D is no corner.
   if (sharp_hub) {

@@ -1,8 +1,8 @@
 // A program outside the tbmdem tree: two bonded spheres pulled apart until the
 // bond breaks, through the installed headers and library only.
 #include <cstdio>
-#include <tbmdem/laws/contact_laws.hpp>
 #include <tbmdem/engine/simulation.hpp>
+#include <tbmdem/laws/contact_laws.hpp>
 
 int main() {
   using namespace tbmdem::dem;

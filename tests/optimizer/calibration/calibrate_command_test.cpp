@@ -26,8 +26,9 @@ const std::string kGranite =
 
 TEST(CalibrateCommand, BadInputRefusedBeforeAnyWork) {
   const auto nu = rock_file("nu", kGranite + "poisson_ratio = 0.5\n");
-  const auto bts = rock_file("bts", "ucs_MPa = 9\nbts_MPa = 10.2\nyoungs_modulus_MPa = 40000\npoisson_ratio = 0.24\n"
-                                    "density_kg_m3 = 2650\nfriction_coefficient = 0.879\n");
+  const auto bts = rock_file("bts",
+                             "ucs_MPa = 9\nbts_MPa = 10.2\nyoungs_modulus_MPa = 40000\npoisson_ratio = 0.24\n"
+                             "density_kg_m3 = 2650\nfriction_coefficient = 0.879\n");
   const auto missing = rock_file("missing", kGranite);
   expect_refused(tbm("calibrate --rock " + nu.string()), "tbm calibrate: " + nu.string() + ": poisson_ratio");
   expect_refused(tbm("calibrate --rock " + bts.string()), "tbm calibrate: " + bts.string() + ": bts_MPa");
@@ -44,9 +45,11 @@ TEST(CalibrateCommand, BadInputRefusedBeforeAnyWork) {
 
 TEST(CalibrateCommand, TinyCalibrationWritesALoadableFileAndReports) {
   const fs::path out = fs::temp_directory_path() / ("tbmdem_cal_" + std::to_string(::getpid()) + "_out.toml");
-  const ProgramRun r = tbm("calibrate --rock granite --preset coarse --law elastic-brittle --particles-across 6 "
-                           "--max-iterations 1 --held-out-seeds 1 --fix shear_to_tensile_ratio --threads 2 --json "
-                           "--out " + out.string());
+  const ProgramRun r =
+      tbm("calibrate --rock granite --preset coarse --law elastic-brittle --particles-across 6 "
+          "--max-iterations 1 --held-out-seeds 1 --fix shear_to_tensile_ratio --threads 2 --json "
+          "--out " +
+          out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("iteration 0: cost"), std::string::npos) << r.err;  // progress on stderr
   const auto j = nlohmann::json::parse(r.out);

@@ -1,11 +1,12 @@
 // Targets, residuals and the held-out statistics against hand-computed values;
 // bad targets refused with one sentence before any simulation.
+#include "tbmdem/calibration/calibration_targets.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "tbmdem/calibration/calibration.hpp"
-#include "tbmdem/calibration/calibration_targets.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::calibration;
@@ -79,9 +80,8 @@ TEST(CalibrationTargets, BadTargetsAreRefused) {
 
 TEST(HeldOutStatistics, MeanSampleSpreadAndErrorOfTheMean) {
   const CalibrationTargets t = targets_from_rock(granite());
-  const auto h = held_out_statistics(t, {2, 3, 4},
-                                     {properties(140, 10, 38, 0.22), properties(150, 11, 40, 0.24),
-                                      properties(160, 9, 42, 0.26)});
+  const auto h = held_out_statistics(
+      t, {2, 3, 4}, {properties(140, 10, 38, 0.22), properties(150, 11, 40, 0.24), properties(160, 9, 42, 0.26)});
   EXPECT_NEAR(h.mean[0], 150.0, 1e-9);
   EXPECT_NEAR(h.spread[0], 10.0, 1e-9);  // sample standard deviation of 140, 150, 160
   EXPECT_NEAR(h.spread[1], 1.0, 1e-9);

@@ -1,9 +1,10 @@
 // A written material file loads with the project's loader, every value and the
 // [provenance] table intact; the optional tan φ_b key only where the law has it.
+#include "tbmdem/calibration/material_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include "lab_material.hpp"
-#include "tbmdem/calibration/material_file.hpp"
 #include "tbmdem/models/preset_files.hpp"
 
 using namespace tbmdem;
@@ -20,7 +21,8 @@ TEST(MaterialFile, RoundTripsThroughTheLoader) {
   m.bond_friction_coefficient = 0.7;
   m.radius_mean = 2.7e-3;
   m.bond_range = 1.41;
-  const std::string text = calibration::format_material_file(m, "line one\nline two", "law = \"mohr-coulomb\"\nseeds = [1, 2]\n");
+  const std::string text =
+      calibration::format_material_file(m, "line one\nline two", "law = \"mohr-coulomb\"\nseeds = [1, 2]\n");
   EXPECT_EQ(text.rfind("# line one\n# line two\n", 0), 0u);
   const models::DemMaterial r = models::parse_dem_material(text, "written");
   EXPECT_EQ(r.name, m.name);

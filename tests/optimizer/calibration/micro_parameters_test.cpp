@@ -1,11 +1,12 @@
 // Log-space unknowns: the round trip to a material, τ_b following σ_b at a fixed
 // ratio, bounds, and laws the calibration does not know refused.
+#include "tbmdem/calibration/micro_parameters.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "lab_material.hpp"
-#include "tbmdem/calibration/micro_parameters.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::calibration;

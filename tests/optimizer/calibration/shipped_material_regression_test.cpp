@@ -18,9 +18,9 @@
 #endif
 
 #include "common/shipped_materials.hpp"
+#include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/scenes/material.hpp"
-#include "tbmdem/models/preset_files.hpp"
 
 using namespace tbmdem;
 
@@ -28,7 +28,8 @@ namespace {
 
 double recorded(const toml::table& provenance, const std::string& key, std::size_t index) {
   const auto* array = provenance[key].as_array();
-  if (!array || index >= array->size()) throw std::runtime_error("provenance has no " + key + "[" + std::to_string(index) + "]");
+  if (!array || index >= array->size())
+    throw std::runtime_error("provenance has no " + key + "[" + std::to_string(index) + "]");
   return (*array)[index].value<double>().value();
 }
 
@@ -50,19 +51,19 @@ TEST_P(ShippedMaterial, FirstHeldOutSeedReproducesItsRecordedProperties) {
   lab.seed = std::uint64_t(recorded(provenance, "seeds", 1));
   tbb::task_arena arena(2);
   const dem::LabProperties p = dem::measure_lab_properties(dem::make_lab_material(m), lab, &arena);
-  std::printf("%s seed %llu: UCS %.2f (recorded %.2f) MPa, BTS %.3f (%.3f) MPa, E %.2f (%.2f) GPa, nu %.4f (%.4f), %.1f s\n",
-              name, (unsigned long long)lab.seed, p.ucs / 1e6, recorded(provenance, "achieved_ucs_MPa", 1),
-              p.bts / 1e6, recorded(provenance, "achieved_bts_MPa", 1), p.youngs_modulus / 1e9,
-              recorded(provenance, "achieved_youngs_modulus_GPa", 1), p.poisson_ratio,
-              recorded(provenance, "achieved_poisson_ratio", 1), p.wall_seconds);
+  std::printf(
+      "%s seed %llu: UCS %.2f (recorded %.2f) MPa, BTS %.3f (%.3f) MPa, E %.2f (%.2f) GPa, nu %.4f (%.4f), %.1f s\n",
+      name, (unsigned long long)lab.seed, p.ucs / 1e6, recorded(provenance, "achieved_ucs_MPa", 1), p.bts / 1e6,
+      recorded(provenance, "achieved_bts_MPa", 1), p.youngs_modulus / 1e9,
+      recorded(provenance, "achieved_youngs_modulus_GPa", 1), p.poisson_ratio,
+      recorded(provenance, "achieved_poisson_ratio", 1), p.wall_seconds);
   EXPECT_NEAR(p.ucs / 1e6 / recorded(provenance, "achieved_ucs_MPa", 1), 1.0, 0.035);
   EXPECT_NEAR(p.bts / 1e6 / recorded(provenance, "achieved_bts_MPa", 1), 1.0, 0.035);
   EXPECT_NEAR(p.youngs_modulus / 1e9 / recorded(provenance, "achieved_youngs_modulus_GPa", 1), 1.0, 0.035);
   EXPECT_NEAR(p.poisson_ratio, recorded(provenance, "achieved_poisson_ratio", 1), 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedMaterials, ShippedMaterial,
-                         testing::ValuesIn(test::kShippedMaterials),
+INSTANTIATE_TEST_SUITE_P(ShippedMaterials, ShippedMaterial, testing::ValuesIn(test::kShippedMaterials),
                          [](const testing::TestParamInfo<test::ShippedMaterialFile>& material) {
                            std::string name = material.param.name;
                            for (char& c : name)

@@ -1,9 +1,10 @@
 // The calibrated granites shipped in data/materials load with the project's loader,
 // at their preset's sphere radius, with the lab-test damping of granite-initial and
 // the provenance of the run that made them.
+#include "common/shipped_materials.hpp"
+
 #include <gtest/gtest.h>
 
-#include "common/shipped_materials.hpp"
 #include "tbmdem/models/preset_files.hpp"
 
 using namespace tbmdem;

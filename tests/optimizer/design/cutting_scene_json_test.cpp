@@ -1,13 +1,13 @@
 // The scene JSON that the evaluation cache and the fidelity study key on: every setting
 // that decides a cut's result is in it, in a fixed order, and a change to any of them
 // changes the text (and so the key), so a changed preset or default is never a stale hit.
+#include "tbmdem/design/cutting_scene_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <string>
 #include <vector>
-
-#include "tbmdem/design/cutting_scene_json.hpp"
 
 using tbmdem::dem::LinearCuttingOptions;
 using tbmdem::design::cutting_scene_json;
@@ -16,10 +16,22 @@ TEST(CuttingSceneJson, NamesEverySettingInAFixedOrder) {
   const auto j = cutting_scene_json(LinearCuttingOptions{});
   std::vector<std::string> keys;
   for (const auto& item : j.items()) keys.push_back(item.key());
-  const std::vector<std::string> expected = {"scene_revision", "speed_m_s", "paper_block", "steady_length_m", "exit_margin_m",
-                                             "side_margin_m", "below_margin_m", "paper_block_m",
-                                             "cutter_youngs_modulus_Pa", "cutter_friction", "gravity",
-                                             "local_damping", "sleeping", "second_pass", "sample_every", "seed",
+  const std::vector<std::string> expected = {"scene_revision",
+                                             "speed_m_s",
+                                             "paper_block",
+                                             "steady_length_m",
+                                             "exit_margin_m",
+                                             "side_margin_m",
+                                             "below_margin_m",
+                                             "paper_block_m",
+                                             "cutter_youngs_modulus_Pa",
+                                             "cutter_friction",
+                                             "gravity",
+                                             "local_damping",
+                                             "sleeping",
+                                             "second_pass",
+                                             "sample_every",
+                                             "seed",
                                              "safety_factor"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["speed_m_s"], LinearCuttingOptions{}.speed);

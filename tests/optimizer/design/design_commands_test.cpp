@@ -96,5 +96,6 @@ TEST(DesignCommands, BadInputIsRefusedWithOneSentence) {
   expect_refused(tbm("report --in /nonexistent/folder"), "tbm report: --in = /nonexistent/folder is not allowed");
   expect_refused(tbm("design --fidelity cfm --dem-sweep"), "tbm design: --dem-sweep is not allowed");
   // Infeasible: a rock so strong that F_N exceeds the 250 kN rating everywhere.
-  expect_refused(tbm("optimize --ucs-MPa 400"), "tbm optimize: no spacing in [30, 200] mm and penetration in [4, 12] mm");
+  expect_refused(tbm("optimize --ucs-MPa 400"),
+                 "tbm optimize: no spacing in [30, 200] mm and penetration in [4, 12] mm");
 }

@@ -1,11 +1,12 @@
 // The design search on the CFM objective: the NLopt optimum against a fine
 // brute-force search of the same constrained problem, the constraints, refusals.
+#include "tbmdem/design/design_search.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "models/model_fixtures.hpp"
-#include "tbmdem/design/design_search.hpp"
 #include "tbmdem/design/objective.hpp"
 #include "tbmdem/models/units.hpp"
 

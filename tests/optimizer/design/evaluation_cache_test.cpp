@@ -2,13 +2,14 @@
 // block of a few hundred 3 mm spheres, seconds each): a cached result comes back
 // bitwise without simulating, and a batch's results do not depend on how its cuts
 // shared the threads.
+#include "tbmdem/design/evaluation_cache.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 
 #include "tbmdem/design/evaluation_batch.hpp"
-#include "tbmdem/design/evaluation_cache.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
 

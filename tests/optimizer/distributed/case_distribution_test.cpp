@@ -1,10 +1,10 @@
 // One process (no launcher): every case once, in order, every result handed to the
 // sink; a failing case ends the job with exit code 3 and a sentence naming it.
+#include "tbmdem/distributed/case_distribution.hpp"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
-
-#include "tbmdem/distributed/case_distribution.hpp"
 
 using namespace tbmdem::distributed;
 

@@ -25,8 +25,8 @@ struct QuantityField {
   double max;
   bool min_inclusive = true;
   bool max_inclusive = true;
-  bool optional = false;        ///< a file may leave it out; it then takes `default_value`
-  double default_value = 0.0;   ///< in the key's unit
+  bool optional = false;       ///< a file may leave it out; it then takes `default_value`
+  double default_value = 0.0;  ///< in the key's unit
 
   /// The member's value in the key's unit.
   double in_key_unit(const T& object) const { return from_si(object.*member); }

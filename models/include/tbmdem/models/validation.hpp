@@ -30,7 +30,7 @@ void require_positive(std::string_view field, double value);
 /// value must be finite and >= 0.
 void require_non_negative(std::string_view field, double value);
 /// lo <= value <= hi (or strict at either end), finite.
-void require_in_range(std::string_view field, double value, double lo, double hi,
-                      bool lo_inclusive = true, bool hi_inclusive = true);
+void require_in_range(std::string_view field, double value, double lo, double hi, bool lo_inclusive = true,
+                      bool hi_inclusive = true);
 
 }  // namespace tbmdem

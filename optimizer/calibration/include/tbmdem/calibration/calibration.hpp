@@ -23,30 +23,30 @@
 
 #include <cstdint>
 #include <functional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tbmdem/calibration/calibration_targets.hpp"
 #include "tbmdem/calibration/micro_parameters.hpp"
-#include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/distributed/rank_group.hpp"
+#include "tbmdem/scenes/lab_properties.hpp"
 
 namespace tbmdem::calibration {
 
 enum class ScaleJacobian { Dimensional, Differences };
 
 struct CalibrationOptions {
-  dem::LabPropertiesOptions lab;       ///< specimen size, strain rate, calibration seed
-  int max_iterations = 12;             ///< Ceres iterations (each: 1 trial point + 1 Jacobian); 0: no Ceres
-  double difference_step = 0.05;       ///< forward-difference step in ln(unknown) (5 %)
+  dem::LabPropertiesOptions lab;  ///< specimen size, strain rate, calibration seed
+  int max_iterations = 12;        ///< Ceres iterations (each: 1 trial point + 1 Jacobian); 0: no Ceres
+  double difference_step = 0.05;  ///< forward-difference step in ln(unknown) (5 %)
   ScaleJacobian scale_jacobian = ScaleJacobian::Dimensional;
-  bool dimensional_start = true;       ///< step 1 above
+  bool dimensional_start = true;  ///< step 1 above
   /// Step 4 (may be empty): seeds whose mean with the calibration seed corrects E_c and σ_b.
   std::vector<std::uint64_t> scale_seeds;
   std::vector<std::uint64_t> held_out_seeds;  ///< checked after the fit (may be empty; not scale seeds)
-  double function_tolerance = 1e-3;    ///< Ceres: relative cost decrease that ends the fit
-  double parameter_tolerance = 1e-3;   ///< Ceres: relative step in ln(unknown) that ends the fit
+  double function_tolerance = 1e-3;           ///< Ceres: relative cost decrease that ends the fit
+  double parameter_tolerance = 1e-3;          ///< Ceres: relative step in ln(unknown) that ends the fit
 
   void validate() const;
 };
@@ -54,8 +54,8 @@ struct CalibrationOptions {
 /// One line of progress per Ceres iteration.
 struct CalibrationProgress {
   int iteration = 0;
-  double cost = 0.0;                 ///< ½·Σ r_i²
-  dem::LabProperties best;           ///< properties at the best point so far
+  double cost = 0.0;        ///< ½·Σ r_i²
+  dem::LabProperties best;  ///< properties at the best point so far
   std::array<double, kPropertyCount> relative_errors{};
   std::size_t simulations = 0;
 };
@@ -76,16 +76,16 @@ struct ScaleCorrection {
 };
 
 struct CalibrationResult {
-  models::DemMaterial material;         ///< the calibrated micro-parameters
-  dem::LabProperties start, achieved;   ///< at the start material and the fit's end (calibration seed, before step 4)
+  models::DemMaterial material;        ///< the calibrated micro-parameters
+  dem::LabProperties start, achieved;  ///< at the start material and the fit's end (calibration seed, before step 4)
   std::array<double, kPropertyCount> relative_error{};  ///< achieved/target − 1
   bool within_tolerance = false;
   std::string ceres_full_report, ceres_brief_report;
-  std::string termination;              ///< why Ceres stopped
+  std::string termination;  ///< why Ceres stopped
   int iterations = 0;
   std::size_t simulations = 0, cache_hits = 0;
-  double wall_seconds = 0.0;            ///< fit only (the held-out check is in held_out_wall_seconds)
-  ScaleCorrection scale_correction;     ///< step 4 (factors 1 when not asked for)
+  double wall_seconds = 0.0;         ///< fit only (the held-out check is in held_out_wall_seconds)
+  ScaleCorrection scale_correction;  ///< step 4 (factors 1 when not asked for)
   HeldOutStatistics held_out;
   double held_out_wall_seconds = 0.0;
 };

@@ -7,8 +7,8 @@
 #include <array>
 #include <string>
 
-#include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/models/rock.hpp"
+#include "tbmdem/scenes/lab_properties.hpp"
 
 namespace tbmdem::calibration {
 

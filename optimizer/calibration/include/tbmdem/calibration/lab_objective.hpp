@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "tbmdem/calibration/micro_parameters.hpp"
-#include "tbmdem/scenes/lab_properties.hpp"
 #include "tbmdem/distributed/rank_group.hpp"
+#include "tbmdem/scenes/lab_properties.hpp"
 
 namespace tbmdem::calibration {
 
@@ -36,7 +36,9 @@ class LabObjective {
 
   /// The properties at each point; the points not in the cache run in parallel.
   std::vector<dem::LabProperties> evaluate(const std::vector<std::vector<double>>& points);
-  dem::LabProperties evaluate(const std::vector<double>& point) { return evaluate(std::vector<std::vector<double>>{point}).front(); }
+  dem::LabProperties evaluate(const std::vector<double>& point) {
+    return evaluate(std::vector<std::vector<double>>{point}).front();
+  }
 
   /// Simulated points (each one UCS + one Brazilian test) and cache hits so far.
   std::size_t simulations() const { return simulations_; }
@@ -64,7 +66,8 @@ std::vector<dem::LabProperties> measure_on_seeds(const models::DemMaterial& mate
 
 /// Runs `simulate(k)` for k in [0, n): side by side in `arena`, or over `ranks`
 /// when there are several (each rank runs its share side by side in its arena).
-std::vector<dem::LabProperties> run_lab_batch(std::size_t n, const std::function<dem::LabProperties(std::size_t)>& simulate,
+std::vector<dem::LabProperties> run_lab_batch(std::size_t n,
+                                              const std::function<dem::LabProperties(std::size_t)>& simulate,
                                               tbb::task_arena& arena, const distributed::RankGroup* ranks);
 
 }  // namespace tbmdem::calibration

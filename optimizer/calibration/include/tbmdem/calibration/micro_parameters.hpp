@@ -19,16 +19,16 @@
 namespace tbmdem::calibration {
 
 enum class Unknown {
-  BondModulus,         ///< E_c, Pa — scale of E
-  StiffnessRatio,      ///< ξ = k_t/k_n — shape: sets ν (and E/E_c)
-  TensileStrength,     ///< σ_b, Pa — scale of UCS and BTS (τ_b follows at fixed τ_b/σ_b)
-  ShearToTensile,      ///< τ_b/σ_b — shape
-  BondFriction,        ///< tan φ_b of the mohr-coulomb law — shape
-  ContactFriction,     ///< μ of unbonded contacts — shape (fixed from the rock unless freed)
-  BondRange,           ///< bonding distance factor — shape (changes the bond network)
-  BondRadiusFactor,    ///< λ of the parallel-bond law (bond radius λ·r_min) — shape
-  BondMomentFactor,    ///< β of the parallel-bond law (share of the moments in the strength) — shape:
-                       ///< lower β raises UCS/BTS, below ≈ 0.55 the specimens turn damage-dominated
+  BondModulus,       ///< E_c, Pa — scale of E
+  StiffnessRatio,    ///< ξ = k_t/k_n — shape: sets ν (and E/E_c)
+  TensileStrength,   ///< σ_b, Pa — scale of UCS and BTS (τ_b follows at fixed τ_b/σ_b)
+  ShearToTensile,    ///< τ_b/σ_b — shape
+  BondFriction,      ///< tan φ_b of the mohr-coulomb law — shape
+  ContactFriction,   ///< μ of unbonded contacts — shape (fixed from the rock unless freed)
+  BondRange,         ///< bonding distance factor — shape (changes the bond network)
+  BondRadiusFactor,  ///< λ of the parallel-bond law (bond radius λ·r_min) — shape
+  BondMomentFactor,  ///< β of the parallel-bond law (share of the moments in the strength) — shape:
+                     ///< lower β raises UCS/BTS, below ≈ 0.55 the specimens turn damage-dominated
 };
 
 /// Lower bound of β in a calibration (parallel-bond law): below it the lab specimens

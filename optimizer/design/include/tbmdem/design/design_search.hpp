@@ -75,31 +75,32 @@ struct DesignPoint {
 DesignPoint assess(const DesignProblem& problem, const Evaluation& e);
 
 struct StageReport {
-  std::string algorithm;       ///< e.g. "GN_ORIG_DIRECT + LN_COBYLA"
-  std::string fidelity;        ///< Fidelity::key()
-  int evaluations = 0;         ///< objective calls of the optimizer
-  std::size_t simulations = 0; ///< DEM cuts actually run (the rest came from the cache)
-  std::string stop_reason;     ///< NLopt's result
+  std::string algorithm;               ///< e.g. "GN_ORIG_DIRECT + LN_COBYLA"
+  std::string fidelity;                ///< Fidelity::key()
+  int evaluations = 0;                 ///< objective calls of the optimizer
+  std::size_t simulations = 0;         ///< DEM cuts actually run (the rest came from the cache)
+  std::string stop_reason;             ///< NLopt's result
   std::optional<DesignPoint> best;     ///< best feasible point evaluated; empty when none was feasible
   std::vector<DesignPoint> evaluated;  ///< every distinct point, in order
 };
 
 struct GlobalSearchOptions {
-  int direct_evaluations = 1500;  ///< GN_ORIG_DIRECT budget
-  int polish_evaluations = 400;   ///< LN_COBYLA budget
+  int direct_evaluations = 1500;    ///< GN_ORIG_DIRECT budget
+  int polish_evaluations = 400;     ///< LN_COBYLA budget
   double polish_tolerance = 1e-10;  ///< relative x tolerance of the polish
 };
 
 /// The global stage on `cheap` (normally CFM). Throws InputError with a sentence
 /// naming the least violated limit when no point in the bounds is feasible.
-StageReport global_search(const DesignProblem& problem, const Objective& cheap, const GlobalSearchOptions& options = {});
+StageReport global_search(const DesignProblem& problem, const Objective& cheap,
+                          const GlobalSearchOptions& options = {});
 
 struct LocalSearchOptions {
   DesignCase start;
-  double spacing_step = 0.0;       ///< COBYLA's initial step in S, m
-  double penetration_step = 0.0;   ///< in p, m
-  int max_evaluations = 6;         ///< COBYLA calls (0: the stencil only)
-  bool prefetch_stencil = true;    ///< first evaluate x0 and x0 ± steps (within bounds) in one batch
+  double spacing_step = 0.0;      ///< COBYLA's initial step in S, m
+  double penetration_step = 0.0;  ///< in p, m
+  int max_evaluations = 6;        ///< COBYLA calls (0: the stencil only)
+  bool prefetch_stencil = true;   ///< first evaluate x0 and x0 ± steps (within bounds) in one batch
 };
 
 /// The stencil of a local stage: x0, x0 ± ΔS, x0 ± Δp, clamped into the bounds, distinct.

@@ -17,11 +17,11 @@
 #include <vector>
 
 #include "tbmdem/design/fidelity.hpp"
-#include "tbmdem/scenes/linear_cutting.hpp"
 #include "tbmdem/models/csm_model.hpp"
 #include "tbmdem/models/dem_material.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
 #include "tbmdem/models/rock.hpp"
+#include "tbmdem/scenes/linear_cutting.hpp"
 
 namespace tbmdem::design {
 
@@ -46,9 +46,9 @@ struct DemScene {
 
 /// Everything an objective needs besides (S, p).
 struct DesignInputs {
-  models::Rock rock;              ///< for the CFM model
+  models::Rock rock;  ///< for the CFM model
   models::DiscCutter cutter;
-  models::DemMaterial material;   ///< for DEM
+  models::DemMaterial material;  ///< for DEM
   models::CsmOptions csm{};
   DemScene scene{};
 };
@@ -67,9 +67,9 @@ struct Evaluation {
   double unrelieved_normal = 0.0;   ///< pass 1 mean F_N, N
   double unrelieved_rolling = 0.0;  ///< pass 1 mean F_R, N
   std::size_t particles = 0, steps = 0;
-  double wall_seconds = 0.0;        ///< of the simulation when it ran (kept from the run that filled the cache)
-  std::string key;                  ///< cache key (DEM); empty for CFM
-  bool from_cache = false;          ///< read from the cache by this run
+  double wall_seconds = 0.0;  ///< of the simulation when it ran (kept from the run that filled the cache)
+  std::string key;            ///< cache key (DEM); empty for CFM
+  bool from_cache = false;    ///< read from the cache by this run
 };
 
 /// The canonical input of one evaluation and its key (16 hex digits of a 64-bit

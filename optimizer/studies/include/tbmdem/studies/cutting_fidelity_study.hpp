@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "tbmdem/studies/fidelity_table.hpp"
 #include "tbmdem/scenes/linear_cutting.hpp"
+#include "tbmdem/studies/fidelity_table.hpp"
 
 namespace tbmdem::dem {
 
@@ -22,7 +22,7 @@ namespace tbmdem::dem {
 struct ResolutionMaterial {
   LabMaterial material;  ///< its radii set to the resolution
   std::string name;
-  std::string note;      ///< e.g. "no calibrated material at 4 mm: granite-initial re-sized"
+  std::string note;  ///< e.g. "no calibrated material at 4 mm: granite-initial re-sized"
 };
 using MaterialForRadius = std::function<ResolutionMaterial(double radius)>;
 
@@ -57,9 +57,10 @@ FidelityTable make_cutting_fidelity_table();
 /// Runs every setting (reference first, then the seeds, then knob by knob) and
 /// returns the finished table. `done(run, index, total)` is called after each run
 /// (after all of them, in order, when `map` runs them elsewhere).
-FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, const models::DiscCutter& cutter,
-                                         const CuttingFidelityOptions& options, tbb::task_arena* arena = nullptr,
-                                         const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done = {},
-                                         const FidelityRunMapper& map = {});
+FidelityTable run_cutting_fidelity_study(
+    const MaterialForRadius& material_for, const models::DiscCutter& cutter, const CuttingFidelityOptions& options,
+    tbb::task_arena* arena = nullptr,
+    const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done = {},
+    const FidelityRunMapper& map = {});
 
 }  // namespace tbmdem::dem

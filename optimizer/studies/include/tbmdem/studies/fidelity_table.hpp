@@ -19,13 +19,13 @@ struct FidelityRun {
   std::uint64_t seed = 1;  ///< packing seed
   std::size_t particles = 0, steps = 0;
   double wall_seconds = 0.0;
-  double cpu_seconds = 0.0;  ///< process CPU time of the run, all threads: its cost on a shared machine
+  double cpu_seconds = 0.0;    ///< process CPU time of the run, all threads: its cost on a shared machine
   std::vector<double> values;  ///< one per metric
   std::string note;            ///< e.g. which material a resolution used
   // Filled by FidelityTable::finish():
-  std::vector<double> errors;          ///< (value − reference)/reference, per metric
-  std::vector<bool> within_scatter;    ///< |error| ≤ kScatterMultiple × the seed scatter
-  double max_error = 0.0;              ///< largest |error| over the metrics
+  std::vector<double> errors;        ///< (value − reference)/reference, per metric
+  std::vector<bool> within_scatter;  ///< |error| ≤ kScatterMultiple × the seed scatter
+  double max_error = 0.0;            ///< largest |error| over the metrics
 };
 
 /// Runs `count` independent study runs, `run(k)` for k in [0, count), wherever and
@@ -66,7 +66,7 @@ class FidelityTable {
 
   const std::vector<FidelityRun>& runs() const { return runs_; }
   const FidelityRun& reference() const;
-  std::size_t seeds() const;                                  ///< runs in the scatter (reference + seeds)
+  std::size_t seeds() const;  ///< runs in the scatter (reference + seeds)
   const std::vector<double>& seed_mean() const { return mean_; }
   const std::vector<double>& seed_scatter() const { return scatter_; }  ///< relative sample SD per metric
   /// Indices of the runs no other run beats on both CPU time and max error. CPU time,
@@ -104,8 +104,8 @@ class FidelityTable {
 };
 
 /// The runs of a study through `map` (or one after the other), `done` after each.
-std::vector<FidelityRun> map_fidelity_runs(std::size_t count, const std::function<FidelityRun(std::size_t)>& run,
-                                           const FidelityRunMapper& map,
-                                           const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done);
+std::vector<FidelityRun> map_fidelity_runs(
+    std::size_t count, const std::function<FidelityRun(std::size_t)>& run, const FidelityRunMapper& map,
+    const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done);
 
 }  // namespace tbmdem::dem

@@ -10,18 +10,18 @@
 #include <functional>
 #include <vector>
 
-#include "tbmdem/studies/fidelity_table.hpp"
 #include "tbmdem/scenes/platen_loading.hpp"
+#include "tbmdem/studies/fidelity_table.hpp"
 
 namespace tbmdem::dem {
 
 struct LabFidelityOptions {
-  double particles_across = 10.0;     ///< reference resolution: specimen diameter in particle diameters
-  double strain_rate = 0.5;           ///< reference strain rate, 1/s
-  std::uint64_t seed = 1;             ///< reference packing seed
-  std::vector<double> resolutions;    ///< other particles-across values
-  std::vector<double> strain_rates;   ///< other strain rates, 1/s
-  std::size_t seeds = 3;              ///< packings at the reference, the reference's included
+  double particles_across = 10.0;    ///< reference resolution: specimen diameter in particle diameters
+  double strain_rate = 0.5;          ///< reference strain rate, 1/s
+  std::uint64_t seed = 1;            ///< reference packing seed
+  std::vector<double> resolutions;   ///< other particles-across values
+  std::vector<double> strain_rates;  ///< other strain rates, 1/s
+  std::size_t seeds = 3;             ///< packings at the reference, the reference's included
   void validate() const;
   /// The study's runs: the seeds (the reference's included), then one per setting.
   std::size_t run_count() const { return seeds + resolutions.size() + strain_rates.size(); }

@@ -24,7 +24,7 @@ struct BoundaryLoads {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< on the boundary, N
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< on the boundary about its pivot, N·m
   std::size_t contacts = 0;                          ///< spheres touching it
-  double work = 0.0;  ///< cumulative work the boundary did on the spheres, J
+  double work = 0.0;                                 ///< cumulative work the boundary did on the spheres, J
 };
 
 /// Everything of a boundary that evolves during a run: what a checkpoint saves
@@ -62,7 +62,10 @@ class Boundary {
   virtual void advance(double dt) { pivot_ += velocity_ * dt; }
   /// Puts the pivot at `p` at once (e.g. the cutter lifted and set down for the next
   /// pass); the next step rebuilds this boundary's contact list.
-  void move_to(const Eigen::Vector3d& p) { pivot_ = p; pivot_at_build_ = p + Eigen::Vector3d::Constant(kMovedFar); }
+  void move_to(const Eigen::Vector3d& p) {
+    pivot_ = p;
+    pivot_at_build_ = p + Eigen::Vector3d::Constant(kMovedFar);
+  }
   /// Distance the pivot moved since the last neighbour build, m.
   double moved_since_build() const { return (pivot_ - pivot_at_build_).norm(); }
   void mark_neighbour_build() { pivot_at_build_ = pivot_; }

@@ -24,11 +24,11 @@ struct StepContext {
 
 /// Sums over one block of pairs (added block by block in a fixed order).
 struct PassSums {
-  double damping_energy = 0.0;   ///< J dissipated by contact damping this step
-  double slip_energy = 0.0;      ///< J dissipated by Coulomb slip this step
-  double elastic_energy = 0.0;   ///< J stored (only when measured)
-  std::uint32_t breaks = 0;      ///< bonds that reached their strength this step
-  std::uint32_t interacting = 0; ///< pairs bonded or touching
+  double damping_energy = 0.0;    ///< J dissipated by contact damping this step
+  double slip_energy = 0.0;       ///< J dissipated by Coulomb slip this step
+  double elastic_energy = 0.0;    ///< J stored (only when measured)
+  std::uint32_t breaks = 0;       ///< bonds that reached their strength this step
+  std::uint32_t interacting = 0;  ///< pairs bonded or touching
 
   PassSums& operator+=(const PassSums& o) {
     damping_energy += o.damping_energy;
@@ -71,8 +71,8 @@ class ContactLaw {
   /// Forces of sphere pairs [begin, end): writes force, torque lever, moment (laws
   /// that carry moments) and break flag per pair and advances u_t (and the rotation
   /// state). Pure per pair: any order, any thread.
-  virtual PassSums particle_pairs(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
-                                  std::size_t end, const StepContext& context) const = 0;
+  virtual PassSums particle_pairs(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end,
+                                  const StepContext& context) const = 0;
 
   /// One pair from its PairInput (boundary pairs, tests, energy of a breaking bond).
   /// Advances ut[3] and rotation[4] (twist θ_t, bending θ_b x, y, z, rad; untouched

@@ -77,8 +77,7 @@ class ContactLawModel final : public ContactLaw {
   }
 
  private:
-  PassSums pass(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end,
-                double dt) const {
+  PassSums pass(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end, double dt) const {
     const ParticleView pv(particles);
     const std::uint32_t* __restrict I = pairs.i.data();
     const std::uint32_t* __restrict J = pairs.j.data();

@@ -71,8 +71,7 @@ class NeighbourSearch {
   /// list (swapping i, j where needed, which flips u_t) and the boundary pairs.
   void resort(ParticleArrays& particles, PairList& pairs, BoundaryPairList& boundary_pairs, double skin);
   /// Rebuilds sphere–boundary pairs within r + skin, keeping their u_t.
-  void rebuild_boundary_pairs(const ParticleArrays& particles,
-                              const std::vector<std::unique_ptr<Boundary>>& boundaries,
+  void rebuild_boundary_pairs(const ParticleArrays& particles, const std::vector<std::unique_ptr<Boundary>>& boundaries,
                               BoundaryPairList& list, double skin);
 
   const CellGrid& grid() const { return grid_; }

@@ -28,8 +28,17 @@ struct ParticleView {
   const double* __restrict mass;
 
   explicit ParticleView(const ParticleArrays& p)
-      : x(p.x.data()), y(p.y.data()), z(p.z.data()), vx(p.vx.data()), vy(p.vy.data()), vz(p.vz.data()),
-        wx(p.wx.data()), wy(p.wy.data()), wz(p.wz.data()), radius(p.radius.data()), mass(p.mass.data()) {}
+      : x(p.x.data()),
+        y(p.y.data()),
+        z(p.z.data()),
+        vx(p.vx.data()),
+        vy(p.vy.data()),
+        vz(p.vz.data()),
+        wx(p.wx.data()),
+        wy(p.wy.data()),
+        wz(p.wz.data()),
+        radius(p.radius.data()),
+        mass(p.mass.data()) {}
 };
 
 /// Contact point splits the centre line in the ratio of the radii: arms

@@ -17,7 +17,7 @@ struct PairInput {
   double contact_radius;  ///< r_min (r_i for a boundary), m: contact area A = π r² (DESIGN.md)
   double rvx, rvy, rvz;   ///< velocity of j's surface relative to i's at the contact point, m/s
   double mass_eff;        ///< m_i m_j / (m_i + m_j) (m_i for a boundary), kg
-  double rwx, rwy, rwz;   ///< spin of j relative to i, ω_j − ω_i, rad/s (0 for a boundary); moment-carrying bonds only
+  double rwx, rwy, rwz;  ///< spin of j relative to i, ω_j − ω_i, rad/s (0 for a boundary); moment-carrying bonds only
 };
 
 /// A law's answer for a pair at step n.

@@ -21,25 +21,25 @@ inline constexpr std::size_t kGatherGroup = 8;
 
 /// Particle–particle pairs.
 struct PairList {
-  std::vector<std::uint32_t> i, j;       ///< particle slots, i < j
-  std::vector<std::uint8_t> bonded;      ///< 1 while the bond is intact
+  std::vector<std::uint32_t> i, j;   ///< particle slots, i < j
+  std::vector<std::uint8_t> bonded;  ///< 1 while the bond is intact
   /// 1 for a bond created at the current positions: its first step adds no
   /// tangential increment (the velocity v(n−½) moved the spheres before it existed).
   std::vector<std::uint8_t> fresh;
-  std::vector<std::uint8_t> broke;       ///< BreakMode set by this step's force pass
-  std::vector<double> rest_length;       ///< L0 of a bond, m (centre distance at bonding)
-  std::vector<double> utx, uty, utz;     ///< tangential relative displacement of j's surface w.r.t. i's, m
+  std::vector<std::uint8_t> broke;    ///< BreakMode set by this step's force pass
+  std::vector<double> rest_length;    ///< L0 of a bond, m (centre distance at bonding)
+  std::vector<double> utx, uty, utz;  ///< tangential relative displacement of j's surface w.r.t. i's, m
   /// Set once from the law (ContactLaw::carries_moments): only then are the rotation
   /// state and the moments below sized (state n, moments n + 1); otherwise empty.
   bool rotational = false;
   std::vector<double> twist;                ///< relative rotation of j w.r.t. i about n, rad
   std::vector<double> bendx, bendy, bendz;  ///< relative rotation of j w.r.t. i normal to n (bending), rad
-  std::vector<double> stiffness;         ///< k_n for the pair's current state, N/m (ContactLaw::update_constants)
-  std::vector<double> damping;           ///< damping coefficient, N·s/m (ContactLaw::update_constants)
+  std::vector<double> stiffness;            ///< k_n for the pair's current state, N/m (ContactLaw::update_constants)
+  std::vector<double> damping;              ///< damping coefficient, N·s/m (ContactLaw::update_constants)
   // Per-step results; one extra zero entry at index size() is the target of padded slots.
-  std::vector<double> fx, fy, fz;        ///< force on i, N (−F on j)
-  std::vector<double> sx, sy, sz;        ///< torque lever: torque on i = r_i·S, on j = r_j·S, N
-  std::vector<double> mx, my, mz;        ///< bond moment on i, N·m (−M on j); rotational lists only
+  std::vector<double> fx, fy, fz;  ///< force on i, N (−F on j)
+  std::vector<double> sx, sy, sz;  ///< torque lever: torque on i = r_i·S, on j = r_j·S, N
+  std::vector<double> mx, my, mz;  ///< bond moment on i, N·m (−M on j); rotational lists only
   // Gather slots: slots_per_particle entries per particle, each (pair << 1) | side,
   // side = 1 when the particle is the pair's j. Unused slots point at the zero entry.
   std::uint32_t slots_per_particle = 0;
@@ -72,11 +72,11 @@ struct PairList {
 struct BoundaryPairList {
   std::vector<std::uint32_t> particle;
   std::vector<std::uint16_t> boundary;
-  std::vector<double> utx, uty, utz;     ///< tangential displacement of the boundary surface w.r.t. the sphere's, m
-  std::vector<double> fx, fy, fz;        ///< force on the particle, N
-  std::vector<double> tx, ty, tz;        ///< torque on the particle, N·m
-  std::vector<double> cx, cy, cz;        ///< contact point, m
-  std::vector<double> power;             ///< boundary power into the particle this step, W
+  std::vector<double> utx, uty, utz;  ///< tangential displacement of the boundary surface w.r.t. the sphere's, m
+  std::vector<double> fx, fy, fz;     ///< force on the particle, N
+  std::vector<double> tx, ty, tz;     ///< torque on the particle, N·m
+  std::vector<double> cx, cy, cz;     ///< contact point, m
+  std::vector<double> power;          ///< boundary power into the particle this step, W
 
   std::size_t size() const { return particle.size(); }
   void resize(std::size_t n);

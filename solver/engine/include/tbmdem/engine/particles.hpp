@@ -29,20 +29,20 @@ void validate_sphere(const SphereSpec& sphere, std::size_t index);
 /// Structure-of-arrays storage. The engine re-sorts particles spatially; `id`
 /// maps each slot back to the index the user gave it.
 struct ParticleArrays {
-  std::vector<double> x, y, z;     ///< centre, m
-  std::vector<double> vx, vy, vz;  ///< velocity at the last half step, m/s
-  std::vector<double> wx, wy, wz;  ///< angular velocity at the last half step, rad/s
-  std::vector<double> fx, fy, fz;  ///< total force of the current step, N
-  std::vector<double> tx, ty, tz;  ///< total torque of the current step, N·m
-  std::vector<double> radius;      ///< m
-  std::vector<double> mass;        ///< kg
-  std::vector<double> inv_mass;    ///< 1/kg
-  std::vector<double> inv_inertia; ///< 1/(kg·m²)
+  std::vector<double> x, y, z;              ///< centre, m
+  std::vector<double> vx, vy, vz;           ///< velocity at the last half step, m/s
+  std::vector<double> wx, wy, wz;           ///< angular velocity at the last half step, rad/s
+  std::vector<double> fx, fy, fz;           ///< total force of the current step, N
+  std::vector<double> tx, ty, tz;           ///< total torque of the current step, N·m
+  std::vector<double> radius;               ///< m
+  std::vector<double> mass;                 ///< kg
+  std::vector<double> inv_mass;             ///< 1/kg
+  std::vector<double> inv_inertia;          ///< 1/(kg·m²)
   std::vector<double> x_ref, y_ref, z_ref;  ///< centre at the last neighbour rebuild, m
-  std::vector<std::uint32_t> id;   ///< the user's index of this sphere
-  std::vector<std::uint8_t> motion;  ///< Motion as a byte
-  std::vector<std::uint8_t> asleep;  ///< 1: a free sphere at rest, not integrated (SleepOptions)
-  std::vector<std::uint16_t> calm;   ///< sleep checks in a row it was found at rest
+  std::vector<std::uint32_t> id;            ///< the user's index of this sphere
+  std::vector<std::uint8_t> motion;         ///< Motion as a byte
+  std::vector<std::uint8_t> asleep;         ///< 1: a free sphere at rest, not integrated (SleepOptions)
+  std::vector<std::uint16_t> calm;          ///< sleep checks in a row it was found at rest
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);

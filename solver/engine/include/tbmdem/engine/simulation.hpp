@@ -51,11 +51,11 @@ inline constexpr std::uint64_t kEngineHashBasis = 1469598103934665603ull;
 /// its effect on a scene's results must be measured, not assumed.
 struct SleepOptions {
   bool enabled = false;
-  std::size_t check_every = 50;   ///< steps between sleep/wake decisions
-  std::size_t calm_checks = 4;    ///< checks in a row at rest before a sphere sleeps
-  double sleep_speed = 1e-3;      ///< m/s: |v| and |ω|·r below this count as at rest
-  double wake_speed = 0.0;        ///< m/s: a neighbour faster than this wakes a sleeper (0: 10 × sleep_speed)
-  double wake_distance = 0.0;     ///< m: sleepers within this of a waking boundary's surface wake
+  std::size_t check_every = 50;  ///< steps between sleep/wake decisions
+  std::size_t calm_checks = 4;   ///< checks in a row at rest before a sphere sleeps
+  double sleep_speed = 1e-3;     ///< m/s: |v| and |ω|·r below this count as at rest
+  double wake_speed = 0.0;       ///< m/s: a neighbour faster than this wakes a sleeper (0: 10 × sleep_speed)
+  double wake_distance = 0.0;    ///< m: sleepers within this of a waking boundary's surface wake
   void validate() const;
 };
 
@@ -63,16 +63,16 @@ struct SleepOptions {
 inline constexpr double kMaxForcedSafetyFactor = 100.0;
 
 struct SimulationOptions {
-  double time_step = 0.0;       ///< Δt, s; 0 picks safety_factor·Δt_crit. A Δt above Δt_crit is refused.
-  double safety_factor = 0.5;   ///< Δt = safety·Δt_crit when time_step is 0; in (0, 1]
+  double time_step = 0.0;      ///< Δt, s; 0 picks safety_factor·Δt_crit. A Δt above Δt_crit is refused.
+  double safety_factor = 0.5;  ///< Δt = safety·Δt_crit when time_step is 0; in (0, 1]
   /// Experts and stability tests only: accept a Δt above the critical estimate
   /// (time_step > Δt_crit, safety_factor up to kMaxForcedSafetyFactor). Such a run
   /// diverges; the engine stops it (SimulationError) at the first runaway sphere.
   bool allow_unstable_time_step = false;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s² (e.g. (0, 0, −9.81))
-  double local_damping = 0.0;   ///< Cundall's non-viscous local damping α in [0, 1): F −= α|F|·sign(v)
-  double skin = 0.0;            ///< Verlet skin, m; 0 = 0.1·mean radius
-  unsigned resort_every = 20;   ///< re-sort spheres along the grid every this many rebuilds (0: only the first)
+  double local_damping = 0.0;  ///< Cundall's non-viscous local damping α in [0, 1): F −= α|F|·sign(v)
+  double skin = 0.0;           ///< Verlet skin, m; 0 = 0.1·mean radius
+  unsigned resort_every = 20;  ///< re-sort spheres along the grid every this many rebuilds (0: only the first)
   /// The region that matters, m. A free sphere that leaves it (a chip flung away) is
   /// held still where it is and counted as ejected; the neighbour grid covers only
   /// this box. Unset (lower ≥ upper): no limit.
@@ -119,7 +119,7 @@ struct BondCounts {
 
 /// A bond that broke: where, when and how (the damage field).
 struct BrokenBond {
-  Eigen::Vector3d position;  ///< contact point at breakage, m
+  Eigen::Vector3d position;          ///< contact point at breakage, m
   std::uint32_t sphere_a, sphere_b;  ///< the user's indices
   BreakMode mode;
   std::uint64_t step;
@@ -156,8 +156,8 @@ class Simulation {
   /// over steps, e.g. the cutter's forces). The last step measures the energy.
   void run(std::size_t steps, const std::function<void(const Simulation&)>& after_step);
 
-  double time_step() const;            ///< Δt in use, s (the first run fixes it)
-  double critical_time_step() const;   ///< Δt_crit estimate at the last rebuild, s
+  double time_step() const;           ///< Δt in use, s (the first run fixes it)
+  double critical_time_step() const;  ///< Δt_crit estimate at the last rebuild, s
   std::uint64_t step() const { return step_; }
   double time() const { return time_; }
 
@@ -168,8 +168,8 @@ class Simulation {
   Eigen::Vector3d position(std::size_t sphere) const;
   Eigen::Vector3d velocity(std::size_t sphere) const;  ///< at the last half step
   Eigen::Vector3d spin(std::size_t sphere) const;
-  Eigen::Vector3d force(std::size_t sphere) const;     ///< total force of the last step, N
-  Eigen::Vector3d torque(std::size_t sphere) const;    ///< total torque of the last step, N·m
+  Eigen::Vector3d force(std::size_t sphere) const;   ///< total force of the last step, N
+  Eigen::Vector3d torque(std::size_t sphere) const;  ///< total torque of the last step, N·m
   double radius(std::size_t sphere) const;
   double mass(std::size_t sphere) const;
   Motion motion(std::size_t sphere) const;

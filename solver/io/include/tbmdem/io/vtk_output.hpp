@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "tbmdem/tools/disc_cutter_tool.hpp"
 #include "tbmdem/engine/simulation.hpp"
+#include "tbmdem/tools/disc_cutter_tool.hpp"
 
 namespace tbmdem::dem {
 
@@ -87,14 +87,14 @@ void write_cracks_vtk(const std::filesystem::path& path, const Simulation& sim);
 
 /// How the cutter's surface is drawn.
 struct CutterMeshOptions {
-  int azimuths = 96;         ///< vertices round the axle, ≥ 8
-  int fillet_segments = 8;   ///< segments per tip fillet arc, ≥ 1
+  int azimuths = 96;        ///< vertices round the axle, ≥ 8
+  int fillet_segments = 8;  ///< segments per tip fillet arc, ≥ 1
   /// Angle the ring has turned about +y (right-handed, ω_y > 0 when rolling along
   /// +x), rad. The mesh is not rotated (it is a solid of revolution); only the
   /// ring-fixed fields `azimuth` and `marker` move with it.
   double spin_angle = 0.0;
-  int marker_lobes = 6;      ///< marker = cos(lobes · azimuth), ≥ 1
-  void validate() const;     ///< throws InputError
+  int marker_lobes = 6;   ///< marker = cos(lobes · azimuth), ≥ 1
+  void validate() const;  ///< throws InputError
 };
 
 /// The cutter's ring as a closed, triangulated surface of revolution at its
@@ -115,9 +115,9 @@ void write_cutter_vtk(const std::filesystem::path& path, const DiscCutterTool& c
 
 /// One frame of a collection.
 struct SeriesEntry {
-  double time = 0.0;            ///< s
-  std::filesystem::path file;   ///< relative paths are read relative to the .pvd's folder
-  int part = 0;                 ///< datasets of one time with different parts load as one multiblock
+  double time = 0.0;           ///< s
+  std::filesystem::path file;  ///< relative paths are read relative to the .pvd's folder
+  int part = 0;                ///< datasets of one time with different parts load as one multiblock
 };
 
 /// A ParaView collection (.pvd): ParaView opens it as one source whose frames

@@ -12,10 +12,10 @@
 #include <string>
 #include <type_traits>
 
+#include "tbmdem/engine/pair_kinematics.hpp"
 #include "tbmdem/laws/coulomb_contact.hpp"
 #include "tbmdem/laws/elastic_brittle_bond.hpp"
 #include "tbmdem/laws/mohr_coulomb_bond.hpp"
-#include "tbmdem/engine/pair_kinematics.hpp"
 #include "tbmdem/laws/parallel_bond.hpp"
 #include "tbmdem/laws/viscous_damping.hpp"
 
@@ -116,8 +116,8 @@ struct ContactKernel {
   /// without branches so that the pair loop vectorizes.
   template <bool Energy>
   inline void respond(const PairInput& in, const PairConstants& k, std::uint8_t bonded_flag, double rest_length,
-                      double& ux, double& uy, double& uz, double& twist, double& bx, double& by, double& bz,
-                      double dt, PairResponse& out) const {
+                      double& ux, double& uy, double& uz, double& twist, double& bx, double& by, double& bz, double dt,
+                      PairResponse& out) const {
     const bool bonded = kCanBond && bonded_flag != 0;
     const double bond_radius = area_radius(in.contact_radius, bonded);
     const double area = kPi * bond_radius * bond_radius;
@@ -229,9 +229,9 @@ struct ContactKernel {
     double springs = 0.5 * kt * (ux * ux + uy * uy + uz * uz);
     if constexpr (kRollingResistance) {
       const double radius = area_radius(in.contact_radius, bonded);
-      const double kb = bonded ? Bond::bending_stiffness(kn, radius)
-                               : contact.rolling_stiffness(kn, CoulombContact::rolling_radius(in.contact_radius,
-                                                                                               in.radius_sum));
+      const double kb =
+          bonded ? Bond::bending_stiffness(kn, radius)
+                 : contact.rolling_stiffness(kn, CoulombContact::rolling_radius(in.contact_radius, in.radius_sum));
       springs += 0.5 * kb * (bx * bx + by * by + bz * bz) + 0.5 * Bond::twisting_stiffness(kt, radius) * twist * twist;
     } else if constexpr (kCarriesMoment) {
       const double radius = area_radius(in.contact_radius, bonded);

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "tbmdem/laws/contact_kernel.hpp"
 #include "tbmdem/engine/contact_law.hpp"
+#include "tbmdem/laws/contact_kernel.hpp"
 
 namespace tbmdem::dem {
 

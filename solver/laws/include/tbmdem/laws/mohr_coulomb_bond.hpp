@@ -15,10 +15,10 @@
 namespace tbmdem::dem {
 
 struct MohrCoulombBond {
-  double youngs_modulus = 0.0;      ///< E_c, Pa
-  double stiffness_ratio = 0.0;     ///< k_t/k_n, in [0, 1]
-  double tensile_strength = 0.0;    ///< σ_b, Pa
-  double shear_strength = 0.0;      ///< τ_b (cohesion), Pa
+  double youngs_modulus = 0.0;        ///< E_c, Pa
+  double stiffness_ratio = 0.0;       ///< k_t/k_n, in [0, 1]
+  double tensile_strength = 0.0;      ///< σ_b, Pa
+  double shear_strength = 0.0;        ///< τ_b (cohesion), Pa
   double friction_coefficient = 0.0;  ///< tan φ_b, ≥ 0
 
   void validate(const std::string& prefix) const;

@@ -12,9 +12,9 @@
 //   shear    τ = |F_t|/A + β·|M_t|·R/J ≥ τ_b + tan φ_b·σ_c,  σ_c = max(−F_n, 0)/A
 // (the Mohr–Coulomb term as in mohr_coulomb_bond.hpp; tan φ_b = 0, β = 1 is PFC's
 // parallel bond; β in [0, 1] is PFC5's moment-contribution factor: β = 0 lets the
-// bond resist rotation without the moment loading its strength). The paper's law caps UCS/BTS near 6: a bond breaks only when its two
-// spheres separate or slide, and the bending a column of spheres carries under
-// compression is free. λ = 1 with no rotation is the paper's bond exactly.
+// bond resist rotation without the moment loading its strength). The paper's law caps UCS/BTS near 6: a bond breaks
+// only when its two spheres separate or slide, and the bending a column of spheres carries under compression is free. λ
+// = 1 with no rotation is the paper's bond exactly.
 
 #include <cmath>
 #include <cstdint>

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "tbmdem/engine/contact_law.hpp"
-#include "tbmdem/scenes/packing.hpp"
 #include "tbmdem/engine/simulation.hpp"
+#include "tbmdem/scenes/packing.hpp"
 
 namespace tbmdem::dem {
 
@@ -24,15 +24,15 @@ ContactLawPtr benchmark_granite_law();
 inline constexpr double kGraniteDensity = 2650.0;  ///< kg/m³ (paper Table 1)
 
 struct BenchmarkSceneOptions {
-  std::size_t particles = 25000;       ///< spheres wanted (the block is sized for them)
+  std::size_t particles = 25000;  ///< spheres wanted (the block is sized for them)
   RadiusDistribution radii{2.7e-3, 0.1};
   double porosity = 0.40;
   std::uint64_t seed = 1;
   double bond_range = kDefaultBondRange;
-  std::string packing_file;            ///< if set, spheres come from this "x y z r" file instead
-  double platen_speed = 0.4;           ///< m/s, downward speed of the top layer (bonds start to break after ~1,000 steps)
+  std::string packing_file;   ///< if set, spheres come from this "x y z r" file instead
+  double platen_speed = 0.4;  ///< m/s, downward speed of the top layer (bonds start to break after ~1,000 steps)
   SimulationOptions simulation{};
-  ContactLawPtr law;                   ///< the spheres' law; null: benchmark_granite_law()
+  ContactLawPtr law;  ///< the spheres' law; null: benchmark_granite_law()
   void validate() const;
 };
 

@@ -32,15 +32,15 @@ struct BrazilianTestOptions {
 };
 
 struct LoadDisplacementPoint {
-  double time;    ///< s
-  double strain;  ///< platen closure / diameter
-  double load;    ///< N
+  double time;           ///< s
+  double strain;         ///< platen closure / diameter
+  double load;           ///< N
   double gauge_reading;  ///< fitted ∂u_x/∂x of the central gauge spheres (see brazilian_youngs_modulus)
   std::size_t broken_tension, broken_shear;
 };
 
 struct BrazilianTestResult {
-  double bts = 0.0;  ///< Pa
+  double bts = 0.0;        ///< Pa
   double peak_load = 0.0;  ///< N
   std::vector<LoadDisplacementPoint> curve;
   std::vector<BrokenBond> broken_bonds;

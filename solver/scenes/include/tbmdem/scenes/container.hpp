@@ -13,10 +13,10 @@ class Random;
 class Container {
  public:
   virtual ~Container() = default;
-  virtual double volume() const = 0;                                  ///< m³
-  virtual Eigen::Vector3d lower() const = 0;                          ///< bounding box, m
+  virtual double volume() const = 0;          ///< m³
+  virtual Eigen::Vector3d lower() const = 0;  ///< bounding box, m
   virtual Eigen::Vector3d upper() const = 0;
-  virtual Eigen::Vector3d sample(Random& random) const = 0;           ///< uniform point inside
+  virtual Eigen::Vector3d sample(Random& random) const = 0;  ///< uniform point inside
   /// Nearest centre to `c` at which a sphere of radius r lies wholly inside.
   virtual Eigen::Vector3d confine(const Eigen::Vector3d& c, double r) const = 0;
   /// How far (m) a sphere of radius r at c sticks out of the container (≤ 0: inside).

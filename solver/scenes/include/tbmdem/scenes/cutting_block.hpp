@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "tbmdem/engine/particles.hpp"
-#include "tbmdem/scenes/platen_loading.hpp"
 #include "tbmdem/engine/simulation.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
+#include "tbmdem/scenes/platen_loading.hpp"
 
 namespace tbmdem::dem {
 
@@ -28,21 +28,21 @@ struct LinearCuttingOptions;
 /// Fine spheres where the disc cuts, coarse elsewhere. All lengths m; 0 picks the default.
 struct GradedBlock {
   bool enabled = false;
-  double fine_radius = 0.0;    ///< mean radius in the band; default p / (2 · penetration_diameters)
+  double fine_radius = 0.0;            ///< mean radius in the band; default p / (2 · penetration_diameters)
   double penetration_diameters = 3.0;  ///< p over the fine diameter when fine_radius is 0, in [0.5, 10]
-  double coarse_radius = 0.0;  ///< mean radius far from the band; default the material's
-  double band_depth = 0.0;     ///< the band reaches this far below the top face; default 3 p
-  double band_side = 0.0;      ///< and this far beyond each outer groove edge; default p
-  double gradient = 0.15;      ///< dr/ds: radius growth per metre away from the band, in (0, 0.5]
+  double coarse_radius = 0.0;          ///< mean radius far from the band; default the material's
+  double band_depth = 0.0;             ///< the band reaches this far below the top face; default 3 p
+  double band_side = 0.0;              ///< and this far beyond each outer groove edge; default p
+  double gradient = 0.15;              ///< dr/ds: radius growth per metre away from the band, in (0, 0.5]
   void validate() const;
 };
 
 /// Where things are in the block, m.
 struct CuttingBlockGeometry {
   double length = 0.0, width = 0.0, depth = 0.0;  ///< L, W, H
-  double first_cut_y = 0.0, second_cut_y = 0.0;  ///< y1, y2
-  double chord = 0.0;              ///< contact length √(2Rp − p²) at depth p
-  double groove_half_width = 0.0;  ///< half the groove's width at the surface
+  double first_cut_y = 0.0, second_cut_y = 0.0;   ///< y1, y2
+  double chord = 0.0;                             ///< contact length √(2Rp − p²) at depth p
+  double groove_half_width = 0.0;                 ///< half the groove's width at the surface
   /// The cutting band (graded blocks' fine zone; the "outside the band" of damage counts).
   double band_y_low = 0.0, band_y_high = 0.0, band_depth = 0.0;
   bool in_band(const Eigen::Vector3d& x) const {
@@ -52,9 +52,9 @@ struct CuttingBlockGeometry {
 
 /// Sphere counts of a graded block by zone (an ungraded block counts all as fine).
 struct BlockZones {
-  std::size_t fine = 0;     ///< mean radius within 5 % of the fine radius
-  std::size_t graded = 0;   ///< between
-  std::size_t coarse = 0;   ///< within 5 % of the coarse radius
+  std::size_t fine = 0;                           ///< mean radius within 5 % of the fine radius
+  std::size_t graded = 0;                         ///< between
+  std::size_t coarse = 0;                         ///< within 5 % of the coarse radius
   double fine_radius = 0.0, coarse_radius = 0.0;  ///< m
 };
 
@@ -62,10 +62,10 @@ struct CuttingBlock {
   CuttingBlockGeometry geometry;
   std::vector<SphereSpec> spheres;  ///< base spheres Fixed, the rest Free
   BlockZones zones;
-  std::size_t loose_removed = 0;    ///< spheres the bonds would not hold, left out (see make_cutting_block)
+  std::size_t loose_removed = 0;  ///< spheres the bonds would not hold, left out (see make_cutting_block)
   double packing_seconds = 0.0;
-  double surface_radius = 0.0;      ///< mean radius of the spheres the cutter meets, m
-  double highest_cap = 0.0;         ///< top of the highest sphere above the top face z = 0, m
+  double surface_radius = 0.0;  ///< mean radius of the spheres the cutter meets, m
+  double highest_cap = 0.0;     ///< top of the highest sphere above the top face z = 0, m
 };
 
 /// The block's size and cut lines for these options (scene-sized or the paper's block).
@@ -81,8 +81,7 @@ CuttingBlock make_cutting_block(const LabMaterial& material, const models::DiscC
 
 /// The engine options of a cut on this block (damping, gravity, domain, sleeping).
 SimulationOptions cutting_simulation_options(const LabMaterial& material, const models::DiscCutter& cutter,
-                                             const LinearCuttingOptions& options,
-                                             const CuttingBlockGeometry& geometry);
+                                             const LinearCuttingOptions& options, const CuttingBlockGeometry& geometry);
 
 /// Bonds broken so far whose contact point lies outside the geometry's cutting band.
 std::size_t broken_bonds_outside_band(const Simulation& sim, const CuttingBlockGeometry& geometry);
@@ -109,10 +108,10 @@ struct BlockAtRest {
   std::size_t spheres = 0, bonds = 0;
   std::size_t broken_bonds = 0;
   std::uint64_t ejected = 0;
-  double max_speed = 0.0;        ///< the fastest free sphere at the end, m/s
+  double max_speed = 0.0;                                      ///< the fastest free sphere at the end, m/s
   Eigen::Vector3d fastest_position = Eigen::Vector3d::Zero();  ///< where it is, m
-  std::uint32_t fastest_bonds = 0;  ///< the bonds it still has
-  double kinetic_energy = 0.0;   ///< J at the end
+  std::uint32_t fastest_bonds = 0;                             ///< the bonds it still has
+  double kinetic_energy = 0.0;                                 ///< J at the end
   double simulated_seconds = 0.0;
   std::uint64_t steps = 0;
 };

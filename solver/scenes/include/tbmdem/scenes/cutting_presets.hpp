@@ -4,12 +4,11 @@
 // preset cuts the block's default margins). The micro-parameters are resolution-independent
 // by construction, so a preset may re-size a material's spheres; a calibration per resolution makes
 // each preset match the rock. `paper`'s steady length is the setting the paper-case
-// fidelity table allows and the relieved-pass check confirms (docs/studies/2026-12-12-fidelity/README.md "The presets").
-// A preset's cutter speed is either fixed in m/s or a cutting speed number v/v* that
-// the material turns into m/s (cutting_speed.hpp): `paper` and `fine` cut at the
-// speed-number bound 0.27 v* for any rock (converged at the paper case, not quasi-static on
-// every scene); `coarse` is the quick look at a fixed 5 m/s, whose speed error is measured
-// (docs/studies/2026-12-12-cut-shortcuts/README.md, "Cutter speed").
+// fidelity table allows and the relieved-pass check confirms (docs/studies/2026-12-12-fidelity/README.md "The
+// presets"). A preset's cutter speed is either fixed in m/s or a cutting speed number v/v* that the material turns into
+// m/s (cutting_speed.hpp): `paper` and `fine` cut at the speed-number bound 0.27 v* for any rock (converged at the
+// paper case, not quasi-static on every scene); `coarse` is the quick look at a fixed 5 m/s, whose speed error is
+// measured (docs/studies/2026-12-12-cut-shortcuts/README.md, "Cutter speed").
 
 #include <string>
 #include <vector>
@@ -24,8 +23,9 @@ struct CuttingPreset {
   double speed;          ///< cutter speed, m/s, when speed_number is 0
   double speed_number;   ///< cutter speed as v/v* of the material (0: `speed` in m/s)
   double steady_length;  ///< steady part of each pass, m
-  double safety_factor;  ///< Δt / Δt_crit (docs/studies/2026-12-12-cut-shortcuts/README.md, "The quasi-static paper case")
-  std::string purpose;   ///< what it is for and what it costs, as `--preset`'s help says it
+  double
+      safety_factor;  ///< Δt / Δt_crit (docs/studies/2026-12-12-cut-shortcuts/README.md, "The quasi-static paper case")
+  std::string purpose;  ///< what it is for and what it costs, as `--preset`'s help says it
 };
 
 /// coarse (4 mm spheres, 5 m/s, 30 mm steady, Δt 0.5 Δt_crit), paper (the material's

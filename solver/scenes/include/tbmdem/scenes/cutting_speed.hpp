@@ -27,9 +27,9 @@ double cutting_speed_number(double speed, const models::DemMaterial& material);
 /// seeds at 5 … 0.625 m/s, two at 0.3125 m/s; docs/studies/2026-12-12-cut-shortcuts/README.md, "Cutter speed")
 /// lost 25 % of its pass work and ~40 % of its relieved F_N from 2.16 to 1.08 v*, and from
 /// 0.27 to 0.135 v* only 4 % of its work and 5 % of F_N (seeds 1–2; F_R still lost 15 %
-/// and the unrelieved F_N 20 %, so the bound is provisional). The virtual laboratory is stricter: UCS rises 5 % between 0.047 and 0.093 v*
-/// of platen closing speed (docs/studies/2026-12-12-fidelity/README.md), where the whole specimen must equilibrate.
-/// Nor is 0.27 v* quasi-static on every scene: on stability_cut_tests' small scene (0.67 sphere
+/// and the unrelieved F_N 20 %, so the bound is provisional). The virtual laboratory is stricter: UCS rises 5 % between
+/// 0.047 and 0.093 v* of platen closing speed (docs/studies/2026-12-12-fidelity/README.md), where the whole specimen
+/// must equilibrate. Nor is 0.27 v* quasi-static on every scene: on stability_cut_tests' small scene (0.67 sphere
 /// diameters deep) a cutter 100× slower reads F_N and F_R a third lower over three packings
 /// (docs/studies/2026-12-12-fidelity/README.md "A slower cutter"), so forces cut at this bound probably read high.
 inline constexpr double kQuasiStaticSpeedNumber = 0.27;

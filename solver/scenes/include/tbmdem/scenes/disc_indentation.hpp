@@ -21,10 +21,10 @@ namespace tbmdem::dem {
 
 /// Where an indentation stands, for a progress line.
 struct IndentationProgress {
-  double depth;          ///< of the disc's lowest point below z = 0 now, m
-  double final_depth;    ///< p, m
-  double start_depth;    ///< where the disc started (negative: above the top face), m
-  double wall_seconds;   ///< since the start
+  double depth;         ///< of the disc's lowest point below z = 0 now, m
+  double final_depth;   ///< p, m
+  double start_depth;   ///< where the disc started (negative: above the top face), m
+  double wall_seconds;  ///< since the start
 };
 
 struct DiscIndentationOptions {
@@ -52,8 +52,8 @@ struct DiscIndentationResult {
   std::size_t broken_bonds = 0, broken_bonds_outside_band = 0;
   std::uint64_t ejected = 0;
   std::size_t particles = 0, bonds = 0, steps = 0;
-  double time_step = 0.0;      ///< s
-  double wall_seconds = 0.0;   ///< packing included
+  double time_step = 0.0;     ///< s
+  double wall_seconds = 0.0;  ///< packing included
   CuttingBlockGeometry geometry;
 };
 

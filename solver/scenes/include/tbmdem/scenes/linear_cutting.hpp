@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "tbmdem/scenes/cutting_block.hpp"
-#include "tbmdem/scenes/platen_loading.hpp"
 #include "tbmdem/engine/simulation.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
+#include "tbmdem/scenes/cutting_block.hpp"
+#include "tbmdem/scenes/platen_loading.hpp"
 
 namespace tbmdem::dem {
 
@@ -59,10 +59,10 @@ using CuttingFrameCallback = std::function<void(const Simulation&, const DiscCut
 
 /// Checkpoints of a cut (a killed run resumes to bitwise the same result).
 struct CuttingCheckpointing {
-  std::filesystem::path file;        ///< empty: no checkpoints
-  double every_seconds = 300.0;      ///< wall time between checkpoints, s
-  bool resume = false;               ///< continue from `file` when it exists
-  std::uint64_t stop_after_step = 0; ///< tests: checkpoint and stop at the first sample past this step (0: never)
+  std::filesystem::path file;         ///< empty: no checkpoints
+  double every_seconds = 300.0;       ///< wall time between checkpoints, s
+  bool resume = false;                ///< continue from `file` when it exists
+  std::uint64_t stop_after_step = 0;  ///< tests: checkpoint and stop at the first sample past this step (0: never)
 };
 
 /// How the disc turns about its axle.
@@ -72,15 +72,15 @@ enum class DiscSpin {
 };
 
 struct LinearCuttingOptions {
-  double spacing = 0.08;        ///< S, m
-  double penetration = 0.006;   ///< p, m
-  double speed = 2.0;           ///< cutter translation speed v, m/s (rolling spin v/R)
-  bool paper_block = false;     ///< the paper's fixed 0.4 × 0.2 × 0.05 m block instead of a scene-sized one
+  double spacing = 0.08;       ///< S, m
+  double penetration = 0.006;  ///< p, m
+  double speed = 2.0;          ///< cutter translation speed v, m/s (rolling spin v/R)
+  bool paper_block = false;    ///< the paper's fixed 0.4 × 0.2 × 0.05 m block instead of a scene-sized one
   BlockMargins margins{};
   FixedBlock paper{};
-  GradedBlock graded{};         ///< fine spheres only in the cutting band (off: the material's radius throughout)
+  GradedBlock graded{};  ///< fine spheres only in the cutting band (off: the material's radius throughout)
   DiscSpin spin = DiscSpin::Prescribed;
-  double spin_inertia = 0.0;    ///< free spin: kg·m² about the axle; 0: the steel ring of the cutter's profile
+  double spin_inertia = 0.0;           ///< free spin: kg·m² about the axle; 0: the steel ring of the cutter's profile
   double cutter_youngs_modulus = 0.0;  ///< cutter–sphere contact E, Pa; 0: the rock's bond E_c
   double cutter_friction = 0.3;        ///< cutter–sphere friction (steel on rock)
   bool gravity = true;
@@ -88,14 +88,14 @@ struct LinearCuttingOptions {
   /// tests, and so its calibration, used). Without it the released bond energy
   /// throws single spheres out at 10–20 m/s and shatters the block far from the cutter.
   double local_damping = -1.0;
-  bool sleeping = true;                ///< particles far from the cutter and at rest are not integrated
-  bool second_pass = true;             ///< false: the unrelieved pass only (quick checks)
-  double frame_every = 0.0;            ///< m of cutter travel between frames (0: start and pass ends only)
-  CuttingFrameCallback frame;          ///< output frames, if set
+  bool sleeping = true;        ///< particles far from the cutter and at rest are not integrated
+  bool second_pass = true;     ///< false: the unrelieved pass only (quick checks)
+  double frame_every = 0.0;    ///< m of cutter travel between frames (0: start and pass ends only)
+  CuttingFrameCallback frame;  ///< output frames, if set
   CuttingCheckpointing checkpoint{};
-  std::size_t sample_every = 20;       ///< steps per force sample (forces are averaged over them)
-  std::uint64_t seed = 1;              ///< packing seed
-  double safety_factor = 0.5;          ///< Δt / Δt_crit
+  std::size_t sample_every = 20;  ///< steps per force sample (forces are averaged over them)
+  std::uint64_t seed = 1;         ///< packing seed
+  double safety_factor = 0.5;     ///< Δt / Δt_crit
   void validate(const models::DiscCutter& cutter) const;
 };
 
@@ -111,20 +111,20 @@ struct ForceStatistics {
 };
 
 struct ForceSample {
-  int pass;             ///< 1 or 2
-  double time;          ///< s
-  double cutter_x;      ///< x of the cutter's lowest point, m
-  double normal;        ///< F_N, N (mean over the sample's steps)
-  double rolling;       ///< F_R, N
-  double side;          ///< F_S, N
+  int pass;         ///< 1 or 2
+  double time;      ///< s
+  double cutter_x;  ///< x of the cutter's lowest point, m
+  double normal;    ///< F_N, N (mean over the sample's steps)
+  double rolling;   ///< F_R, N
+  double side;      ///< F_S, N
   std::size_t broken_bonds;
-  std::size_t contacts; ///< spheres touching the cutter
-  double contact_dx;    ///< force-weighted mean contact point, x relative to the lowest point, m
-  double contact_z;     ///< its height, m (the rock's top is z = 0)
+  std::size_t contacts;  ///< spheres touching the cutter
+  double contact_dx;     ///< force-weighted mean contact point, x relative to the lowest point, m
+  double contact_z;      ///< its height, m (the rock's top is z = 0)
   /// T_y, N·m: the rock's moment on the disc about its axle (mean over the sample's steps).
   /// A prescribed spin (ω = v/R) is held there by it; a free disc's balances its bearing and inertia.
   double spin_torque;
-  double spin;          ///< ω_y, rad/s (mean over the sample's steps): v/R when prescribed
+  double spin;  ///< ω_y, rad/s (mean over the sample's steps): v/R when prescribed
 };
 
 struct PassResult {
@@ -136,9 +136,9 @@ struct PassResult {
   ForceStatistics rolling_equivalent;
   double steady_from = 0.0, steady_to = 0.0;  ///< x of the cutter's lowest point, m
   std::size_t steady_samples = 0;
-  double specific_energy = 0.0;        ///< SE = mean F_R/(p S), J/m³ (eq. 1)
-  double cutter_work = 0.0;            ///< J done by the cutter during the pass
-  double excavated_volume = 0.0;       ///< m³ of spheres that lost their last bond during the pass
+  double specific_energy = 0.0;            ///< SE = mean F_R/(p S), J/m³ (eq. 1)
+  double cutter_work = 0.0;                ///< J done by the cutter during the pass
+  double excavated_volume = 0.0;           ///< m³ of spheres that lost their last bond during the pass
   double specific_energy_by_volume = 0.0;  ///< work / excavated volume, J/m³
   std::size_t broken_bonds_tension = 0, broken_bonds_shear = 0;
   /// Bonds the pass broke outside the cutting band (both grooves and the ridge, widened by
@@ -167,20 +167,21 @@ struct LinearCuttingResult {
   std::vector<BrokenBond> broken_bonds;
   std::size_t particles = 0, bonds = 0, steps = 0;
   double block_length = 0.0, block_width = 0.0, block_depth = 0.0;  ///< m
-  double first_cut_y = 0.0, second_cut_y = 0.0;                        ///< m
-  CuttingBlockGeometry geometry;  ///< the block, its cut lines and cutting band
-  BlockZones zones;               ///< sphere counts by radius zone (graded blocks)
+  double first_cut_y = 0.0, second_cut_y = 0.0;                     ///< m
+  CuttingBlockGeometry geometry;                                    ///< the block, its cut lines and cutting band
+  BlockZones zones;                                                 ///< sphere counts by radius zone (graded blocks)
   std::size_t loose_removed = 0;  ///< spheres no bond would hold, left out of the block
   double time_step = 0.0, wall_seconds = 0.0, packing_seconds = 0.0;
   /// Process CPU seconds of the run, all threads (cpu_time.hpp); a resumed run counts the
   /// time before its checkpoint too. Meaningful when nothing else runs in the process.
   double cpu_seconds = 0.0;
   double awake_fraction = 1.0;  ///< mean share of free spheres integrated per step (sleeping)
-  StageSeconds engine_seconds;  ///< the engine's wall time per stage, s (the rest of wall_seconds: packing, sampling, output)
-  std::uint64_t ejected = 0;    ///< spheres flung out of the domain (chips), then removed
-  std::uint64_t state_hash = 0; ///< the engine's state hash at the end
-  bool resumed = false;         ///< continued from a checkpoint
-  bool interrupted = false;     ///< stopped by CuttingCheckpointing::stop_after_step (results incomplete)
+  StageSeconds
+      engine_seconds;  ///< the engine's wall time per stage, s (the rest of wall_seconds: packing, sampling, output)
+  std::uint64_t ejected = 0;     ///< spheres flung out of the domain (chips), then removed
+  std::uint64_t state_hash = 0;  ///< the engine's state hash at the end
+  bool resumed = false;          ///< continued from a checkpoint
+  bool interrupted = false;      ///< stopped by CuttingCheckpointing::stop_after_step (results incomplete)
   std::size_t checkpoints_written = 0;
 };
 

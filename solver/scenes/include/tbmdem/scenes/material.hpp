@@ -3,9 +3,9 @@
 // the registry, how its spheres are made, and its lab-test damping.
 
 #include "tbmdem/engine/contact_law.hpp"
+#include "tbmdem/models/dem_material.hpp"
 #include "tbmdem/scenes/platen_loading.hpp"
 #include "tbmdem/scenes/specimen.hpp"
-#include "tbmdem/models/dem_material.hpp"
 
 namespace tbmdem::dem {
 

@@ -17,15 +17,15 @@
 #include <string>
 #include <vector>
 
-#include "tbmdem/scenes/container.hpp"
 #include "tbmdem/engine/particles.hpp"
+#include "tbmdem/scenes/container.hpp"
 
 namespace tbmdem::dem {
 
 /// Radii uniform in mean·[1 − spread, 1 + spread].
 struct RadiusDistribution {
-  double mean = 2.7e-3;         ///< m (the paper's 2.7 mm)
-  double relative_spread = 0.1; ///< ±10 %, in [0, 0.9]
+  double mean = 2.7e-3;          ///< m (the paper's 2.7 mm)
+  double relative_spread = 0.1;  ///< ±10 %, in [0, 0.9]
   void validate() const;
 };
 
@@ -36,15 +36,15 @@ struct RadiusDistribution {
 /// (|∇r| well below 1) so that neighbours differ little in size.
 struct RadiusField {
   std::function<double(const Eigen::Vector3d&)> mean_at;  ///< m, at a point of the container
-  double smallest = 0.0;  ///< the least value of mean_at in the container, m
-  double largest = 0.0;   ///< the greatest, m
+  double smallest = 0.0;                                  ///< the least value of mean_at in the container, m
+  double largest = 0.0;                                   ///< the greatest, m
   bool empty() const { return !mean_at; }
   void validate() const;
 };
 
 struct PackingOptions {
-  RadiusDistribution radii;      ///< mean and spread; with a field, only the spread is used
-  double porosity = 0.40;        ///< target 1 − V_spheres/V_container, in [0.3, 0.9]
+  RadiusDistribution radii;  ///< mean and spread; with a field, only the spread is used
+  double porosity = 0.40;    ///< target 1 − V_spheres/V_container, in [0.3, 0.9]
   std::uint64_t seed = 1;
   double overlap_tolerance = 1e-3;  ///< relax until max overlap < this × mean radius, then scale it away
   std::size_t max_sweeps = 60000;   ///< Jacobi sweeps at most
@@ -60,7 +60,7 @@ struct Packing {
   double target_porosity = 0.0;
   std::size_t sweeps = 0;
   double seconds = 0.0;
-  std::string container;                 ///< description
+  std::string container;  ///< description
   std::size_t size() const { return centres.size(); }
 };
 

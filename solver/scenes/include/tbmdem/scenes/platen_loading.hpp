@@ -35,16 +35,16 @@ enum class PlatenShape { Flat, CurvedJaw };
 
 struct PlatenLoadingOptions {
   PlatenShape shape = PlatenShape::Flat;
-  double jaw_radius = 0.0;           ///< curved jaws: radius of curvature, m (ISRM: 1.5 × disc radius)
-  double jaw_half_angle = 0.5;       ///< curved jaws: half the arc, rad
-  int jaw_axis = 1;                  ///< curved jaws: axis parallel to the disc's (0 x, 1 y)
-  double strain_rate = 0.5;          ///< platen closing speed / initial gap, 1/s
-  double stop_fraction = 0.5;        ///< stop once the load falls below this × peak after the peak
-  double max_strain = 0.05;          ///< stop at this platen strain in any case
-  std::size_t sample_every = 20;     ///< steps between samples
-  double platen_friction = 0.0;      ///< μ between platens and spheres (0: lubricated ends)
-  double platen_stiffness = 1.0;     ///< platen E_c as a multiple of the material's bond E_c
-  double safety_factor = 0.5;        ///< Δt / Δt_crit
+  double jaw_radius = 0.0;        ///< curved jaws: radius of curvature, m (ISRM: 1.5 × disc radius)
+  double jaw_half_angle = 0.5;    ///< curved jaws: half the arc, rad
+  int jaw_axis = 1;               ///< curved jaws: axis parallel to the disc's (0 x, 1 y)
+  double strain_rate = 0.5;       ///< platen closing speed / initial gap, 1/s
+  double stop_fraction = 0.5;     ///< stop once the load falls below this × peak after the peak
+  double max_strain = 0.05;       ///< stop at this platen strain in any case
+  std::size_t sample_every = 20;  ///< steps between samples
+  double platen_friction = 0.0;   ///< μ between platens and spheres (0: lubricated ends)
+  double platen_stiffness = 1.0;  ///< platen E_c as a multiple of the material's bond E_c
+  double safety_factor = 0.5;     ///< Δt / Δt_crit
   void validate() const;
 };
 
@@ -52,10 +52,10 @@ struct PlatenLoadingOptions {
 using Gauges = std::array<double, 2>;
 
 struct PlatenSample {
-  double time = 0.0;            ///< s
-  double strain = 0.0;          ///< platen closure / initial gap (compression positive)
-  double load = 0.0;            ///< mean of the two platen forces, N (compression positive)
-  Gauges gauges{};              ///< the test's own readings (e.g. axial and lateral strain)
+  double time = 0.0;    ///< s
+  double strain = 0.0;  ///< platen closure / initial gap (compression positive)
+  double load = 0.0;    ///< mean of the two platen forces, N (compression positive)
+  Gauges gauges{};      ///< the test's own readings (e.g. axial and lateral strain)
   std::size_t broken_tension = 0;
   std::size_t broken_shear = 0;
 };
@@ -66,7 +66,7 @@ struct PlatenLoadingResult {
   std::size_t peak_index = 0;  ///< sample with the largest load
   std::size_t particles = 0, bonds = 0, steps = 0;
   double time_step = 0.0;
-  double initial_gap = 0.0;    ///< m
+  double initial_gap = 0.0;  ///< m
   double wall_seconds = 0.0;
 };
 

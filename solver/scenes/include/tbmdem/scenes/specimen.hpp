@@ -7,17 +7,17 @@
 #include <cstdint>
 #include <vector>
 
-#include "tbmdem/scenes/packing.hpp"
 #include "tbmdem/engine/particles.hpp"
+#include "tbmdem/scenes/packing.hpp"
 
 namespace tbmdem::dem {
 
 /// How a material's spheres are made and bonded (the DEM side of a material file).
 struct SphereAssembly {
-  RadiusDistribution radii;      ///< mean radius and spread
-  double porosity = 0.40;        ///< packing target
-  double bond_range = 1.05;      ///< bond pairs closer than this × (r_i + r_j)
-  double density = 2650.0;       ///< sphere density, kg/m³
+  RadiusDistribution radii;  ///< mean radius and spread
+  double porosity = 0.40;    ///< packing target
+  double bond_range = 1.05;  ///< bond pairs closer than this × (r_i + r_j)
+  double density = 2650.0;   ///< sphere density, kg/m³
   void validate() const;
 };
 
@@ -26,8 +26,8 @@ struct SphereAssembly {
 inline constexpr double kMinParticlesAcross = 6.0;
 
 struct SpecimenShape {
-  double particles_across = 10.0;  ///< specimen diameter / mean particle diameter
-  double length_to_diameter = 2.0; ///< height/diameter (UCS 2, Brazilian disc 0.5)
+  double particles_across = 10.0;   ///< specimen diameter / mean particle diameter
+  double length_to_diameter = 2.0;  ///< height/diameter (UCS 2, Brazilian disc 0.5)
   void validate() const;
 };
 

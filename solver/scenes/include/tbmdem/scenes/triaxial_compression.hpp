@@ -26,31 +26,31 @@
 namespace tbmdem::dem {
 
 struct TriaxialTestOptions {
-  SpecimenShape shape{10.0, 2.0};  ///< side in particle diameters, height/side 2
-  double confining_stress = 10e6;  ///< σ3, Pa (0: an unconfined prism, the walls only follow it)
-  double strain_rate = 0.5;        ///< platen closing speed / height, 1/s
-  double servo_gain = 0.3;         ///< α: fraction of a wall's stress error corrected per step, (0, 1)
+  SpecimenShape shape{10.0, 2.0};         ///< side in particle diameters, height/side 2
+  double confining_stress = 10e6;         ///< σ3, Pa (0: an unconfined prism, the walls only follow it)
+  double strain_rate = 0.5;               ///< platen closing speed / height, 1/s
+  double servo_gain = 0.3;                ///< α: fraction of a wall's stress error corrected per step, (0, 1)
   double consolidation_tolerance = 0.02;  ///< isotropic phase ends with every face within this × σ3 ...
   std::size_t consolidation_samples = 5;  ///< ... at this many samples in a row
-  double stop_fraction = 0.7;      ///< stop once σ1 − σ3 falls below this × its peak, after the peak
-  double max_strain = 0.03;        ///< stop at this axial strain in any case
-  std::size_t sample_every = 20;   ///< steps between samples
-  double safety_factor = 0.5;      ///< Δt / Δt_crit
-  std::uint64_t seed = 1;          ///< packing seed
+  double stop_fraction = 0.7;             ///< stop once σ1 − σ3 falls below this × its peak, after the peak
+  double max_strain = 0.03;               ///< stop at this axial strain in any case
+  std::size_t sample_every = 20;          ///< steps between samples
+  double safety_factor = 0.5;             ///< Δt / Δt_crit
+  std::uint64_t seed = 1;                 ///< packing seed
   void validate() const;
 };
 
 struct TriaxialPoint {
-  double axial_strain;     ///< platen closure / height at the end of consolidation, compression positive
+  double axial_strain;       ///< platen closure / height at the end of consolidation, compression positive
   double volumetric_strain;  ///< −ΔV/V0 of the cell since consolidation, compression positive
-  double axial_stress;     ///< σ1, Pa, compression positive
-  double lateral_stress;   ///< mean of the four lateral walls, Pa
+  double axial_stress;       ///< σ1, Pa, compression positive
+  double lateral_stress;     ///< mean of the four lateral walls, Pa
   std::size_t broken_tension, broken_shear;
 };
 
 struct TriaxialTestResult {
-  double confining_stress = 0.0;     ///< σ3 asked for, Pa
-  double peak_axial_stress = 0.0;    ///< σ1 at the peak of the deviator, Pa
+  double confining_stress = 0.0;        ///< σ3 asked for, Pa
+  double peak_axial_stress = 0.0;       ///< σ1 at the peak of the deviator, Pa
   double lateral_stress_at_peak = 0.0;  ///< what the walls held there, Pa
   double peak_strain = 0.0;
   /// Tangent of σ1 against the axial strain over 40–60 % of the peak deviator: E for a
@@ -62,8 +62,8 @@ struct TriaxialTestResult {
   std::size_t consolidation_steps = 0;
   double side = 0.0, height = 0.0;  ///< m, as packed
   double porosity = 0.0;
-  double time_step = 0.0;           ///< s
-  double wall_seconds = 0.0;        ///< packing included
+  double time_step = 0.0;     ///< s
+  double wall_seconds = 0.0;  ///< packing included
 };
 
 TriaxialTestResult run_triaxial_test(const LabMaterial& material, const TriaxialTestOptions& options,

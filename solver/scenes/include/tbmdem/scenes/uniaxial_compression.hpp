@@ -17,9 +17,9 @@
 namespace tbmdem::dem {
 
 struct UniaxialTestOptions {
-  SpecimenShape shape{10.0, 2.0};   ///< diameter in particle diameters, height/diameter 2 (ISRM)
+  SpecimenShape shape{10.0, 2.0};  ///< diameter in particle diameters, height/diameter 2 (ISRM)
   PlatenLoadingOptions loading{};
-  std::uint64_t seed = 1;           ///< packing seed
+  std::uint64_t seed = 1;  ///< packing seed
   void validate() const;
 };
 
@@ -52,7 +52,7 @@ UniaxialTestResult run_uniaxial_compression_test(const LabMaterial& material, co
 /// Least-squares slope of y against x over points whose stress lies in
 /// [lo, hi]·peak before the peak (used for E and ν). Throws SimulationError when
 /// fewer than 3 points fall there (the curve is too coarse: sample more often).
-double slope_in_stress_window(const std::vector<StressStrainPoint>& curve, std::size_t peak_index, double lo,
-                              double hi, bool lateral);
+double slope_in_stress_window(const std::vector<StressStrainPoint>& curve, std::size_t peak_index, double lo, double hi,
+                              bool lateral);
 
 }  // namespace tbmdem::dem

@@ -54,13 +54,13 @@ class DiscCutterProfile {
   /// |ζ| ≤ ζ_D, the sharp flank lines). Never above the true distance.
   double distance_lower_bound(double rho, double zeta) const;
 
-  double max_radius() const { return radius_; }         ///< R, m
-  double tip_width() const { return tip_width_; }       ///< T, m
-  double fillet_radius() const { return fillet_; }      ///< r_f, m
-  double flank_half_angle() const { return angle_; }    ///< α, rad
-  double hub_depth() const { return hub_depth_; }       ///< H, m
+  double max_radius() const { return radius_; }               ///< R, m
+  double tip_width() const { return tip_width_; }             ///< T, m
+  double fillet_radius() const { return fillet_; }            ///< r_f, m
+  double flank_half_angle() const { return angle_; }          ///< α, rad
+  double hub_depth() const { return hub_depth_; }             ///< H, m
   double hub_radius() const { return radius_ - hub_depth_; }  ///< R − H, m
-  double max_half_width() const { return side_zeta_; }  ///< ζ_D = T/2 + H tan α, m
+  double max_half_width() const { return side_zeta_; }        ///< ζ_D = T/2 + H tan α, m
   /// ζ_c: half-width of the flat part of the tip left between the fillets, m.
   double flat_half_width() const { return fillet_centre_zeta_; }
   /// Fillet centre C (ρ, ζ ≥ 0), m.
@@ -79,11 +79,11 @@ class DiscCutterProfile {
 
  private:
   double radius_, tip_width_, fillet_, angle_, hub_depth_;
-  double sin_, cos_;                 // of α
-  double fillet_centre_zeta_;        // ζ_c
+  double sin_, cos_;                           // of α
+  double fillet_centre_zeta_;                  // ζ_c
   double flank_start_rho_, flank_start_zeta_;  // B
-  double side_zeta_;                 // ζ_D
-  double flank_length_;              // |D − B|
+  double side_zeta_;                           // ζ_D
+  double flank_length_;                        // |D − B|
 };
 
 }  // namespace tbmdem::dem

@@ -30,8 +30,8 @@
 // critical step (~1e-4 s) is about a thousand times the spheres' (~1e-7 s).
 
 #include "tbmdem/engine/boundary.hpp"
-#include "tbmdem/tools/disc_cutter_profile.hpp"
 #include "tbmdem/models/disc_cutter.hpp"
+#include "tbmdem/tools/disc_cutter_profile.hpp"
 
 namespace tbmdem::dem {
 
