@@ -3,7 +3,8 @@
 #   engine/  tbmdem::engine  the step loop (Simulation), particles, pair list, neighbour
 #                            search, critical time step, checkpoint archive, and the
 #                            interfaces a contact law and a boundary implement
-#   laws/    tbmdem::laws    the contact laws and their registry (make_contact_law)
+#   laws/    tbmdem::laws    the contact laws, one file pair each, and their registry
+#                            (law_registry: make_contact_law, register_contact_law)
 #   tools/, scenes/, io/     tbmdem::solver: the disc cutter and the Brazilian jaws; the
 #                            packings, specimens, lab tests, cutting block, linear cutting
 #                            test, indentation, presets and benchmark scene; VTK output
@@ -42,7 +43,15 @@ tbmdem_solver_library(tbmdem_engine engine ROOMS engine
   LINKS tbmdem::models TBB::tbb Eigen3::Eigen)
 
 tbmdem_solver_library(tbmdem_laws laws ROOMS laws
-  SOURCES laws/src/contact_laws.cpp
+  SOURCES
+    laws/src/law_registry.cpp
+    laws/src/law_parameters.cpp
+    laws/src/coulomb_contact.cpp
+    laws/src/viscous_damping.cpp
+    laws/src/elastic_brittle_bond.cpp
+    laws/src/mohr_coulomb_bond.cpp
+    laws/src/parallel_bond.cpp
+    laws/src/frictional_contact.cpp
   LINKS tbmdem::engine)
 
 tbmdem_solver_library(tbmdem_solver solver ROOMS tools scenes io

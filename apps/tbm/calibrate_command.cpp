@@ -56,6 +56,48 @@ struct CalibrateFlags {
   bool free_friction = false, free_bond_range = false, json = false;
 };
 
+/// A start value of a law's own parameter: the flag that sets it, the law-table key,
+/// the material member it goes to and the value a law without the key requires.
+struct LawStartFlag {
+  const char* flag;
+  const char* key;
+  const char* meaning;
+  double* value;
+  double models::DemMaterial::*member;
+  double neutral;
+};
+
+std::array<LawStartFlag, 3> law_start_flags(CalibrateFlags& f) {
+  return {{{"bond-friction", "bond_friction_coefficient", "start tan φ_b", &f.bond_friction,
+            &models::DemMaterial::bond_friction_coefficient, 0.0},
+           {"bond-radius-factor", "bond_radius_factor", "start λ (bond radius λ·r_min)", &f.bond_radius_factor,
+            &models::DemMaterial::bond_radius_factor, 1.0},
+           {"bond-moment-factor", "bond_moment_factor", "start β (share of the bond moments in its strength)",
+            &f.bond_moment_factor, &models::DemMaterial::bond_moment_factor, 1.0}}};
+}
+
+/// "a, b or c": the laws the calibration knows.
+std::string calibratable_law_list() {
+  const auto laws = calibratable_laws();
+  std::string text;
+  for (std::size_t i = 0; i < laws.size(); ++i) text += (i == 0 ? "" : i + 1 == laws.size() ? " or " : ", ") + laws[i];
+  return text;
+}
+
+/// The help of a law start flag, from the registry: which laws take it, in what range,
+/// and which fit it.
+std::string law_start_help(const LawStartFlag& start) {
+  std::string taken, fitted;
+  for (const auto* law : dem::contact_laws()) {
+    const dem::LawParameterSpec* row = law->parameter(start.key);
+    if (!row || !row->calibration) continue;
+    taken += (taken.empty() ? "" : ", ") + law->name + " in [" + format_number(row->calibration->lower) + ", " +
+             format_number(row->calibration->upper) + "]";
+    if (row->calibration->fitted) fitted += (fitted.empty() ? "" : ", ") + law->name;
+  }
+  return std::string(start.meaning) + " (" + taken + (fitted.empty() ? "" : "; fitted for " + fitted) + ")";
+}
+
 nlohmann::ordered_json properties_json(const std::array<double, kPropertyCount>& v) {
   nlohmann::ordered_json j;
   for (int i = 0; i < kPropertyCount; ++i) j[property_keys()[i]] = v[i];
@@ -100,7 +142,7 @@ int run_calibrate(const std::vector<std::string>& args) {
   options.add_options()
       ("rock", po::value(&f.rock)->default_value(f.rock), "rock file or preset name: the targets")
       ("preset", po::value(&f.preset)->default_value(f.preset), "resolution: coarse (4 mm spheres), paper (2.7 mm) or fine (2 mm)")
-      ("law", po::value(&f.law)->default_value(f.law), "bond law to calibrate: elastic-brittle, mohr-coulomb or parallel-bond")
+      ("law", po::value(&f.law)->default_value(f.law), ("bond law to calibrate: " + calibratable_law_list()).c_str())
       ("start", po::value(&f.start)->default_value(f.start), "start material (file or preset name)")
       ("out", po::value(&f.out), "write the calibrated material file here (atomically)")
       ("name", po::value(&f.name), "material name (default <rock>-<preset>)")
@@ -117,13 +159,10 @@ int run_calibrate(const std::vector<std::string>& args) {
       ("bond-range", po::value(&f.bond_range)->default_value(f.bond_range),
        "bond range (multiple of r_i + r_j); 0: the start material's")
       ("shear-to-tensile", po::value(&f.shear_to_tensile)->default_value(f.shear_to_tensile),
-       "start τ_b/σ_b; 0: the start material's")
-      ("bond-friction", po::value(&f.bond_friction)->default_value(f.bond_friction),
-       "start tan φ_b (mohr-coulomb and parallel-bond laws; fitted for mohr-coulomb)")
-      ("bond-radius-factor", po::value(&f.bond_radius_factor)->default_value(f.bond_radius_factor),
-       "start λ (parallel-bond law: bond radius λ·r_min)")
-      ("bond-moment-factor", po::value(&f.bond_moment_factor)->default_value(f.bond_moment_factor),
-       "start β (parallel-bond law: share of the bond moments in its strength, 0.6–1)")
+       "start τ_b/σ_b; 0: the start material's");
+  for (const auto& start : law_start_flags(f))  // the laws' own parameters, from the registry
+    options.add_options()(start.flag, po::value(start.value)->default_value(*start.value), law_start_help(start).c_str());
+  options.add_options()
       ("free-friction", po::bool_switch(&f.free_friction), "fit μ too (otherwise the rock's friction_coefficient)")
       ("free-bond-range", po::bool_switch(&f.free_bond_range), "fit the bond range too")
       ("fix", po::value(&f.fix), "comma-separated unknowns held at their start values (e.g. shear_to_tensile_ratio)")
@@ -187,18 +226,15 @@ int run_calibrate(const std::vector<std::string>& args) {
     require_in_range("--shear-to-tensile", f.shear_to_tensile, 0.25, 20.0);
     base.bond_shear_strength = f.shear_to_tensile * base.bond_tensile_strength;
   }
-  base.bond_friction_coefficient = 0.0;
-  base.bond_radius_factor = 1.0;  // the other laws refuse anything else
-  base.bond_moment_factor = 1.0;
-  if (f.law == "parallel-bond") {
-    require_in_range("--bond-radius-factor", f.bond_radius_factor, 0.1, 2.0);
-    base.bond_radius_factor = f.bond_radius_factor;
-    require_in_range("--bond-moment-factor", f.bond_moment_factor, kLowestBondMomentFactor, 1.0);
-    base.bond_moment_factor = f.bond_moment_factor;
-  }
-  if (f.law == "mohr-coulomb" || f.law == "parallel-bond") {  // both have τ_b + tan φ_b·σ
-    require_in_range("--bond-friction", f.bond_friction, 0.05, 5.0);
-    base.bond_friction_coefficient = f.bond_friction;
+  // The law's own start values, in its table's calibration range; a law without the
+  // parameter gets the neutral value (which it requires).
+  const dem::LawDescriptor& law = dem::contact_law(f.law);
+  for (const auto& start : law_start_flags(f)) {
+    const dem::LawParameterSpec* row = law.parameter(start.key);
+    base.*start.member = start.neutral;
+    if (!row || !row->calibration) continue;
+    require_in_range(std::string("--") + start.flag, *start.value, row->calibration->lower, row->calibration->upper);
+    base.*start.member = *start.value;
   }
   base.source = "tbm calibrate --rock " + rock_file.filename().string() + " --preset " + preset.name + " --law " +
                 f.law + " (Ceres, virtual laboratory); provenance below";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tbmdem/laws/law_registry.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::calibration {
@@ -118,7 +119,24 @@ models::DemMaterial MicroParameters::material(const std::vector<double>& log_val
   return m;
 }
 
-std::vector<std::string> calibratable_laws() { return {"elastic-brittle", "mohr-coulomb", "parallel-bond"}; }
+std::vector<std::string> calibratable_laws() {
+  std::vector<std::string> names;
+  for (const auto* law : dem::contact_laws())
+    if (law->bonds) names.push_back(law->name);
+  return names;
+}
+
+namespace {
+/// The unknown that fits a law's parameter `key`.
+Unknown unknown_of_law_parameter(const std::string& law, const std::string& key) {
+  if (key == "bond_friction_coefficient") return Unknown::BondFriction;
+  if (key == "bond_radius_factor") return Unknown::BondRadiusFactor;
+  if (key == "bond_moment_factor") return Unknown::BondMomentFactor;
+  throw InputError("law '" + law + "' asks the calibration to fit " + key + ", which it cannot: it fits " +
+                   "bond_friction_coefficient, bond_radius_factor and bond_moment_factor besides E_c, k_t/k_n, " +
+                   "σ_b and τ_b/σ_b.");
+}
+}  // namespace
 
 std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_friction, bool free_bond_range) {
   const auto laws = calibratable_laws();
@@ -133,13 +151,10 @@ std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_fric
                              {Unknown::StiffnessRatio, 0.01, 1.0},
                              {Unknown::TensileStrength, 0.01e6, 10000e6},
                              {Unknown::ShearToTensile, 0.25, 20.0}};
-  if (law == "mohr-coulomb") u.push_back({Unknown::BondFriction, 0.05, 5.0});
-  if (law == "parallel-bond") {
-    u.push_back({Unknown::BondRadiusFactor, 0.1, 2.0});  // the material file's range
-    // β: below 0.6 the specimens turn damage-dominated (ν > 0.5 at half the peak,
-    // docs/studies/2026-12-12-parallel-bond/README.md) on some packings; 1 is PFC's parallel bond.
-    u.push_back({Unknown::BondMomentFactor, kLowestBondMomentFactor, 1.0});
-  }
+  // The law's own unknowns, in its table's order, with its table's bounds.
+  for (const auto& p : dem::contact_law(law).parameters)
+    if (p.calibration && p.calibration->fitted)
+      u.push_back({unknown_of_law_parameter(law, p.key), p.calibration->lower, p.calibration->upper});
   if (free_friction) u.push_back({Unknown::ContactFriction, 0.05, 5.0});
   if (free_bond_range) u.push_back({Unknown::BondRange, 1.0, 2.0});
   return u;

@@ -5,36 +5,46 @@
 
 namespace tbmdem::dem {
 
+namespace {
+
+/// A material file's law parameter: its law-table key, its member, and whether a law
+/// without that key refuses a value other than `neutral` (the optional keys of one
+/// law or two) or simply does not use it (the keys every bonded law has).
+struct MaterialLawField {
+  const char* key;
+  double models::DemMaterial::*member;
+  bool refused_when_unused;
+  double neutral;
+};
+
+constexpr MaterialLawField kMaterialLawFields[] = {
+    {"youngs_modulus_Pa", &models::DemMaterial::bond_youngs_modulus, false, 0.0},
+    {"stiffness_ratio", &models::DemMaterial::stiffness_ratio, false, 0.0},
+    {"friction", &models::DemMaterial::friction, false, 0.0},
+    {"damping_ratio", &models::DemMaterial::damping_ratio, false, 0.0},
+    {"tensile_strength_Pa", &models::DemMaterial::bond_tensile_strength, false, 0.0},
+    {"shear_strength_Pa", &models::DemMaterial::bond_shear_strength, false, 0.0},
+    {"bond_friction_coefficient", &models::DemMaterial::bond_friction_coefficient, true, 0.0},
+    {"bond_radius_factor", &models::DemMaterial::bond_radius_factor, true, 1.0},
+    {"bond_moment_factor", &models::DemMaterial::bond_moment_factor, true, 1.0},
+    {"rolling_friction", &models::DemMaterial::rolling_friction, true, 0.0},
+};
+
+}  // namespace
+
 ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   m.validate(m.name.empty() ? "material" : m.name);
   const std::string name = m.name.empty() ? std::string("material") : m.name;
-  const bool parallel = m.law == "parallel-bond";
-  if (m.law != "mohr-coulomb" && !parallel && m.bond_friction_coefficient != 0.0)
-    throw InputError(name + ": bond_friction_coefficient = " + format_number(m.bond_friction_coefficient) +
-                     " is not allowed with law " + m.law +
-                     ": it must be 0 unless the law is mohr-coulomb or parallel-bond.");
-  if (!parallel && m.bond_radius_factor != 1.0)
-    throw InputError(name + ": bond_radius_factor = " + format_number(m.bond_radius_factor) +
-                     " is not allowed with law " + m.law + ": it must be 1 unless the law is parallel-bond.");
-  if (!parallel && m.bond_moment_factor != 1.0)
-    throw InputError(name + ": bond_moment_factor = " + format_number(m.bond_moment_factor) +
-                     " is not allowed with law " + m.law + ": it must be 1 unless the law is parallel-bond.");
-  if (!parallel && m.rolling_friction != 0.0)
-    throw InputError(name + ": rolling_friction = " + format_number(m.rolling_friction) + " is not allowed with law " +
-                     m.law + ": it must be 0 unless the law is parallel-bond (whose pairs keep a rotation state).");
-  LawParameters parameters{{"youngs_modulus_Pa", m.bond_youngs_modulus},
-                           {"stiffness_ratio", m.stiffness_ratio},
-                           {"friction", m.friction},
-                           {"damping_ratio", m.damping_ratio}};
-  if (m.law != "frictional") {
-    parameters["tensile_strength_Pa"] = m.bond_tensile_strength;
-    parameters["shear_strength_Pa"] = m.bond_shear_strength;
-  }
-  if (m.law == "mohr-coulomb" || parallel) parameters["bond_friction_coefficient"] = m.bond_friction_coefficient;
-  if (parallel) {
-    parameters["bond_radius_factor"] = m.bond_radius_factor;
-    parameters["bond_moment_factor"] = m.bond_moment_factor;
-    parameters["rolling_friction"] = m.rolling_friction;
+  const LawDescriptor& law = contact_law(m.law);
+  LawParameters parameters;
+  for (const auto& f : kMaterialLawFields) {
+    const double value = m.*f.member;
+    if (law.parameter(f.key))
+      parameters[f.key] = value;
+    else if (f.refused_when_unused && value != f.neutral)
+      throw InputError(name + ": " + f.key + " = " + format_number(value) + " is not allowed with law " + m.law +
+                       ": it must be " + format_number(f.neutral) + " unless the law is " +
+                       laws_with_parameter(f.key) + ".");
   }
   return tbmdem::dem::make_contact_law(m.law, parameters);
 }

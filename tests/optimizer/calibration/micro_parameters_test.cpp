@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lab_material.hpp"
+#include "tbmdem/laws/parallel_bond.hpp"
 #include "tbmdem/models/validation.hpp"
 
 using namespace tbmdem::calibration;
@@ -51,7 +52,10 @@ TEST(MicroParameters, UnknownsPerLaw) {
   ASSERT_EQ(pb.size(), 6u);
   EXPECT_EQ(pb[4].unknown, Unknown::BondRadiusFactor);
   EXPECT_EQ(pb[5].unknown, Unknown::BondMomentFactor);
-  EXPECT_EQ(pb[5].lower, kLowestBondMomentFactor);
+  EXPECT_EQ(pb[5].lower, tbmdem::dem::kLowestBondMomentFactor);
+  EXPECT_EQ(pb[5].lower, 0.6);
+  EXPECT_EQ(pb[4].lower, 0.1);  // λ over the material file's whole range
+  EXPECT_EQ(pb[4].upper, 2.0);
   EXPECT_EQ(pb[5].upper, 1.0);
   EXPECT_EQ(unknown_key(Unknown::BondMomentFactor), "bond_moment_factor");
   try {

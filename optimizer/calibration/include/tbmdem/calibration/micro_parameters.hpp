@@ -31,12 +31,6 @@ enum class Unknown {
                      ///< lower β raises UCS/BTS, below ≈ 0.55 the specimens turn damage-dominated
 };
 
-/// Lower bound of β in a calibration (parallel-bond law): below it the lab specimens
-/// are damage-dominated (docs/studies/2026-12-12-parallel-bond/README.md). 0.6: at 0.5 the paper-resolution fit
-/// met ν on its own packing (0.239) and gave ν 1.55 and 1.47 (E 12.7, 13.2 GPa) on two
-/// of three held-out ones (docs/calibration/README.md, run H); β 0.6 is the lowest value
-/// with a sound ν on the packings tried at range 1.5.
-constexpr double kLowestBondMomentFactor = 0.6;
 
 struct UnknownSpec {
   Unknown unknown;
@@ -79,11 +73,12 @@ double unknown_in_key_unit(Unknown u, double value);
 /// The unknown's value in a material.
 double unknown_value(const models::DemMaterial& m, Unknown u);
 
-/// The default unknowns and bounds of a registered bond law: E_c, ξ, σ_b, τ_b/σ_b,
-/// and tan φ_b for mohr-coulomb or λ for parallel-bond; μ and the bond range when asked. InputError for a
-/// law the calibration does not know.
+/// The default unknowns and bounds of a registered bond law: E_c, ξ, σ_b, τ_b/σ_b, then
+/// the parameters its table marks as fitted, with the table's bounds (tan φ_b for
+/// mohr-coulomb; λ and β for parallel-bond); μ and the bond range when asked. InputError
+/// for a law the calibration does not know.
 std::vector<UnknownSpec> default_unknowns(const std::string& law, bool free_friction, bool free_bond_range);
-/// Laws that can be calibrated.
+/// Laws that can be calibrated: every registered law that bonds.
 std::vector<std::string> calibratable_laws();
 
 }  // namespace tbmdem::calibration

@@ -1,6 +1,14 @@
 #pragma once
 // Turns an inlined kernel (contact_kernel.hpp) into a ContactLaw: the pair loop
 // lives here once, vectorized, for every law.
+//
+// Every entry point that runs a kernel is [[gnu::flatten]]: all it calls is inlined,
+// whatever file instantiates it. GCC fuses a·b + c into one multiply-add where it sees
+// both after inlining, so a kernel inlined in part (how far depends on the rest of the
+// file it is compiled in) rounds otherwise: the same respond(), its source unchanged,
+// had 10 fused operations compiled beside every law and 26 in its own law's file, and
+// every pinned result (tests/golden) moved. Flattened, a law's results depend on its
+// source only.
 
 #include <algorithm>
 #include <string>
@@ -38,8 +46,8 @@ class ContactLawModel final : public ContactLaw {
     return sums;
   }
 
-  PairResponse respond(const PairInput& in, bool bonded, double rest_length, double ut[3], double rotation[4],
-                       double dt) const override {
+  [[gnu::flatten]] PairResponse respond(const PairInput& in, bool bonded, double rest_length, double ut[3],
+                                        double rotation[4], double dt) const override {
     const PairConstants k = kernel_.constants(in.contact_radius, in.radius_sum, rest_length, bonded, in.mass_eff);
     PairResponse r;
     kernel_.template respond<true>(in, k, bonded ? 1 : 0, rest_length, ut[0], ut[1], ut[2], rotation[0], rotation[1],
@@ -48,8 +56,8 @@ class ContactLawModel final : public ContactLaw {
   }
 
   /// Elastic energy stored in pairs [begin, end) in their present state, J.
-  double stored_energy(const ParticleArrays& particles, const PairList& pairs, std::size_t begin,
-                       std::size_t end) const override {
+  [[gnu::flatten]] double stored_energy(const ParticleArrays& particles, const PairList& pairs, std::size_t begin,
+                                        std::size_t end) const override {
     const ParticleView pv(particles);
     const bool moments = Kernel::kCarriesMoment;
     double energy = 0.0;
@@ -63,8 +71,8 @@ class ContactLawModel final : public ContactLaw {
     return energy;
   }
 
-  void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
-                        std::size_t end) const override {
+  [[gnu::flatten]] void update_constants(const ParticleArrays& particles, PairList& pairs, std::size_t begin,
+                                         std::size_t end) const override {
     const auto& r = particles.radius;
     const auto& m = particles.mass;
     for (std::size_t p = begin; p < end; ++p) {
@@ -77,7 +85,8 @@ class ContactLawModel final : public ContactLaw {
   }
 
  private:
-  PassSums pass(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end, double dt) const {
+  [[gnu::flatten]] PassSums pass(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end,
+                                 double dt) const {
     const ParticleView pv(particles);
     const std::uint32_t* __restrict I = pairs.i.data();
     const std::uint32_t* __restrict J = pairs.j.data();

@@ -1,10 +1,12 @@
 #pragma once
 // The paper's contact model as one inlined, branch-free kernel, composed from its
-// pieces (STYLE.md, MercuryDPM): a Bond (elastic-brittle, eqs. 12–15) while the
-// pair is bonded, a CoulombContact (eqs. 16–17) once it is not, NormalViscousDamping
-// throughout. Bond = NoBond gives a frictional contact law (walls, cutter, sand).
-// A Bond with kCarriesMoment (parallel_bond.hpp) also resists the relative rotation
-// of its spheres; the kernel then keeps the rotation state and returns the moment.
+// pieces (STYLE.md, MercuryDPM): a Bond while the pair is bonded, a CoulombContact
+// (eqs. 16–17) once it is not, NormalViscousDamping throughout. It names no law: a
+// law's file supplies the Bond (its stiffness fields, failure test and validate) and
+// instantiates the kernel with it. Bond = NoBond gives a frictional contact law
+// (walls, cutter, sand). A Bond with kCarriesMoment (a moment-carrying bond) also
+// resists the relative rotation of its spheres; the kernel then keeps the rotation
+// state and returns the moment.
 
 #include <algorithm>
 #include <cmath>
@@ -14,9 +16,6 @@
 
 #include "tbmdem/engine/pair_kinematics.hpp"
 #include "tbmdem/laws/coulomb_contact.hpp"
-#include "tbmdem/laws/elastic_brittle_bond.hpp"
-#include "tbmdem/laws/mohr_coulomb_bond.hpp"
-#include "tbmdem/laws/parallel_bond.hpp"
 #include "tbmdem/laws/viscous_damping.hpp"
 
 namespace tbmdem::dem {
@@ -243,16 +242,5 @@ struct ContactKernel {
     return bonded || stretch < 0.0 ? 0.5 * kn * stretch * stretch + springs : 0.0;
   }
 };
-
-/// The paper's law: elastic-brittle bonds, then Coulomb contacts.
-using ElasticBrittleKernel = ContactKernel<ElasticBrittleBond>;
-/// Bonds with Mohr–Coulomb shear strength, then Coulomb contacts.
-using MohrCoulombKernel = ContactKernel<MohrCoulombBond>;
-/// Moment-carrying (parallel) bonds, then Coulomb contacts.
-using ParallelBondKernel = ContactKernel<ParallelBond>;
-/// Moment-carrying (parallel) bonds, then Coulomb contacts that resist rolling.
-using RollingParallelBondKernel = ContactKernel<ParallelBond, true>;
-/// Unbonded frictional contact only (boundaries, granular beds).
-using FrictionalContactKernel = ContactKernel<NoBond>;
 
 }  // namespace tbmdem::dem

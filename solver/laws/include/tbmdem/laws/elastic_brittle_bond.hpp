@@ -7,6 +7,8 @@
 #include <string>
 
 #include "tbmdem/engine/pair_list.hpp"
+#include "tbmdem/laws/contact_kernel.hpp"
+#include "tbmdem/laws/law_registry.hpp"
 
 namespace tbmdem::dem {
 
@@ -28,5 +30,14 @@ struct ElasticBrittleBond {
     return tension ? std::uint8_t(BreakMode::Tension) : (shear ? std::uint8_t(BreakMode::Shear) : 0);
   }
 };
+
+/// The paper's law: elastic-brittle bonds, then Coulomb contacts.
+using ElasticBrittleKernel = ContactKernel<ElasticBrittleBond>;
+
+/// The paper's law (eqs. 12–17) with contact damping. Validated on construction.
+ContactLawPtr make_elastic_brittle_law(const ElasticBrittleBond& bond, const CoulombContact& contact,
+                                       const NormalViscousDamping& damping);
+/// "elastic-brittle": its parameter table and factory.
+const LawDescriptor& elastic_brittle_law();
 
 }  // namespace tbmdem::dem

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "tbmdem/engine/pair_list.hpp"
+#include "tbmdem/laws/contact_kernel.hpp"
+#include "tbmdem/laws/law_registry.hpp"
 
 namespace tbmdem::dem {
 
@@ -32,5 +34,11 @@ struct MohrCoulombBond {
     return tension ? std::uint8_t(BreakMode::Tension) : (shear ? std::uint8_t(BreakMode::Shear) : 0);
   }
 };
+
+/// Bonds with Mohr–Coulomb shear strength, then Coulomb contacts.
+using MohrCoulombKernel = ContactKernel<MohrCoulombBond>;
+
+/// "mohr-coulomb": its parameter table and factory.
+const LawDescriptor& mohr_coulomb_law();
 
 }  // namespace tbmdem::dem

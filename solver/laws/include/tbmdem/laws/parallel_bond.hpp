@@ -22,6 +22,8 @@
 
 #include "tbmdem/engine/pair_kinematics.hpp"
 #include "tbmdem/engine/pair_list.hpp"
+#include "tbmdem/laws/contact_kernel.hpp"
+#include "tbmdem/laws/law_registry.hpp"
 
 namespace tbmdem::dem {
 
@@ -63,5 +65,21 @@ struct ParallelBond {
     return tension ? std::uint8_t(BreakMode::Tension) : (shear ? std::uint8_t(BreakMode::Shear) : 0);
   }
 };
+
+/// Moment-carrying (parallel) bonds, then Coulomb contacts.
+using ParallelBondKernel = ContactKernel<ParallelBond>;
+/// Moment-carrying (parallel) bonds, then Coulomb contacts that resist rolling.
+using RollingParallelBondKernel = ContactKernel<ParallelBond, true>;
+
+/// Lowest β a calibration may give the parallel bond: below it the lab specimens are
+/// damage-dominated (docs/studies/2026-12-12-parallel-bond/README.md). 0.6: at 0.5 the
+/// paper-resolution fit met ν on its own packing (0.239) and gave ν 1.55 and 1.47
+/// (E 12.7, 13.2 GPa) on two of three held-out ones (docs/calibration/README.md, run H);
+/// β 0.6 is the lowest value with a sound ν on the packings tried at range 1.5.
+inline constexpr double kLowestBondMomentFactor = 0.6;
+
+/// "parallel-bond": its parameter table and factory (rolling_friction > 0 gives the
+/// rolling kernel).
+const LawDescriptor& parallel_bond_law();
 
 }  // namespace tbmdem::dem

@@ -1,0 +1,23 @@
+#pragma once
+// The rows of the parameter tables that several laws share: a bond's E_c, k_t/k_n,
+// σ_b, τ_b and tan φ_b, an unbonded contact's E_c, k_t/k_n, μ and μ_r, the contact
+// damping's ratio. Each range is written here once; the pieces' validate() and the
+// laws' tables both use these rows.
+
+#include "tbmdem/laws/law_registry.hpp"
+
+namespace tbmdem::dem::law_rows {
+
+LawParameterSpec bond_youngs_modulus();     ///< youngs_modulus_Pa, E_c > 0
+LawParameterSpec bond_stiffness_ratio();    ///< stiffness_ratio, k_t/k_n in [0, 1]
+LawParameterSpec bond_tensile_strength();   ///< tensile_strength_Pa, σ_b > 0
+LawParameterSpec bond_shear_strength();     ///< shear_strength_Pa, τ_b > 0
+/// bond_friction_coefficient, tan φ_b in [0, 10]; `fallback` its default (none: required).
+LawParameterSpec bond_friction_coefficient(std::optional<double> fallback);
+LawParameterSpec contact_youngs_modulus();  ///< contact_youngs_modulus_Pa, default: the bond's
+LawParameterSpec contact_stiffness_ratio(); ///< contact_stiffness_ratio, default: the bond's
+LawParameterSpec contact_friction();        ///< friction, μ in [0, 100]
+LawParameterSpec rolling_friction();        ///< rolling_friction, μ_r in [0, 1], default 0
+LawParameterSpec damping_ratio();           ///< damping_ratio, c_n in [0, 1], default 0
+
+}  // namespace tbmdem::dem::law_rows
