@@ -7,10 +7,7 @@ namespace tbmdem::dem {
 
 
 void ElasticBrittleBond::validate(const std::string& prefix) const {
-  law_rows::bond_youngs_modulus().check(prefix, youngs_modulus);
-  law_rows::bond_stiffness_ratio().check(prefix, stiffness_ratio);
-  law_rows::bond_tensile_strength().check(prefix, tensile_strength);
-  law_rows::bond_shear_strength().check(prefix, shear_strength);
+  law_rows::check_bond_fields(*this, prefix);
 }
 
 ContactLawPtr make_elastic_brittle_law(const ElasticBrittleBond& bond, const CoulombContact& contact,

@@ -61,4 +61,12 @@ LawParameterSpec damping_ratio() {
                 1.0, 0.0);
 }
 
+LawParameterSpec own_row(std::string key, std::string unit, std::string meaning, std::string label, double lower,
+                         double upper, double fallback, CalibrationRange calibration) {
+  LawParameterSpec s = ranged(std::move(key), std::move(unit), std::move(meaning), std::move(label), lower, upper,
+                              fallback);
+  s.calibration = calibration;
+  return s;
+}
+
 }  // namespace tbmdem::dem::law_rows

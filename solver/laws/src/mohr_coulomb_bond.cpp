@@ -16,10 +16,7 @@ LawParameterSpec fitted_bond_friction() {
 }  // namespace
 
 void MohrCoulombBond::validate(const std::string& prefix) const {
-  law_rows::bond_youngs_modulus().check(prefix, youngs_modulus);
-  law_rows::bond_stiffness_ratio().check(prefix, stiffness_ratio);
-  law_rows::bond_tensile_strength().check(prefix, tensile_strength);
-  law_rows::bond_shear_strength().check(prefix, shear_strength);
+  law_rows::check_bond_fields(*this, prefix);
   law_rows::bond_friction_coefficient(std::nullopt).check(prefix, friction_coefficient);
 }
 

@@ -15,28 +15,20 @@ LawParameterSpec bond_friction_row() {
 }
 /// λ: bond radius λ·r_min, in [0.1, 2], 1 unless given; fitted over its whole range.
 LawParameterSpec radius_factor_row() {
-  LawParameterSpec s{"bond_radius_factor", "1", "bond radius over the smaller sphere's radius λ",
-                     "radius_factor (bond radius / r_min)", 0.1, 2.0};
-  s.default_value = 1.0;
-  s.calibration = CalibrationRange{0.1, 2.0, true};
-  return s;
+  return law_rows::own_row("bond_radius_factor", "1", "bond radius over the smaller sphere's radius λ",
+                           "radius_factor (bond radius / r_min)", 0.1, 2.0, 1.0, {0.1, 2.0, true});
 }
 /// β: share of the moments' stresses in the strength, in [0, 1], 1 unless given; fitted
 /// from kLowestBondMomentFactor.
 LawParameterSpec moment_factor_row() {
-  LawParameterSpec s{"bond_moment_factor", "1", "share of the bond moments in the bond strength β",
-                     "moment_factor (share of the moments in the strength)", 0.0, 1.0};
-  s.default_value = 1.0;
-  s.calibration = CalibrationRange{kLowestBondMomentFactor, 1.0, true};
-  return s;
+  return law_rows::own_row("bond_moment_factor", "1", "share of the bond moments in the bond strength β",
+                           "moment_factor (share of the moments in the strength)", 0.0, 1.0, 1.0,
+                           {kLowestBondMomentFactor, 1.0, true});
 }
 }  // namespace
 
 void ParallelBond::validate(const std::string& prefix) const {
-  law_rows::bond_youngs_modulus().check(prefix, youngs_modulus);
-  law_rows::bond_stiffness_ratio().check(prefix, stiffness_ratio);
-  law_rows::bond_tensile_strength().check(prefix, tensile_strength);
-  law_rows::bond_shear_strength().check(prefix, shear_strength);
+  law_rows::check_bond_fields(*this, prefix);
   bond_friction_row().check(prefix, friction_coefficient);
   radius_factor_row().check(prefix, radius_factor);
   moment_factor_row().check(prefix, moment_factor);

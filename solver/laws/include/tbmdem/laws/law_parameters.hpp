@@ -20,4 +20,18 @@ LawParameterSpec contact_friction();        ///< friction, μ in [0, 100]
 LawParameterSpec rolling_friction();        ///< rolling_friction, μ_r in [0, 1], default 0
 LawParameterSpec damping_ratio();           ///< damping_ratio, c_n in [0, 1], default 0
 
+/// A row of a law's own parameter: range [lower, upper], its default, and the range a
+/// calibration starts in (and whether it fits it).
+LawParameterSpec own_row(std::string key, std::string unit, std::string meaning, std::string label, double lower,
+                         double upper, double fallback, CalibrationRange calibration);
+
+/// Checks the fields every bond has (E_c, k_t/k_n, σ_b, τ_b) against their rows.
+template <class Bond>
+void check_bond_fields(const Bond& bond, const std::string& prefix) {
+  bond_youngs_modulus().check(prefix, bond.youngs_modulus);
+  bond_stiffness_ratio().check(prefix, bond.stiffness_ratio);
+  bond_tensile_strength().check(prefix, bond.tensile_strength);
+  bond_shear_strength().check(prefix, bond.shear_strength);
+}
+
 }  // namespace tbmdem::dem::law_rows
