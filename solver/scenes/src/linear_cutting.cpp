@@ -285,6 +285,285 @@ std::pair<std::size_t, std::size_t> find_steady_part(const std::vector<ForceSamp
   return {first, last};
 }
 
+namespace {
+
+/// Spheres that lost their last bond since the start, and their solid volume: the rock
+/// a pass detached.
+class DetachmentCounter {
+ public:
+  explicit DetachmentCounter(const Simulation& sim) : sim_(sim), initial_bonds_(sim.intact_bonds_per_sphere()) {}
+  /// Detached spheres; `volume` their solid volume, m³.
+  std::size_t count(double& volume) const {
+    const std::vector<std::uint32_t> bonds_now = sim_.intact_bonds_per_sphere();
+    std::size_t n = 0;
+    volume = 0.0;
+    for (std::size_t k = 0; k < sim_.size(); ++k)
+      if (initial_bonds_[k] > 0 && bonds_now[k] == 0) {
+        ++n;
+        volume += 4.0 / 3.0 * kPi * std::pow(sim_.radius(k), 3);
+      }
+    return n;
+  }
+
+ private:
+  const Simulation& sim_;
+  std::vector<std::uint32_t> initial_bonds_;  ///< bonds per sphere at the start
+};
+
+/// The block's size and make-up, as the result reports them.
+void record_block(const CuttingBlock& block, LinearCuttingResult& result) {
+  const CuttingBlockGeometry& geometry = block.geometry;
+  result.geometry = geometry;
+  result.block_length = geometry.length;
+  result.block_width = geometry.width;
+  result.block_depth = geometry.depth;
+  result.first_cut_y = geometry.first_cut_y;
+  result.second_cut_y = geometry.second_cut_y;
+  result.packing_seconds = block.packing_seconds;
+  result.zones = block.zones;
+  result.loose_removed = block.loose_removed;
+}
+
+/// The disc: its own stiffness and friction, set down at the start of the first groove,
+/// rolling at ω = v/R or turning freely.
+DiscCutterTool& add_cutter(Simulation& sim, const LabMaterial& material, const models::DiscCutter& cutter,
+                           const LinearCuttingOptions& o, const DiscCutterProfile& profile, double x_start, double y) {
+  const double R = profile.max_radius(), p = o.penetration;
+  auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(std::make_unique<DiscCutterTool>(
+      "cutter", make_cutter_contact_law(material, o), Eigen::Vector3d(x_start, y, R - p), profile)));
+  tool.set_rolling(Eigen::Vector3d(o.speed, 0, 0));
+  if (o.spin == DiscSpin::Free)
+    tool.set_free_spin(o.spin_inertia > 0.0 ? o.spin_inertia : DiscCutterTool::ring_inertia(profile),
+                       cutter.bearing_rolling_resistance);
+  return tool;
+}
+
+/// Samples per standard-error batch: a quarter chord of travel (samples are evenly spaced).
+std::size_t standard_error_batch(const std::vector<ForceSample>& samples, std::size_t a, std::size_t b, double chord) {
+  std::size_t batch = 1;
+  if (b > a + 1) {
+    const double travel_per_sample = (samples[b - 1].cutter_x - samples[a].cutter_x) / double(b - a - 1);
+    if (travel_per_sample > 0.0)
+      batch = std::size_t(std::max(1.0, std::round(kStandardErrorBatchChords * chord / travel_per_sample)));
+  }
+  return batch;
+}
+
+/// One linear cutting test under way: the block, the disc, where the run stands, and a
+/// phase per member — a pass set up, a sample taken, a checkpoint written, a pass summed.
+class CutRun {
+ public:
+  CutRun(const LabMaterial& material, const models::DiscCutter& cutter, const LinearCuttingOptions& o,
+         const CuttingBlock& block, LinearCuttingResult& result)
+      : o_(o),
+        geometry_(block.geometry),
+        profile_(DiscCutterTool::profile_from(cutter)),
+        travel_(cutting_pass_travel(cutter, o, block)),
+        sim_(block.spheres, material.law, cutting_simulation_options(material, cutter, o, block.geometry)),
+        result_(result),
+        tag_(scene_tag(material, cutter, o)) {
+    result_.bonds = material.law->can_bond() ? sim_.bond_pairs_within(material.assembly.bond_range) : 0;  // sand
+    result_.particles = sim_.size();
+    detachment_ = std::make_unique<DetachmentCounter>(sim_);
+    tool_ = &add_cutter(sim_, material, cutter, o, profile_, travel_.start, geometry_.first_cut_y);
+    if (o_.frame) o_.frame(sim_, *tool_, 0);
+    cutter_index_ = sim_.boundary_count() - 1;
+  }
+
+  /// Restores where a killed run stood; returns the wall and CPU time it had spent, s.
+  void resume_if_asked(double& resumed_wall, double& resumed_cpu) {
+    if (checkpointing() && o_.checkpoint.resume && std::filesystem::exists(o_.checkpoint.file)) {
+      read_cutting_checkpoint(o_.checkpoint.file, tag_, sim_, state_);
+      result_.resumed = true;
+      resumed_wall = state_.wall;
+      resumed_cpu = state_.cpu;
+    }
+  }
+
+  /// Runs the passes left; false when stopped at the checkpoint's stop step.
+  bool run_passes(Clock::time_point t0, double cpu0,
+                  const std::function<void(const LinearCuttingProgress&)>& progress) {
+    const int passes = o_.second_pass ? 2 : 1;
+    auto last_checkpoint = Clock::now();
+    for (int pass = state_.pass; pass <= passes; ++pass) {
+      const auto pass_clock = Clock::now();
+      if (!state_.pass_started) begin_pass(pass);  // once, also across a resume
+      std::size_t since_progress = 0;
+      while (tool_->lowest_point().x() < travel_.end) {
+        take_sample(pass);
+        since_progress += o_.sample_every;
+        if (progress && since_progress >= kProgressSteps) {
+          since_progress = 0;
+          report_progress(progress, pass, passes, pass_clock, t0);
+        }
+        // Checkpoints between samples (where an uninterrupted run also ends a run() call).
+        const bool stop_here = o_.checkpoint.stop_after_step > 0 && sim_.step() >= o_.checkpoint.stop_after_step &&
+                               tool_->lowest_point().x() < travel_.end;
+        if (checkpointing() && (stop_here || seconds_since(last_checkpoint) >= o_.checkpoint.every_seconds)) {
+          write_checkpoint(pass_clock, t0, cpu0);
+          last_checkpoint = Clock::now();
+        }
+        if (stop_here) {
+          result_.interrupted = true;
+          result_.history = state_.history;
+          return false;
+        }
+      }
+      if (o_.frame) o_.frame(sim_, *tool_, pass);
+      finish_pass(pass, pass_clock);
+    }
+    return true;
+  }
+
+  /// The whole run's figures, once every pass is in.
+  void finish() {
+    result_.pass1 = state_.pass1;
+    result_.history = state_.history;
+    result_.state_hash = sim_.state_hash();
+    result_.broken_bonds = sim_.broken_bonds();
+    result_.steps = std::size_t(sim_.step());
+    const auto& st = sim_.statistics();
+    result_.awake_fraction = st.free_sphere_steps > 0.0 ? st.awake_sphere_steps / st.free_sphere_steps : 1.0;
+    result_.ejected = st.ejected;
+    result_.engine_seconds = st.seconds;
+    result_.time_step = sim_.time_step();
+  }
+
+ private:
+  bool checkpointing() const { return !o_.checkpoint.file.empty(); }
+
+  void begin_pass(int pass) {
+    if (pass == 2) {
+      // As on a linear cutting machine, the first pass's debris is cleared before the
+      // disc is set down for the second: it would lie in the second groove's path, and
+      // a chip in the air where the disc comes down would be inside it.
+      state_.debris_cleared = sim_.remove_spheres(debris_spheres(sim_));
+      tool_->move_to(Eigen::Vector3d(travel_.start, geometry_.second_cut_y, profile_.max_radius() - o_.penetration));
+    }
+    state_.pass = pass;
+    state_.pass_started = true;
+    state_.step0 = sim_.step();
+    state_.work0 = tool_->loads().work;
+    state_.bonds0_tension = sim_.bond_counts().broken_tension;
+    state_.bonds0_shear = sim_.bond_counts().broken_shear;
+    state_.outside0 = broken_bonds_outside_band(sim_, geometry_);
+    state_.detached0 = detachment_->count(state_.volume0);
+    state_.first_sample = state_.history.size();
+    state_.next_frame = travel_.start + o_.frame_every;
+    state_.pass_wall = 0.0;
+  }
+
+  /// Runs sample_every steps and appends their mean loads to the history (and a frame when due).
+  void take_sample(int pass) {
+    DiscCutterTool& tool = *tool_;
+    const std::size_t cutter_index = cutter_index_;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    double weight = 0.0, spin_torque = 0.0, spin = 0.0;
+    std::size_t contacts = 0;
+    sim_.run(o_.sample_every, [&](const Simulation& s) {
+      force += tool.loads().force;
+      spin_torque += tool.loads().torque.y();
+      spin += tool.angular_velocity().y();
+      contacts = tool.loads().contacts;
+      // Where the cutter touches: contact points weighted by their force.
+      const auto& bp = s.boundary_pairs();
+      const Eigen::Vector3d low = tool.lowest_point();
+      for (std::size_t q = 0; q < bp.size(); ++q) {
+        if (bp.boundary[q] != cutter_index) continue;
+        const double f = std::sqrt(bp.fx[q] * bp.fx[q] + bp.fy[q] * bp.fy[q] + bp.fz[q] * bp.fz[q]);
+        moment += f * (Eigen::Vector3d(bp.cx[q], bp.cy[q], bp.cz[q]) - Eigen::Vector3d(low.x(), 0, 0));
+        weight += f;
+      }
+    });
+    force /= double(o_.sample_every);
+    spin_torque /= double(o_.sample_every);
+    spin /= double(o_.sample_every);
+    const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
+    const BondCounts b = sim_.bond_counts();
+    state_.history.push_back(
+        {pass, sim_.time(), tool.lowest_point().x() - 0.5 * o_.speed * sim_.time_step() * double(o_.sample_every),
+         force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z(), spin_torque, spin});
+    if (o_.frame && o_.frame_every > 0.0 && tool.lowest_point().x() >= state_.next_frame) {
+      o_.frame(sim_, tool, pass);
+      state_.next_frame += o_.frame_every;
+    }
+  }
+
+  void report_progress(const std::function<void(const LinearCuttingProgress&)>& progress, int pass, int passes,
+                       Clock::time_point pass_clock, Clock::time_point t0) const {
+    const double x = tool_->lowest_point().x();
+    const double done = (x - travel_.start) / (travel_.end - travel_.start);
+    const double pass_wall = state_.pass_wall + seconds_since(pass_clock);
+    const double eta = done > 0.0 ? pass_wall * (1.0 - done) / done + (pass < passes ? pass_wall / done : 0.0) : 0.0;
+    progress({pass, x, travel_.end, sim_.time(), state_.wall + seconds_since(t0), eta, std::size_t(sim_.step())});
+  }
+
+  void write_checkpoint(Clock::time_point pass_clock, Clock::time_point t0, double cpu0) {
+    CuttingState saved = state_;
+    saved.pass_wall += seconds_since(pass_clock);
+    saved.wall += seconds_since(t0);
+    saved.cpu += process_cpu_seconds() - cpu0;
+    write_cutting_checkpoint(o_.checkpoint.file, tag_, sim_, saved);
+    ++result_.checkpoints_written;
+  }
+
+  /// The pass's results: forces over the steady part, work, damage, detached rock.
+  void finish_pass(int pass, Clock::time_point pass_clock) {
+    PassResult& r = pass == 1 ? state_.pass1 : result_.pass2;
+    const std::vector<ForceSample> samples(state_.history.begin() + std::ptrdiff_t(state_.first_sample),
+                                           state_.history.end());
+    const auto [a, b] = find_steady_part(samples, geometry_.chord, geometry_.length);
+    std::vector<double> fn, fr, fs, fe;
+    for (std::size_t k = a; k < b; ++k) {
+      fn.push_back(samples[k].normal);
+      fr.push_back(samples[k].rolling);
+      fs.push_back(samples[k].side);
+      // The moment's share of the work, T_y·ω per v of travel: ω = v/R when prescribed.
+      fe.push_back(tool_->free_spin() ? samples[k].rolling - samples[k].spin_torque * samples[k].spin / o_.speed
+                                      : samples[k].rolling - samples[k].spin_torque / tool_->radius());
+    }
+    const std::size_t batch = standard_error_batch(samples, a, b, geometry_.chord);
+    r.normal = force_statistics(fn, batch);
+    r.rolling = force_statistics(fr, batch);
+    r.side = force_statistics(fs, batch);
+    r.rolling_equivalent = force_statistics(fe, batch);
+    r.steady_samples = b - a;
+    if (b > a) {
+      r.steady_from = samples[a].cutter_x;
+      r.steady_to = samples[b - 1].cutter_x;
+    }
+    r.specific_energy = r.rolling.mean / (o_.penetration * o_.spacing);
+    r.cutter_work = tool_->loads().work - state_.work0;
+    double volume1 = 0.0;
+    r.detached_particles = detachment_->count(volume1) - state_.detached0;
+    r.excavated_volume = volume1 - state_.volume0;
+    r.specific_energy_by_volume = r.excavated_volume > 0.0 ? r.cutter_work / r.excavated_volume : 0.0;
+    const BondCounts bonds1 = sim_.bond_counts();
+    r.broken_bonds_tension = bonds1.broken_tension - state_.bonds0_tension;
+    r.broken_bonds_shear = bonds1.broken_shear - state_.bonds0_shear;
+    r.broken_bonds_outside_band = broken_bonds_outside_band(sim_, geometry_) - state_.outside0;
+    r.debris_cleared = pass == 2 ? state_.debris_cleared : 0;
+    r.steps = std::size_t(sim_.step() - state_.step0);
+    r.wall_seconds = state_.pass_wall + seconds_since(pass_clock);
+    state_.pass_started = false;
+    state_.pass = pass + 1;
+  }
+
+  const LinearCuttingOptions& o_;
+  const CuttingBlockGeometry& geometry_;
+  const DiscCutterProfile profile_;
+  const PassTravel travel_;
+  Simulation sim_;
+  LinearCuttingResult& result_;
+  const std::string tag_;
+  std::unique_ptr<DetachmentCounter> detachment_;
+  DiscCutterTool* tool_ = nullptr;
+  std::size_t cutter_index_ = 0;
+  CuttingState state_;
+};
+
+}  // namespace
+
 LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const models::DiscCutter& cutter,
                                             const LinearCuttingOptions& o, tbb::task_arena* arena,
                                             const std::function<void(const LinearCuttingProgress&)>& progress) {
@@ -296,207 +575,12 @@ LinearCuttingResult run_linear_cutting_test(const LabMaterial& material, const m
   LinearCuttingResult result;
   double resumed_wall = 0.0, resumed_cpu = 0.0;  // wall and CPU time spent before the checkpoint a run resumed from
   auto body = [&] {
-    const DiscCutterProfile profile = DiscCutterTool::profile_from(cutter);
-    const double R = profile.max_radius(), p = o.penetration, S = o.spacing;
-
     // The block (packed, carved, loose grains left out, base fixed) and the two cut lines.
     const CuttingBlock block = make_cutting_block(material, cutter, o);
-    const CuttingBlockGeometry& geometry = block.geometry;
-    const double L = geometry.length, chord = geometry.chord;
-    const double y1 = geometry.first_cut_y, y2 = geometry.second_cut_y;
-    result.geometry = geometry;
-    result.block_length = L;
-    result.block_width = geometry.width;
-    result.block_depth = geometry.depth;
-    result.first_cut_y = y1;
-    result.second_cut_y = y2;
-    result.packing_seconds = block.packing_seconds;
-    result.zones = block.zones;
-    result.loose_removed = block.loose_removed;
-
-    Simulation sim(block.spheres, material.law, cutting_simulation_options(material, cutter, o, geometry));
-    result.bonds = material.law->can_bond() ? sim.bond_pairs_within(material.assembly.bond_range) : 0;  // sand: none
-    result.particles = sim.size();
-
-    // Bonds per sphere at the start, for detachment (a sphere that lost its last bond).
-    const std::vector<std::uint32_t> initial_bonds = sim.intact_bonds_per_sphere();
-    auto detached = [&](double& volume) {
-      const std::vector<std::uint32_t> bonds_now = sim.intact_bonds_per_sphere();
-      std::size_t n = 0;
-      volume = 0.0;
-      for (std::size_t k = 0; k < sim.size(); ++k)
-        if (initial_bonds[k] > 0 && bonds_now[k] == 0) {
-          ++n;
-          volume += 4.0 / 3.0 * kPi * std::pow(sim.radius(k), 3);
-        }
-      return n;
-    };
-
-    // The cutter: its own stiffness and friction, rolling at ω = v/R, or turning freely.
-    const PassTravel travel = cutting_pass_travel(cutter, o, block);
-    const double x_start = travel.start, x_end = travel.end;
-    auto& tool = static_cast<DiscCutterTool&>(sim.add_boundary(std::make_unique<DiscCutterTool>(
-        "cutter", make_cutter_contact_law(material, o), Eigen::Vector3d(x_start, y1, R - p), profile)));
-    tool.set_rolling(Eigen::Vector3d(o.speed, 0, 0));
-    if (o.spin == DiscSpin::Free)
-      tool.set_free_spin(o.spin_inertia > 0.0 ? o.spin_inertia : DiscCutterTool::ring_inertia(profile),
-                         cutter.bearing_rolling_resistance);
-    if (o.frame) o.frame(sim, tool, 0);
-
-    const std::size_t cutter_index = sim.boundary_count() - 1;
-    const int passes = o.second_pass ? 2 : 1;
-
-    // Where the run stands: restored from a checkpoint, or fresh.
-    CuttingState state;
-    const std::string tag = scene_tag(material, cutter, o);
-    const bool checkpointing = !o.checkpoint.file.empty();
-    if (checkpointing && o.checkpoint.resume && std::filesystem::exists(o.checkpoint.file)) {
-      read_cutting_checkpoint(o.checkpoint.file, tag, sim, state);
-      result.resumed = true;
-      resumed_wall = state.wall;
-      resumed_cpu = state.cpu;
-    }
-    auto last_checkpoint = Clock::now();
-
-    for (int pass = state.pass; pass <= passes; ++pass) {
-      const auto pass_clock = Clock::now();
-      if (!state.pass_started) {  // set the pass up once, also across a resume
-        if (pass == 2) {
-          // As on a linear cutting machine, the first pass's debris is cleared before the
-          // disc is set down for the second: it would lie in the second groove's path, and
-          // a chip in the air where the disc comes down would be inside it.
-          state.debris_cleared = sim.remove_spheres(debris_spheres(sim));
-          tool.move_to(Eigen::Vector3d(x_start, y2, R - p));
-        }
-        state.pass = pass;
-        state.pass_started = true;
-        state.step0 = sim.step();
-        state.work0 = tool.loads().work;
-        state.bonds0_tension = sim.bond_counts().broken_tension;
-        state.bonds0_shear = sim.bond_counts().broken_shear;
-        state.outside0 = broken_bonds_outside_band(sim, geometry);
-        state.detached0 = detached(state.volume0);
-        state.first_sample = state.history.size();
-        state.next_frame = x_start + o.frame_every;
-        state.pass_wall = 0.0;
-      }
-      std::size_t since_progress = 0;
-      while (tool.lowest_point().x() < x_end) {
-        Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-        double weight = 0.0, spin_torque = 0.0, spin = 0.0;
-        std::size_t contacts = 0;
-        sim.run(o.sample_every, [&](const Simulation& s) {
-          force += tool.loads().force;
-          spin_torque += tool.loads().torque.y();
-          spin += tool.angular_velocity().y();
-          contacts = tool.loads().contacts;
-          // Where the cutter touches: contact points weighted by their force.
-          const auto& bp = s.boundary_pairs();
-          const Eigen::Vector3d low = tool.lowest_point();
-          for (std::size_t q = 0; q < bp.size(); ++q) {
-            if (bp.boundary[q] != cutter_index) continue;
-            const double f = std::sqrt(bp.fx[q] * bp.fx[q] + bp.fy[q] * bp.fy[q] + bp.fz[q] * bp.fz[q]);
-            moment += f * (Eigen::Vector3d(bp.cx[q], bp.cy[q], bp.cz[q]) - Eigen::Vector3d(low.x(), 0, 0));
-            weight += f;
-          }
-        });
-        force /= double(o.sample_every);
-        spin_torque /= double(o.sample_every);
-        spin /= double(o.sample_every);
-        const Eigen::Vector3d centroid = weight > 0.0 ? Eigen::Vector3d(moment / weight) : Eigen::Vector3d::Zero();
-        const BondCounts b = sim.bond_counts();
-        state.history.push_back(
-            {pass, sim.time(), tool.lowest_point().x() - 0.5 * o.speed * sim.time_step() * double(o.sample_every),
-             force.z(), -force.x(), force.y(), b.broken(), contacts, centroid.x(), centroid.z(), spin_torque, spin});
-        since_progress += o.sample_every;
-        if (o.frame && o.frame_every > 0.0 && tool.lowest_point().x() >= state.next_frame) {
-          o.frame(sim, tool, pass);
-          state.next_frame += o.frame_every;
-        }
-        if (progress && since_progress >= kProgressSteps) {
-          since_progress = 0;
-          const double done = (tool.lowest_point().x() - x_start) / (x_end - x_start);
-          const double pass_wall = state.pass_wall + seconds_since(pass_clock);
-          const double eta =
-              done > 0.0 ? pass_wall * (1.0 - done) / done + (pass < passes ? pass_wall / done : 0.0) : 0.0;
-          progress({pass, tool.lowest_point().x(), x_end, sim.time(), state.wall + seconds_since(t0), eta,
-                    std::size_t(sim.step())});
-        }
-        // Checkpoints between samples (where an uninterrupted run also ends a run() call).
-        const bool stop_here = o.checkpoint.stop_after_step > 0 && sim.step() >= o.checkpoint.stop_after_step &&
-                               tool.lowest_point().x() < x_end;
-        if (checkpointing && (stop_here || seconds_since(last_checkpoint) >= o.checkpoint.every_seconds)) {
-          CuttingState saved = state;
-          saved.pass_wall += seconds_since(pass_clock);
-          saved.wall += seconds_since(t0);
-          saved.cpu += process_cpu_seconds() - cpu0;
-          write_cutting_checkpoint(o.checkpoint.file, tag, sim, saved);
-          last_checkpoint = Clock::now();
-          ++result.checkpoints_written;
-        }
-        if (stop_here) {
-          result.interrupted = true;
-          result.history = state.history;
-          return;
-        }
-      }
-      if (o.frame) o.frame(sim, tool, pass);
-      // The pass's results.
-      PassResult& r = pass == 1 ? state.pass1 : result.pass2;
-      const std::vector<ForceSample> samples(state.history.begin() + std::ptrdiff_t(state.first_sample),
-                                             state.history.end());
-      const auto [a, b] = find_steady_part(samples, chord, L);
-      std::vector<double> fn, fr, fs, fe;
-      for (std::size_t k = a; k < b; ++k) {
-        fn.push_back(samples[k].normal);
-        fr.push_back(samples[k].rolling);
-        fs.push_back(samples[k].side);
-        // The moment's share of the work, T_y·ω per v of travel: ω = v/R when prescribed.
-        fe.push_back(tool.free_spin() ? samples[k].rolling - samples[k].spin_torque * samples[k].spin / o.speed
-                                      : samples[k].rolling - samples[k].spin_torque / tool.radius());
-      }
-      // Samples per standard-error batch: a quarter chord of travel (samples are evenly spaced).
-      std::size_t batch = 1;
-      if (b > a + 1) {
-        const double travel_per_sample = (samples[b - 1].cutter_x - samples[a].cutter_x) / double(b - a - 1);
-        if (travel_per_sample > 0.0)
-          batch = std::size_t(std::max(1.0, std::round(kStandardErrorBatchChords * chord / travel_per_sample)));
-      }
-      r.normal = force_statistics(fn, batch);
-      r.rolling = force_statistics(fr, batch);
-      r.side = force_statistics(fs, batch);
-      r.rolling_equivalent = force_statistics(fe, batch);
-      r.steady_samples = b - a;
-      if (b > a) {
-        r.steady_from = samples[a].cutter_x;
-        r.steady_to = samples[b - 1].cutter_x;
-      }
-      r.specific_energy = r.rolling.mean / (p * S);
-      r.cutter_work = tool.loads().work - state.work0;
-      double volume1 = 0.0;
-      r.detached_particles = detached(volume1) - state.detached0;
-      r.excavated_volume = volume1 - state.volume0;
-      r.specific_energy_by_volume = r.excavated_volume > 0.0 ? r.cutter_work / r.excavated_volume : 0.0;
-      const BondCounts bonds1 = sim.bond_counts();
-      r.broken_bonds_tension = bonds1.broken_tension - state.bonds0_tension;
-      r.broken_bonds_shear = bonds1.broken_shear - state.bonds0_shear;
-      r.broken_bonds_outside_band = broken_bonds_outside_band(sim, geometry) - state.outside0;
-      r.debris_cleared = pass == 2 ? state.debris_cleared : 0;
-      r.steps = std::size_t(sim.step() - state.step0);
-      r.wall_seconds = state.pass_wall + seconds_since(pass_clock);
-      state.pass_started = false;
-      state.pass = pass + 1;
-    }
-    result.pass1 = state.pass1;
-    result.history = state.history;
-    result.state_hash = sim.state_hash();
-    result.broken_bonds = sim.broken_bonds();
-    result.steps = std::size_t(sim.step());
-    const auto& st = sim.statistics();
-    result.awake_fraction = st.free_sphere_steps > 0.0 ? st.awake_sphere_steps / st.free_sphere_steps : 1.0;
-    result.ejected = st.ejected;
-    result.engine_seconds = st.seconds;
-    result.time_step = sim.time_step();
+    record_block(block, result);
+    CutRun run(material, cutter, o, block, result);
+    run.resume_if_asked(resumed_wall, resumed_cpu);
+    if (run.run_passes(t0, cpu0, progress)) run.finish();
   };
   if (arena)
     arena->execute(body);
