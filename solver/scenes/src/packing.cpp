@@ -98,95 +98,141 @@ struct NeighbourLists {
   }
 };
 
-}  // namespace
-
-Packing generate_packing(const Container& container, const PackingOptions& o) {
-  o.validate();
-  const auto t0 = std::chrono::steady_clock::now();
-  Random random(o.seed);
-  const double volume = container.volume();
-  const bool graded = !o.field.empty();
-  // The yardstick of overlaps, skins and growth: the mean radius, or a graded
-  // packing's smallest (its tolerances then hold for its finest spheres).
-  const double r_mean = graded ? o.field.smallest : o.radii.mean, spread = o.radii.relative_spread;
-  const double r_largest = (graded ? o.field.largest : r_mean) * (1.0 + spread);
-  const Eigen::Vector3d extent = container.upper() - container.lower();
-  if (extent.minCoeff() < 4.0 * (graded ? o.field.smallest * (1.0 + spread) : r_largest))
-    throw InputError("the " + container.describe() + " is too small for spheres of mean radius " +
-                     format_number(r_mean) + " m: every side must be at least 2 sphere diameters.");
-  const double solid_target = (1.0 - o.porosity) * volume;
-  const double expected = solid_target / (4.0 / 3.0 * kPi * r_mean * r_mean * r_mean);  // an upper bound if graded
-  if (!graded && expected > 5e7)
-    throw InputError("the packing would hold about " + format_number(std::round(expected)) +
-                     " spheres: at most 50 million are allowed.");
-
-  // Radii (and, graded, their places) until the solid volume reaches the target.
+/// Sphere radii (in units the growth scales) and their first places.
+struct Seeds {
   std::vector<double> R, x, y, z;
+};
+
+/// Radii until the solid volume reaches the target, each at a uniform place in the container.
+Seeds uniform_seeds(const Container& container, const PackingOptions& o, Random& random, double solid_target,
+                    double expected) {
+  const double r_mean = o.radii.mean, spread = o.radii.relative_spread;
+  Seeds s;
   double solid = 0.0;
-  if (!graded) {
-    R.reserve(std::size_t(expected * 1.05) + 16);
-    while (solid < solid_target) {
-      const double r = r_mean * (1.0 + spread * random.uniform(-1.0, 1.0));
-      R.push_back(r);
-      solid += 4.0 / 3.0 * kPi * r * r * r;
-    }
-    for (std::size_t i = 0; i < R.size(); ++i) {
-      const Eigen::Vector3d c = container.sample(random);
-      x.push_back(c.x());
-      y.push_back(c.y());
-      z.push_back(c.z());
-    }
-  } else {
-    // Rejection: a uniform point is kept with probability (r_smallest/r(x))³, so the
-    // number density goes as 1/r³ and every region fills to the same solid fraction.
-    while (solid < solid_target) {
-      const Eigen::Vector3d c = container.sample(random);
-      const double local = o.field.mean_at(c);
-      if (!(local >= o.field.smallest * (1.0 - 1e-9) && local <= o.field.largest * (1.0 + 1e-9)))
-        throw InputError("the radius field gives " + format_number(local) +
-                         " m inside the container: it must stay in [" + format_number(o.field.smallest) + ", " +
-                         format_number(o.field.largest) + "] m.");
-      const double keep = std::pow(o.field.smallest / local, 3);
-      if (random.uniform(0.0, 1.0) >= keep) continue;
-      const double r = local * (1.0 + spread * random.uniform(-1.0, 1.0));
-      R.push_back(r);
-      x.push_back(c.x());
-      y.push_back(c.y());
-      z.push_back(c.z());
-      solid += 4.0 / 3.0 * kPi * r * r * r;
-      if (R.size() > std::size_t(5e7))
-        throw InputError("the graded packing would hold more than 50 million spheres: coarsen its radius field.");
-    }
+  s.R.reserve(std::size_t(expected * 1.05) + 16);
+  while (solid < solid_target) {
+    const double r = r_mean * (1.0 + spread * random.uniform(-1.0, 1.0));
+    s.R.push_back(r);
+    solid += 4.0 / 3.0 * kPi * r * r * r;
   }
-  const std::size_t n = R.size();
-  std::vector<double> nx(n), ny(n), nz(n), xb(n), yb(n), zb(n), ux(n, 0.0), uy(n, 0.0), uz(n, 0.0);
+  for (std::size_t i = 0; i < s.R.size(); ++i) {
+    const Eigen::Vector3d c = container.sample(random);
+    s.x.push_back(c.x());
+    s.y.push_back(c.y());
+    s.z.push_back(c.z());
+  }
+  return s;
+}
 
-  double scale = std::cbrt(kStartSolidFraction / (1.0 - o.porosity));
-  NeighbourLists lists;
-  double built_scale = 0.0, skin = 0.0;
-  std::size_t sweeps = 0, stall = 0;
-  bool jammed = false, done = false;
-  std::vector<double> block_overlap, block_disp, block_sum;
-  std::vector<std::size_t> block_count;
+/// Graded: rejection — a uniform point is kept with probability (r_smallest/r(x))³, so
+/// the number density goes as 1/r³ and every region fills to the same solid fraction.
+Seeds graded_seeds(const Container& container, const PackingOptions& o, Random& random, double solid_target) {
+  const double spread = o.radii.relative_spread;
+  Seeds s;
+  double solid = 0.0;
+  while (solid < solid_target) {
+    const Eigen::Vector3d c = container.sample(random);
+    const double local = o.field.mean_at(c);
+    if (!(local >= o.field.smallest * (1.0 - 1e-9) && local <= o.field.largest * (1.0 + 1e-9)))
+      throw InputError("the radius field gives " + format_number(local) + " m inside the container: it must stay in [" +
+                       format_number(o.field.smallest) + ", " + format_number(o.field.largest) + "] m.");
+    const double keep = std::pow(o.field.smallest / local, 3);
+    if (random.uniform(0.0, 1.0) >= keep) continue;
+    const double r = local * (1.0 + spread * random.uniform(-1.0, 1.0));
+    s.R.push_back(r);
+    s.x.push_back(c.x());
+    s.y.push_back(c.y());
+    s.z.push_back(c.z());
+    solid += 4.0 / 3.0 * kPi * r * r * r;
+    if (s.R.size() > std::size_t(5e7))
+      throw InputError("the graded packing would hold more than 50 million spheres: coarsen its radius field.");
+  }
+  return s;
+}
 
-  auto rebuild = [&] {
-    skin = kSkinFraction * scale * r_mean;
-    lists.build(x, y, z, R, scale, skin);
-    built_scale = scale;
-    xb = x;
-    yb = y;
-    zb = z;
-  };
-  rebuild();
+/// Overlap removal with pressure-controlled growth: Jacobi sweeps push overlapping
+/// pairs apart (heavy-ball steps) while the radii grow by `scale` up to 1.
+class PackingRelaxation {
+ public:
+  PackingRelaxation(const Container& container, Seeds seeds, double r_mean, double r_largest, double porosity)
+      : container_(container),
+        R_(std::move(seeds.R)),
+        x_(std::move(seeds.x)),
+        y_(std::move(seeds.y)),
+        z_(std::move(seeds.z)),
+        n_(R_.size()),
+        r_mean_(r_mean),
+        r_largest_(r_largest),
+        scale_(std::cbrt(kStartSolidFraction / (1.0 - porosity))),
+        nx_(n_),
+        ny_(n_),
+        nz_(n_),
+        xb_(n_),
+        yb_(n_),
+        zb_(n_),
+        ux_(n_, 0.0),
+        uy_(n_, 0.0),
+        uz_(n_, 0.0) {
+    rebuild();
+  }
 
-  while (!done && sweeps < o.max_sweeps) {
-    // One Jacobi sweep: push every overlapping pair apart by half the overlap.
-    const std::size_t blocks = (n + kBlock - 1) / kBlock;
-    block_overlap.assign(blocks, 0.0);
-    block_disp.assign(blocks, 0.0);
-    block_sum.assign(blocks, 0.0);
-    block_count.assign(blocks, 0);
-    for_blocks(n, [&](std::size_t blk, std::size_t b, std::size_t e) {
+  /// Sweeps until relaxed or `max_sweeps`; returns the sweeps made.
+  std::size_t relax(const PackingOptions& o) {
+    while (!done_ && sweeps_ < o.max_sweeps) {
+      sweep();
+      ++sweeps_;
+      schedule(o.overlap_tolerance);
+    }
+    return sweeps_;
+  }
+
+  /// Scales radii so that no pair overlaps (the packing carries no locked-in stress) and
+  /// confines the spheres to the container.
+  Packing fitted() {
+    rebuild();
+    double fit = 1.0;
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::uint32_t k = lists_.start[i]; k < lists_.start[i + 1]; ++k) {
+        const std::uint32_t j = lists_.index[k];
+        const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+        fit = std::min(fit, std::sqrt(dx * dx + dy * dy + dz * dz) / (scale_ * (R_[i] + R_[j])));
+      }
+    Packing packing;
+    packing.centres.resize(n_);
+    packing.radii.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double r = scale_ * fit * R_[i];
+      packing.radii[i] = r;
+      packing.centres[i] = container_.confine(Eigen::Vector3d(x_[i], y_[i], z_[i]), r);
+    }
+    return packing;
+  }
+
+ private:
+  void rebuild() {
+    skin_ = kSkinFraction * scale_ * r_mean_;
+    lists_.build(x_, y_, z_, R_, scale_, skin_);
+    built_scale_ = scale_;
+    xb_ = x_;
+    yb_ = y_;
+    zb_ = z_;
+  }
+
+  /// One Jacobi sweep: push every overlapping pair apart by half the overlap.
+  void sweep() {
+    const std::size_t blocks = (n_ + kBlock - 1) / kBlock;
+    block_overlap_.assign(blocks, 0.0);
+    block_disp_.assign(blocks, 0.0);
+    block_sum_.assign(blocks, 0.0);
+    block_count_.assign(blocks, 0);
+    const auto& x = x_;
+    const auto& y = y_;
+    const auto& z = z_;
+    const auto& R = R_;
+    const auto& lists = lists_;
+    const auto& container = container_;
+    const double scale = scale_;
+    for_blocks(n_, [&](std::size_t blk, std::size_t b, std::size_t e) {
       double worst = 0.0, disp = 0.0, sum = 0.0;
       std::size_t count = 0;
       for (std::size_t i = b; i < e; ++i) {
@@ -214,69 +260,98 @@ Packing generate_packing(const Container& container, const PackingOptions& o) {
         worst = std::max(worst, container.protrusion(c, r));
         // Heavy-ball step: the push plus a fraction of the last move (momentum lets
         // crowds of spheres rearrange collectively instead of diffusing apart).
-        const double mx = px + kMomentum * ux[i], my = py + kMomentum * uy[i], mz = pz + kMomentum * uz[i];
+        const double mx = px + kMomentum * ux_[i], my = py + kMomentum * uy_[i], mz = pz + kMomentum * uz_[i];
         const Eigen::Vector3d moved = container.confine(Eigen::Vector3d(x[i] + mx, y[i] + my, z[i] + mz), r);
-        ux[i] = moved.x() - x[i];
-        uy[i] = moved.y() - y[i];
-        uz[i] = moved.z() - z[i];
-        nx[i] = moved.x();
-        ny[i] = moved.y();
-        nz[i] = moved.z();
-        const double ex = moved.x() - xb[i], ey = moved.y() - yb[i], ez = moved.z() - zb[i];
+        ux_[i] = moved.x() - x[i];
+        uy_[i] = moved.y() - y[i];
+        uz_[i] = moved.z() - z[i];
+        nx_[i] = moved.x();
+        ny_[i] = moved.y();
+        nz_[i] = moved.z();
+        const double ex = moved.x() - xb_[i], ey = moved.y() - yb_[i], ez = moved.z() - zb_[i];
         disp = std::max(disp, ex * ex + ey * ey + ez * ez);
       }
-      block_overlap[blk] = worst;
-      block_disp[blk] = disp;
-      block_sum[blk] = sum;
-      block_count[blk] = count;
+      block_overlap_[blk] = worst;
+      block_disp_[blk] = disp;
+      block_sum_[blk] = sum;
+      block_count_[blk] = count;
     });
-    x.swap(nx);
-    y.swap(ny);
-    z.swap(nz);
-    ++sweeps;
-    const double worst = *std::max_element(block_overlap.begin(), block_overlap.end()) / (scale * r_mean);
-    const double max_disp = std::sqrt(*std::max_element(block_disp.begin(), block_disp.end()));
+    x_.swap(nx_);
+    y_.swap(ny_);
+    z_.swap(nz_);
+  }
+
+  /// After a sweep: grow, declare the packing jammed, or end, and rebuild the lists when
+  /// a sphere may have crossed the skin.
+  void schedule(double overlap_tolerance) {
+    const std::size_t blocks = block_overlap_.size();
+    const double worst = *std::max_element(block_overlap_.begin(), block_overlap_.end()) / (scale_ * r_mean_);
+    const double max_disp = std::sqrt(*std::max_element(block_disp_.begin(), block_disp_.end()));
     double overlap_sum = 0.0;
     std::size_t overlap_count = 0;
-    for (std::size_t b = 0; b < blocks; ++b) overlap_sum += block_sum[b], overlap_count += block_count[b];
-    const double mean = overlap_count ? overlap_sum / double(overlap_count) / (scale * r_mean) : 0.0;
+    for (std::size_t b = 0; b < blocks; ++b) overlap_sum += block_sum_[b], overlap_count += block_count_[b];
+    const double mean = overlap_count ? overlap_sum / double(overlap_count) / (scale_ * r_mean_) : 0.0;
 
-    if (scale >= 1.0 || jammed) {
+    if (scale_ >= 1.0 || jammed_) {
       // Final relaxation; a jammed packing keeps small overlaps, which the final fit removes.
-      if (worst < o.overlap_tolerance || ++stall > kFinalSweeps) done = true;
+      if (worst < overlap_tolerance || ++stall_ > kFinalSweeps) done_ = true;
     } else if (mean < kGrowPressure && worst < kGrowMaxOverlap) {
       // Pressure-controlled growth: grow while the packing is loose.
-      scale = std::min(1.0, scale * (1.0 + kGrowthPerSweep));
-      stall = 0;
-    } else if (++stall > kJamSweeps) {
-      jammed = true;
-      stall = 0;
+      scale_ = std::min(1.0, scale_ * (1.0 + kGrowthPerSweep));
+      stall_ = 0;
+    } else if (++stall_ > kJamSweeps) {
+      jammed_ = true;
+      stall_ = 0;
     }
-    if (std::getenv("TBMDEM_PACKING_TRACE") && sweeps % 50 == 0)
-      std::fprintf(stderr, "sweep %zu scale %.5f growth %d worst %.3e mean %.3e n %zu stall %zu\n", sweeps, scale,
-                   int(jammed), worst, mean, overlap_count, stall);
-    if (2.0 * max_disp + (scale - built_scale) * 2.0 * r_largest > skin) rebuild();
+    if (std::getenv("TBMDEM_PACKING_TRACE") && sweeps_ % 50 == 0)
+      std::fprintf(stderr, "sweep %zu scale %.5f growth %d worst %.3e mean %.3e n %zu stall %zu\n", sweeps_, scale_,
+                   int(jammed_), worst, mean, overlap_count, stall_);
+    if (2.0 * max_disp + (scale_ - built_scale_) * 2.0 * r_largest_ > skin_) rebuild();
   }
 
-  // Scale radii so that no pair overlaps: the packing carries no locked-in stress.
-  rebuild();
-  double fit = 1.0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = lists.start[i]; k < lists.start[i + 1]; ++k) {
-      const std::uint32_t j = lists.index[k];
-      const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-      fit = std::min(fit, std::sqrt(dx * dx + dy * dy + dz * dz) / (scale * (R[i] + R[j])));
-    }
-  Packing packing;
-  packing.centres.resize(n);
-  packing.radii.resize(n);
+  const Container& container_;
+  std::vector<double> R_, x_, y_, z_;
+  std::size_t n_;
+  double r_mean_, r_largest_;
+  double scale_;
+  std::vector<double> nx_, ny_, nz_, xb_, yb_, zb_, ux_, uy_, uz_;
+  NeighbourLists lists_;
+  double built_scale_ = 0.0, skin_ = 0.0;
+  std::size_t sweeps_ = 0, stall_ = 0;
+  bool jammed_ = false, done_ = false;
+  std::vector<double> block_overlap_, block_disp_, block_sum_;
+  std::vector<std::size_t> block_count_;
+};
+
+}  // namespace
+
+Packing generate_packing(const Container& container, const PackingOptions& o) {
+  o.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  Random random(o.seed);
+  const double volume = container.volume();
+  const bool graded = !o.field.empty();
+  // The yardstick of overlaps, skins and growth: the mean radius, or a graded
+  // packing's smallest (its tolerances then hold for its finest spheres).
+  const double r_mean = graded ? o.field.smallest : o.radii.mean, spread = o.radii.relative_spread;
+  const double r_largest = (graded ? o.field.largest : r_mean) * (1.0 + spread);
+  const Eigen::Vector3d extent = container.upper() - container.lower();
+  if (extent.minCoeff() < 4.0 * (graded ? o.field.smallest * (1.0 + spread) : r_largest))
+    throw InputError("the " + container.describe() + " is too small for spheres of mean radius " +
+                     format_number(r_mean) + " m: every side must be at least 2 sphere diameters.");
+  const double solid_target = (1.0 - o.porosity) * volume;
+  const double expected = solid_target / (4.0 / 3.0 * kPi * r_mean * r_mean * r_mean);  // an upper bound if graded
+  if (!graded && expected > 5e7)
+    throw InputError("the packing would hold about " + format_number(std::round(expected)) +
+                     " spheres: at most 50 million are allowed.");
+
+  Seeds seeds = graded ? graded_seeds(container, o, random, solid_target)
+                       : uniform_seeds(container, o, random, solid_target, expected);
+  PackingRelaxation relaxation(container, std::move(seeds), r_mean, r_largest, o.porosity);
+  const std::size_t sweeps = relaxation.relax(o);
+  Packing packing = relaxation.fitted();
   double solid_final = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = scale * fit * R[i];
-    packing.radii[i] = r;
-    packing.centres[i] = container.confine(Eigen::Vector3d(x[i], y[i], z[i]), r);
-    solid_final += 4.0 / 3.0 * kPi * r * r * r;
-  }
+  for (const double r : packing.radii) solid_final += 4.0 / 3.0 * kPi * r * r * r;
   packing.container_volume = volume;
   packing.porosity = 1.0 - solid_final / volume;
   packing.target_porosity = o.porosity;
