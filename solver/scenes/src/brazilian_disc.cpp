@@ -28,85 +28,75 @@ double brazilian_youngs_modulus(const BrazilianTestResult& r, double poisson_rat
   return (r.gauge_integral_x - poisson_ratio * r.gauge_integral_z) * r.diametral_stiffness;
 }
 
-BrazilianTestResult run_brazilian_test(const LabMaterial& material, const BrazilianTestOptions& o,
-                                       tbb::task_arena* arena) {
-  o.validate();
-  material.validate();
-  const auto t0 = std::chrono::steady_clock::now();
-  Specimen disc;
-  // The disc's axis is y; the jaws load it along z. Moulded, so that the jaws meet a
-  // smooth rim on a clean arc (a cored rim's protruding spheres load it off-centre).
-  auto pack = [&] { disc = make_cylinder_specimen(material.assembly, o.shape, o.seed, 1, SpecimenMaking::Moulded); };
-  if (arena)
-    arena->execute(pack);
-  else
-    pack();
-  const std::vector<SphereSpec> spheres = make_spheres(disc.packing, material.assembly.density);
+namespace {
 
-  PlatenLoadingOptions loading = o.loading;
-  if (loading.shape == PlatenShape::CurvedJaw && loading.jaw_radius == 0.0)
-    loading.jaw_radius = kJawRadiusFactor * 0.5 * disc.diameter;
-  loading.jaw_axis = 1;
-  // Strain gauge at the centre: the spheres within R/2 of the centre (x–z). Their
-  // horizontal displacements are fitted by least squares to Δx = a + b·(x − x̄) +
-  // c·(z − z̄) (c takes up any rigid rotation); the same fit of the closed-form
-  // field gives b = (P/E)·(b_x − ν b_z). Near the centre that field does not depend
-  // on how the jaws spread the load.
-  const double radius = 0.5 * disc.diameter;
-  const DiametralCompression elastic(radius, disc.length);
-  std::vector<std::size_t> gauge;
-  double x_mean = 0.0, z_mean = 0.0;
-  for (std::size_t k = 0; k < spheres.size(); ++k) {
-    const auto& c = spheres[k].position;
-    if (c.x() * c.x() + c.z() * c.z() < 0.25 * radius * radius) {
-      gauge.push_back(k);
-      x_mean += c.x();
-      z_mean += c.z();
+/// Strain gauge at the centre: the spheres within R/2 of the centre (x–z). Their
+/// horizontal displacements are fitted by least squares to Δx = a + b·(x − x̄) +
+/// c·(z − z̄) (c takes up any rigid rotation); the same fit of the closed-form
+/// field gives b = (P/E)·(b_x − ν b_z). Near the centre that field does not depend
+/// on how the jaws spread the load.
+class CentreGauge {
+ public:
+  CentreGauge(const std::vector<SphereSpec>& spheres, double radius) : spheres_(spheres) {
+    for (std::size_t k = 0; k < spheres.size(); ++k) {
+      const auto& c = spheres[k].position;
+      if (c.x() * c.x() + c.z() * c.z() < 0.25 * radius * radius) {
+        gauge_.push_back(k);
+        x_mean_ += c.x();
+        z_mean_ += c.z();
+      }
     }
+    if (gauge_.size() < 3)
+      throw InputError("the Brazilian disc has " + std::to_string(gauge_.size()) +
+                       " spheres within half a radius of its centre: it needs more particles across.");
+    x_mean_ /= double(gauge_.size());
+    z_mean_ /= double(gauge_.size());
+    double sxx = 0.0, sxz = 0.0, szz = 0.0;
+    for (auto k : gauge_) {
+      const double dx = spheres[k].position.x() - x_mean_, dz = spheres[k].position.z() - z_mean_;
+      sxx += dx * dx;
+      sxz += dx * dz;
+      szz += dz * dz;
+    }
+    sxz_ = sxz;
+    szz_ = szz;
+    det_ = sxx * szz - sxz * sxz;
   }
-  if (gauge.size() < 3)
-    throw InputError("the Brazilian disc has " + std::to_string(gauge.size()) +
-                     " spheres within half a radius of its centre: it needs more particles across.");
-  x_mean /= double(gauge.size());
-  z_mean /= double(gauge.size());
-  double sxx = 0.0, sxz = 0.0, szz = 0.0;
-  for (auto k : gauge) {
-    const double dx = spheres[k].position.x() - x_mean, dz = spheres[k].position.z() - z_mean;
-    sxx += dx * dx;
-    sxz += dx * dz;
-    szz += dz * dz;
-  }
-  const double det = sxx * szz - sxz * sxz;
-  // b of the fit for displacements u_k: (S_zz·Σ dx·u − S_xz·Σ dz·u)/det.
-  auto fit_b = [&](auto&& displacement) {
+
+  /// b of the fit for displacements u_k: (S_zz·Σ dx·u − S_xz·Σ dz·u)/det.
+  template <class Displacement>
+  double fit_b(Displacement&& displacement) const {
     double xu = 0.0, zu = 0.0;
-    for (auto k : gauge) {
+    for (auto k : gauge_) {
       const double u = displacement(k);
-      xu += (spheres[k].position.x() - x_mean) * u;
-      zu += (spheres[k].position.z() - z_mean) * u;
+      xu += (spheres_[k].position.x() - x_mean_) * u;
+      zu += (spheres_[k].position.z() - z_mean_) * u;
     }
-    return (szz * xu - sxz * zu) / det;
-  };
-  std::vector<double> unit_ix(spheres.size()), unit_iz(spheres.size());
-  for (auto k : gauge)
-    elastic.unit_displacement_integrals(spheres[k].position.x(), spheres[k].position.z(), unit_ix[k], unit_iz[k]);
-  const double h_x = fit_b([&](std::size_t k) { return unit_ix[k]; });
-  const double h_z = fit_b([&](std::size_t k) { return unit_iz[k]; });
-  auto gauge_reading = [&](const Simulation& sim) {
-    return Gauges{fit_b([&](std::size_t k) { return sim.position(k).x() - spheres[k].position.x(); }), 0.0};
-  };
-  const PlatenLoadingResult run = run_platen_loading(spheres, material, loading, gauge_reading, arena);
-  BrazilianTestResult r;
-  r.diameter = disc.diameter;
-  r.thickness = disc.length;
-  for (const auto& s : run.samples)
-    r.curve.push_back({s.time, s.strain, s.load, s.gauges[0], s.broken_tension, s.broken_shear});
-  r.peak_load = run.samples.at(run.peak_index).load;
-  r.bts = 2.0 * r.peak_load / (kPi * r.diameter * r.thickness);
-  r.broken_bonds = run.broken_bonds;
+    return (szz_ * xu - sxz_ * zu) / det_;
+  }
+
+  /// The closed-form field's b per unit P/E, for its x and z integrals (b_x, b_z), 1/m².
+  void unit_fit(const DiametralCompression& elastic, double& h_x, double& h_z) const {
+    std::vector<double> unit_ix(spheres_.size()), unit_iz(spheres_.size());
+    for (auto k : gauge_)
+      elastic.unit_displacement_integrals(spheres_[k].position.x(), spheres_[k].position.z(), unit_ix[k], unit_iz[k]);
+    h_x = fit_b([&](std::size_t k) { return unit_ix[k]; });
+    h_z = fit_b([&](std::size_t k) { return unit_iz[k]; });
+  }
+
+  std::size_t size() const { return gauge_.size(); }
+
+ private:
+  const std::vector<SphereSpec>& spheres_;
+  std::vector<std::size_t> gauge_;
+  double x_mean_ = 0.0, z_mean_ = 0.0, sxz_ = 0.0, szz_ = 0.0, det_ = 0.0;
+};
+
+/// Where the crack starts and whether the disc splits from its centre.
+void record_cracks(BrazilianTestResult& r, std::size_t first_cracks, std::size_t bonds) {
   for (const auto& b : r.broken_bonds) (b.mode == BreakMode::Tension ? r.broken_tension : r.broken_shear) += 1;
   // Where the crack starts: the disc's centre is at (0, ·, 0) in x–z.
-  const std::size_t k = std::min(o.first_cracks, r.broken_bonds.size());
+  const std::size_t k = std::min(first_cracks, r.broken_bonds.size());
   double offset = 0.0;
   for (std::size_t q = 0; q < k; ++q) offset += std::abs(r.broken_bonds[q].position.z()) / (0.5 * r.diameter);
   r.first_crack_offset = k ? offset / double(k) : 1.0;
@@ -126,25 +116,64 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
   }
   r.crack_starts_in_centre = !r.broken_bonds.empty() && r.jaw_breaks_before_centre == 0;
   r.splits_from_centre = r.jaw_breaks_before_centre < r.broken_bonds.size() && r.centre_crack_load_fraction < 1.0 &&
-                         double(r.jaw_breaks_before_centre) <= kLocalCrushing * double(run.bonds);
-  // dF/dΔD_h over 40–60 % of the peak load, before the peak (least squares).
-  {
-    double sx = 0, sy = 0, sxx_fit = 0, sxy = 0, n = 0;
-    std::size_t first = run.peak_index;  // the last rise to the peak (see slope_in_stress_window)
-    while (first > 0 && r.curve[first - 1].load >= 0.4 * r.peak_load) --first;
-    for (std::size_t q = first; q <= run.peak_index; ++q) {
-      const auto& p = r.curve[q];
-      if (p.load < 0.4 * r.peak_load || p.load > 0.6 * r.peak_load) continue;
-      sx += p.gauge_reading;
-      sy += p.load;
-      sxx_fit += p.gauge_reading * p.gauge_reading;
-      sxy += p.gauge_reading * p.load;
-      n += 1;
-    }
-    r.diametral_stiffness = n >= 3 ? (n * sxy - sx * sy) / (n * sxx_fit - sx * sx) : 0.0;
+                         double(r.jaw_breaks_before_centre) <= kLocalCrushing * double(bonds);
+}
+
+/// dF/dΔD_h over 40–60 % of the peak load, before the peak (least squares), N/m; 0
+/// with fewer than 3 samples there.
+double diametral_stiffness(const std::vector<LoadDisplacementPoint>& curve, std::size_t peak_index, double peak_load) {
+  double sx = 0, sy = 0, sxx_fit = 0, sxy = 0, n = 0;
+  std::size_t first = peak_index;  // the last rise to the peak (see slope_in_stress_window)
+  while (first > 0 && curve[first - 1].load >= 0.4 * peak_load) --first;
+  for (std::size_t q = first; q <= peak_index; ++q) {
+    const auto& p = curve[q];
+    if (p.load < 0.4 * peak_load || p.load > 0.6 * peak_load) continue;
+    sx += p.gauge_reading;
+    sy += p.load;
+    sxx_fit += p.gauge_reading * p.gauge_reading;
+    sxy += p.gauge_reading * p.load;
+    n += 1;
   }
-  r.gauge_integral_x = h_x;
-  r.gauge_integral_z = h_z;
+  return n >= 3 ? (n * sxy - sx * sy) / (n * sxx_fit - sx * sx) : 0.0;
+}
+
+}  // namespace
+
+BrazilianTestResult run_brazilian_test(const LabMaterial& material, const BrazilianTestOptions& o,
+                                       tbb::task_arena* arena) {
+  o.validate();
+  material.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  Specimen disc;
+  // The disc's axis is y; the jaws load it along z. Moulded, so that the jaws meet a
+  // smooth rim on a clean arc (a cored rim's protruding spheres load it off-centre).
+  auto pack = [&] { disc = make_cylinder_specimen(material.assembly, o.shape, o.seed, 1, SpecimenMaking::Moulded); };
+  if (arena)
+    arena->execute(pack);
+  else
+    pack();
+  const std::vector<SphereSpec> spheres = make_spheres(disc.packing, material.assembly.density);
+
+  PlatenLoadingOptions loading = o.loading;
+  if (loading.shape == PlatenShape::CurvedJaw && loading.jaw_radius == 0.0)
+    loading.jaw_radius = kJawRadiusFactor * 0.5 * disc.diameter;
+  loading.jaw_axis = 1;
+  const CentreGauge gauge(spheres, 0.5 * disc.diameter);
+  BrazilianTestResult r;
+  gauge.unit_fit(DiametralCompression(0.5 * disc.diameter, disc.length), r.gauge_integral_x, r.gauge_integral_z);
+  auto gauge_reading = [&](const Simulation& sim) {
+    return Gauges{gauge.fit_b([&](std::size_t k) { return sim.position(k).x() - spheres[k].position.x(); }), 0.0};
+  };
+  const PlatenLoadingResult run = run_platen_loading(spheres, material, loading, gauge_reading, arena);
+  r.diameter = disc.diameter;
+  r.thickness = disc.length;
+  for (const auto& s : run.samples)
+    r.curve.push_back({s.time, s.strain, s.load, s.gauges[0], s.broken_tension, s.broken_shear});
+  r.peak_load = run.samples.at(run.peak_index).load;
+  r.bts = 2.0 * r.peak_load / (kPi * r.diameter * r.thickness);
+  r.broken_bonds = run.broken_bonds;
+  record_cracks(r, o.first_cracks, run.bonds);
+  r.diametral_stiffness = diametral_stiffness(r.curve, run.peak_index, r.peak_load);
   r.gauge_spheres = gauge.size();
   r.particles = run.particles;
   r.bonds = run.bonds;
