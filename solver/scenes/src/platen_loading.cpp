@@ -40,6 +40,85 @@ void PlatenLoadingOptions::validate() const {
   }
 }
 
+namespace {
+
+/// The specimen's extent along z, m: its lowest and highest sphere surfaces.
+void vertical_extent(const std::vector<SphereSpec>& spheres, double& z_lo, double& z_hi) {
+  z_lo = INFINITY;
+  z_hi = -INFINITY;
+  for (const auto& s : spheres) {
+    z_lo = std::min(z_lo, s.position.z() - s.radius);
+    z_hi = std::max(z_hi, s.position.z() + s.radius);
+  }
+}
+
+/// Flat platens on the specimen's end faces, or curved jaws on its rim: jaw axes
+/// parallel to the disc's, each arc brought down (up) until it meets the first sphere —
+/// the jaw axis sits where no sphere overlaps the arc, |c − axis| + r ≤ R_j, so the test
+/// starts without a contact impact.
+std::pair<std::unique_ptr<Boundary>, std::unique_ptr<Boundary>> make_platens(const std::vector<SphereSpec>& spheres,
+                                                                             const PlatenLoadingOptions& o,
+                                                                             const ContactLawPtr& platen_law,
+                                                                             double z_lo, double z_hi) {
+  if (o.shape == PlatenShape::Flat)
+    return {
+        std::make_unique<PlanarWall>("bottom platen", platen_law, Eigen::Vector3d(0, 0, z_lo),
+                                     Eigen::Vector3d(0, 0, 1)),
+        std::make_unique<PlanarWall>("top platen", platen_law, Eigen::Vector3d(0, 0, z_hi), Eigen::Vector3d(0, 0, -1))};
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+  axis[o.jaw_axis] = 1.0;
+  const int across = 1 - o.jaw_axis;  // the in-plane horizontal axis (x when the jaw axis is y)
+  double top_axis = z_hi - o.jaw_radius, bottom_axis = z_lo + o.jaw_radius;
+  for (const auto& sp : spheres) {
+    const double h = sp.position[across], reach = o.jaw_radius - sp.radius;
+    if (std::abs(h) >= reach) continue;
+    const double rise = std::sqrt(reach * reach - h * h);
+    top_axis = std::max(top_axis, sp.position.z() - rise);
+    bottom_axis = std::min(bottom_axis, sp.position.z() + rise);
+  }
+  return {std::make_unique<CurvedJaw>("bottom jaw", platen_law, Eigen::Vector3d(0, 0, bottom_axis), axis,
+                                      Eigen::Vector3d(0, 0, -1), o.jaw_radius, o.jaw_half_angle),
+          std::make_unique<CurvedJaw>("top jaw", platen_law, Eigen::Vector3d(0, 0, top_axis), axis,
+                                      Eigen::Vector3d(0, 0, 1), o.jaw_radius, o.jaw_half_angle)};
+}
+
+/// Closes the platens at the strain rate, a sample every sample_every steps, until the
+/// load falls below stop_fraction of its peak (once bonds break) or max_strain.
+void load_to_failure(Simulation& sim, Boundary& bottom, Boundary& top, double gap, const PlatenLoadingOptions& o,
+                     const std::function<Gauges(const Simulation&)>& gauges, PlatenLoadingResult& result) {
+  const double separation0 = top.pivot().z() - bottom.pivot().z();
+  const double speed = 0.5 * o.strain_rate * gap;
+  bottom.set_velocity(Eigen::Vector3d(0, 0, speed));
+  top.set_velocity(Eigen::Vector3d(0, 0, -speed));
+  double peak = 0.0;
+  while (true) {
+    sim.run(o.sample_every);
+    PlatenSample s;
+    s.time = sim.time();
+    s.strain = (separation0 - (top.pivot().z() - bottom.pivot().z())) / gap;
+    s.load = 0.5 * (top.loads().force.z() - bottom.loads().force.z());
+    if (gauges) s.gauges = gauges(sim);
+    const BondCounts counts = sim.bond_counts();
+    s.broken_tension = counts.broken_tension;
+    s.broken_shear = counts.broken_shear;
+    if (!std::isfinite(s.load) || !std::isfinite(s.gauges[0]) || !std::isfinite(s.gauges[1]))
+      throw SimulationError("the platen load became non-finite at step " + std::to_string(sim.step()) +
+                            ": the time step is too large for the stiffness.");
+    result.samples.push_back(s);
+    if (s.load > peak) {
+      peak = s.load;
+      result.peak_index = result.samples.size() - 1;
+    }
+    // Past the peak only once the specimen has started to fail: contact settling
+    // at the start may wobble the load before any bond breaks.
+    const bool failing = s.broken_tension + s.broken_shear > 0;
+    const bool past_peak = failing && result.samples.size() - 1 > result.peak_index && peak > 0.0;
+    if ((past_peak && s.load < o.stop_fraction * peak) || s.strain >= o.max_strain) break;
+  }
+}
+
+}  // namespace
+
 PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, const LabMaterial& material,
                                        const PlatenLoadingOptions& o,
                                        const std::function<Gauges(const Simulation&)>& gauges, tbb::task_arena* arena) {
@@ -54,74 +133,16 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
     Simulation sim(spheres, material.law, so);
     result.bonds = sim.bond_pairs_within(material.assembly.bond_range);
     result.particles = sim.size();
-
-    double z_lo = INFINITY, z_hi = -INFINITY;
-    for (const auto& s : spheres) {
-      z_lo = std::min(z_lo, s.position.z() - s.radius);
-      z_hi = std::max(z_hi, s.position.z() + s.radius);
-    }
+    double z_lo = 0.0, z_hi = 0.0;
+    vertical_extent(spheres, z_lo, z_hi);
     const double gap = z_hi - z_lo;
     result.initial_gap = gap;
     const auto platen_law = make_platen_law(material, o.platen_friction, o.platen_stiffness);
     if (o.shape == PlatenShape::CurvedJaw) require_positive("jaw radius (m)", o.jaw_radius);
-    std::unique_ptr<Boundary> lower, upper;
-    if (o.shape == PlatenShape::Flat) {
-      lower = std::make_unique<PlanarWall>("bottom platen", platen_law, Eigen::Vector3d(0, 0, z_lo),
-                                           Eigen::Vector3d(0, 0, 1));
-      upper = std::make_unique<PlanarWall>("top platen", platen_law, Eigen::Vector3d(0, 0, z_hi),
-                                           Eigen::Vector3d(0, 0, -1));
-    } else {
-      // Jaw axes parallel to the disc's, each arc brought down (up) until it meets
-      // the first sphere: the jaw axis sits where no sphere overlaps the arc,
-      // |c − axis| + r ≤ R_j, so the test starts without a contact impact.
-      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-      axis[o.jaw_axis] = 1.0;
-      const int across = 1 - o.jaw_axis;  // the in-plane horizontal axis (x when the jaw axis is y)
-      double top_axis = z_hi - o.jaw_radius, bottom_axis = z_lo + o.jaw_radius;
-      for (const auto& sp : spheres) {
-        const double h = sp.position[across], reach = o.jaw_radius - sp.radius;
-        if (std::abs(h) >= reach) continue;
-        const double rise = std::sqrt(reach * reach - h * h);
-        top_axis = std::max(top_axis, sp.position.z() - rise);
-        bottom_axis = std::min(bottom_axis, sp.position.z() + rise);
-      }
-      lower = std::make_unique<CurvedJaw>("bottom jaw", platen_law, Eigen::Vector3d(0, 0, bottom_axis), axis,
-                                          Eigen::Vector3d(0, 0, -1), o.jaw_radius, o.jaw_half_angle);
-      upper = std::make_unique<CurvedJaw>("top jaw", platen_law, Eigen::Vector3d(0, 0, top_axis), axis,
-                                          Eigen::Vector3d(0, 0, 1), o.jaw_radius, o.jaw_half_angle);
-    }
+    auto [lower, upper] = make_platens(spheres, o, platen_law, z_lo, z_hi);
     Boundary& bottom = sim.add_boundary(std::move(lower));
     Boundary& top = sim.add_boundary(std::move(upper));
-    const double separation0 = top.pivot().z() - bottom.pivot().z();
-    const double speed = 0.5 * o.strain_rate * gap;
-    bottom.set_velocity(Eigen::Vector3d(0, 0, speed));
-    top.set_velocity(Eigen::Vector3d(0, 0, -speed));
-
-    double peak = 0.0;
-    while (true) {
-      sim.run(o.sample_every);
-      PlatenSample s;
-      s.time = sim.time();
-      s.strain = (separation0 - (top.pivot().z() - bottom.pivot().z())) / gap;
-      s.load = 0.5 * (top.loads().force.z() - bottom.loads().force.z());
-      if (gauges) s.gauges = gauges(sim);
-      const BondCounts counts = sim.bond_counts();
-      s.broken_tension = counts.broken_tension;
-      s.broken_shear = counts.broken_shear;
-      if (!std::isfinite(s.load) || !std::isfinite(s.gauges[0]) || !std::isfinite(s.gauges[1]))
-        throw SimulationError("the platen load became non-finite at step " + std::to_string(sim.step()) +
-                              ": the time step is too large for the stiffness.");
-      result.samples.push_back(s);
-      if (s.load > peak) {
-        peak = s.load;
-        result.peak_index = result.samples.size() - 1;
-      }
-      // Past the peak only once the specimen has started to fail: contact settling
-      // at the start may wobble the load before any bond breaks.
-      const bool failing = s.broken_tension + s.broken_shear > 0;
-      const bool past_peak = failing && result.samples.size() - 1 > result.peak_index && peak > 0.0;
-      if ((past_peak && s.load < o.stop_fraction * peak) || s.strain >= o.max_strain) break;
-    }
+    load_to_failure(sim, bottom, top, gap, o, gauges, result);
     result.broken_bonds = sim.broken_bonds();
     result.steps = sim.step();
     result.time_step = sim.time_step();
