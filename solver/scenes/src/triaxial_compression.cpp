@@ -103,6 +103,70 @@ void TriaxialTestOptions::validate() const {
   require_in_range("safety factor", safety_factor, 0.0, 1.0, false, true);
 }
 
+namespace {
+
+/// Isotropic consolidation: every wall servoed to σ3 until all three axes hold it for
+/// consolidation_samples samples in a row.
+void consolidate(Simulation& sim, TriaxialCell& cell, const TriaxialTestOptions& o) {
+  const double sigma3 = o.confining_stress;
+  std::size_t settled = 0;
+  while (settled < o.consolidation_samples) {
+    sim.run(o.sample_every, [&](const Simulation& s) {
+      for (int k = 0; k < 3; ++k) cell.servo(k, sigma3, s.time_step());
+    });
+    bool within = true;
+    for (int k = 0; k < 3; ++k)
+      for (bool high : {false, true})
+        within = within && std::abs(cell.wall_stress(k, high) - sigma3) <= o.consolidation_tolerance * sigma3;
+    settled = within ? settled + 1 : 0;
+    if (sim.step() > kMaxConsolidationSteps)
+      throw SimulationError("the triaxial cell did not bring the specimen to the confining stress of " + mpa(sigma3) +
+                            " within " + std::to_string(kMaxConsolidationSteps) + " steps: lower the servo gain.");
+  }
+}
+
+/// Deviatoric loading: the platens close, the lateral walls keep σ3, until the
+/// deviator falls below stop_fraction of its peak (once bonds break beyond the
+/// consolidation's) or max_strain. Fills r.curve and r's peak and modulus.
+void load_deviator(Simulation& sim, TriaxialCell& cell, const TriaxialTestOptions& o, double platen_speed,
+                   TriaxialTestResult& r) {
+  const double sigma3 = o.confining_stress;
+  const BondCounts consolidated = sim.bond_counts();
+  const double height0 = cell.height(), volume0 = cell.volume();
+  cell.close_platens(platen_speed);
+  std::vector<StressStrainPoint> deviator;  // (ε1, ε_v, q = σ1 − σ_lateral) for the modulus fit
+  std::size_t peak = 0;
+  while (true) {
+    sim.run(o.sample_every, [&](const Simulation& s) {
+      for (int k = 0; k < 2; ++k) cell.servo(k, sigma3, s.time_step());
+    });
+    TriaxialPoint p;
+    p.axial_strain = (height0 - cell.height()) / height0;
+    p.volumetric_strain = (volume0 - cell.volume()) / volume0;
+    p.axial_stress = cell.stress(2);
+    p.lateral_stress = 0.5 * (cell.stress(0) + cell.stress(1));
+    const BondCounts counts = sim.bond_counts();
+    p.broken_tension = counts.broken_tension;
+    p.broken_shear = counts.broken_shear;
+    if (!std::isfinite(p.axial_stress) || !std::isfinite(p.lateral_stress))
+      throw SimulationError("the triaxial cell's stress became non-finite at step " + std::to_string(sim.step()) +
+                            ": the time step is too large for the stiffness.");
+    r.curve.push_back(p);
+    const double q = p.axial_stress - p.lateral_stress;
+    deviator.push_back({p.axial_strain, p.volumetric_strain, q, p.axial_strain, p.broken_tension, p.broken_shear});
+    if (q > deviator[peak].axial_stress) peak = deviator.size() - 1;
+    const bool failing = counts.broken() > consolidated.broken();
+    const bool past_peak = failing && deviator.size() - 1 > peak && deviator[peak].axial_stress > 0.0;
+    if ((past_peak && q < o.stop_fraction * deviator[peak].axial_stress) || p.axial_strain >= o.max_strain) break;
+  }
+  r.peak_axial_stress = r.curve[peak].axial_stress;
+  r.lateral_stress_at_peak = r.curve[peak].lateral_stress;
+  r.peak_strain = r.curve[peak].axial_strain;
+  r.deviatoric_modulus = slope_in_stress_window(deviator, peak, kModulusWindowLow, kModulusWindowHigh, false);
+}
+
+}  // namespace
+
 TriaxialTestResult run_triaxial_test(const LabMaterial& material, const TriaxialTestOptions& o,
                                      tbb::task_arena* arena) {
   o.validate();
@@ -128,61 +192,9 @@ TriaxialTestResult run_triaxial_test(const LabMaterial& material, const Triaxial
     const double k_n = wall_law->stiffness(r_mean, 2.0 * r_mean, false).normal;  // a sphere–wall contact, N/m
     const double platen_speed = 0.5 * o.strain_rate * specimen.length;
     TriaxialCell cell(sim, wall_law, spheres, k_n, o.servo_gain, kMaxWallSpeedPerPlatenSpeed * platen_speed);
-    const double sigma3 = o.confining_stress;
-
-    // Isotropic consolidation: every wall servoed to σ3 until all three axes hold it.
-    if (sigma3 > 0.0) {
-      std::size_t settled = 0;
-      while (settled < o.consolidation_samples) {
-        sim.run(o.sample_every, [&](const Simulation& s) {
-          for (int k = 0; k < 3; ++k) cell.servo(k, sigma3, s.time_step());
-        });
-        bool within = true;
-        for (int k = 0; k < 3; ++k)
-          for (bool high : {false, true})
-            within = within && std::abs(cell.wall_stress(k, high) - sigma3) <= o.consolidation_tolerance * sigma3;
-        settled = within ? settled + 1 : 0;
-        if (sim.step() > kMaxConsolidationSteps)
-          throw SimulationError("the triaxial cell did not bring the specimen to the confining stress of " +
-                                mpa(sigma3) + " within " + std::to_string(kMaxConsolidationSteps) +
-                                " steps: lower the servo gain.");
-      }
-    }
+    if (o.confining_stress > 0.0) consolidate(sim, cell, o);
     r.consolidation_steps = sim.step();
-    const BondCounts consolidated = sim.bond_counts();
-
-    // Deviatoric loading: the platens close, the lateral walls keep σ3.
-    const double height0 = cell.height(), volume0 = cell.volume();
-    cell.close_platens(platen_speed);
-    std::vector<StressStrainPoint> deviator;  // (ε1, ε_v, q = σ1 − σ_lateral) for the modulus fit
-    std::size_t peak = 0;
-    while (true) {
-      sim.run(o.sample_every, [&](const Simulation& s) {
-        for (int k = 0; k < 2; ++k) cell.servo(k, sigma3, s.time_step());
-      });
-      TriaxialPoint p;
-      p.axial_strain = (height0 - cell.height()) / height0;
-      p.volumetric_strain = (volume0 - cell.volume()) / volume0;
-      p.axial_stress = cell.stress(2);
-      p.lateral_stress = 0.5 * (cell.stress(0) + cell.stress(1));
-      const BondCounts counts = sim.bond_counts();
-      p.broken_tension = counts.broken_tension;
-      p.broken_shear = counts.broken_shear;
-      if (!std::isfinite(p.axial_stress) || !std::isfinite(p.lateral_stress))
-        throw SimulationError("the triaxial cell's stress became non-finite at step " + std::to_string(sim.step()) +
-                              ": the time step is too large for the stiffness.");
-      r.curve.push_back(p);
-      const double q = p.axial_stress - p.lateral_stress;
-      deviator.push_back({p.axial_strain, p.volumetric_strain, q, p.axial_strain, p.broken_tension, p.broken_shear});
-      if (q > deviator[peak].axial_stress) peak = deviator.size() - 1;
-      const bool failing = counts.broken() > consolidated.broken();
-      const bool past_peak = failing && deviator.size() - 1 > peak && deviator[peak].axial_stress > 0.0;
-      if ((past_peak && q < o.stop_fraction * deviator[peak].axial_stress) || p.axial_strain >= o.max_strain) break;
-    }
-    r.peak_axial_stress = r.curve[peak].axial_stress;
-    r.lateral_stress_at_peak = r.curve[peak].lateral_stress;
-    r.peak_strain = r.curve[peak].axial_strain;
-    r.deviatoric_modulus = slope_in_stress_window(deviator, peak, kModulusWindowLow, kModulusWindowHigh, false);
+    load_deviator(sim, cell, o, platen_speed, r);
     const BondCounts counts = sim.bond_counts();
     r.broken_tension = counts.broken_tension;
     r.broken_shear = counts.broken_shear;
