@@ -83,17 +83,16 @@ double CutterheadLayout::sum_of_radii() const {
   return sum;
 }
 
-CutterheadLayout make_cutterhead_layout(double diameter, double spacing, const LayoutOptions& options) {
-  options.validate();
-  require_in_range("diameter_m (cutterhead diameter)", diameter, 0.5, 25.0);
-  require_positive("spacing_mm (cutter spacing)", units::to_mm(spacing));
+namespace {
 
+/// The face tracks r_k = k·S inside the gauge zone of width W = S·Σ q^j.
+struct TrackPlan {
+  long tracks = 0;     ///< face and centre tracks
+  double scale = 0.0;  ///< λ: the gauge spacings S·q^j scaled to reach the rim exactly
+};
+
+TrackPlan plan_tracks(double diameter, double S, int gauge, double q, const LayoutOptions& options) {
   const double rim = 0.5 * diameter;
-  const double S = spacing;
-  const int gauge = options.gauge_cutters.value_or(automatic_gauge_cutters(diameter));
-  const double q = options.gauge_spacing_ratio;
-
-  // Gauge zone width W = S·Σ q^j and the tracks inside it.
   double gauge_sum = 0.0, power = 1.0;
   for (int j = 1; j <= gauge; ++j) gauge_sum += (power *= q);
   auto tracks_for = [&](double s) {
@@ -115,48 +114,45 @@ CutterheadLayout make_cutterhead_layout(double diameter, double spacing, const L
                      format_number(largest_mm) + " mm, so that at least " + std::to_string(needed) +
                      " track(s) fit inside the gauge zone.");
   }
-  const double scale = (rim - double(tracks) * S) / width;  // λ
+  return {tracks, (rim - double(tracks) * S) / width};
+}
 
-  CutterheadLayout layout;
-  layout.diameter = diameter;
-  layout.spacing = S;
-  auto& cutters = layout.cutters;
-  for (long k = 1; k <= tracks; ++k) {
+/// Radii and roles: centre and face cutters on r_k = k·S, gauge cutters at spacings
+/// λ·S·q^j out to the rim.
+std::vector<CutterPosition> place_cutters(double rim, double S, int gauge, double q, const TrackPlan& plan,
+                                          const LayoutOptions& options) {
+  std::vector<CutterPosition> cutters;
+  for (long k = 1; k <= plan.tracks; ++k) {
     CutterPosition c;
     c.role = k <= options.centre_cutters ? CutterRole::Centre : CutterRole::Face;
     c.radius = double(k) * S;
     cutters.push_back(c);
   }
-  double r = double(tracks) * S;
-  power = 1.0;
+  double r = double(plan.tracks) * S, power = 1.0;
   for (int j = 1; j <= gauge; ++j) {
     CutterPosition c;
     c.role = CutterRole::Gauge;
-    r += scale * S * (power *= q);
+    r += plan.scale * S * (power *= q);
     c.radius = j == gauge ? rim : r;  // the last cuts the gauge exactly
     cutters.push_back(c);
   }
+  return cutters;
+}
 
-  // Angles. Centre block: Thue–Morse sides of one diameter.
-  Imbalance imbalance;
-  std::size_t next = 0;
-  for (; next < cutters.size() && cutters[next].role == CutterRole::Centre; ++next) {
-    const bool far_side = std::popcount(next) % 2 == 1;
-    cutters[next].angle = far_side ? units::kPi : 0.0;
-    imbalance.add(cutters[next], cutters[next].angle);
-  }
-  // Two-start spiral for face and gauge cutters: opposed pairs of consecutive tracks
-  // at the spiral's angles; an odd count of face (or gauge) cutters has one triple
-  // 120° apart, innermost among the face cutters, outermost among the gauge cutters.
-  // The members of a gauge group share one tilt, so the radial pushes of tilted
-  // gauge cutters cancel. Each group is turned the way that leaves the smaller
-  // imbalance, deciding from the rim inward: the gauge groups' moment comes first and
-  // the many face pairs, whose turns shift the moment by only about S·F_N, cancel it.
-  struct Group {
-    std::size_t first, size;
-    double angle;
-  };
-  std::vector<Group> groups;
+/// Cutters that share a spiral angle: an opposed pair, or a triple 120° apart.
+struct SpiralGroup {
+  std::size_t first, size;
+  double angle;
+};
+
+/// Two-start spiral for face and gauge cutters: opposed pairs of consecutive tracks at
+/// the spiral's angles; an odd count of face (or gauge) cutters has one triple 120°
+/// apart, innermost among the face cutters, outermost among the gauge cutters. The
+/// members of a gauge group share one tilt, so the radial pushes of tilted gauge
+/// cutters cancel.
+std::vector<SpiralGroup> spiral_groups(std::vector<CutterPosition>& cutters, std::size_t first_face,
+                                       std::size_t face_count, int gauge, const LayoutOptions& options) {
+  std::vector<SpiralGroup> groups;
   auto add_groups = [&](std::size_t first, std::size_t count, bool triple_first) {
     if (count == 0) return;
     if (count == 1) return groups.push_back({first, 1, 0.0});
@@ -166,9 +162,8 @@ CutterheadLayout make_cutterhead_layout(double diameter, double spacing, const L
       groups.push_back({first, 2, 0.0});
     if (count == 3) groups.push_back({first, 3, 0.0});
   };
-  const std::size_t face_count = tracks - std::min<std::size_t>(std::size_t(tracks), next);
-  add_groups(next, face_count, true);
-  const std::size_t gauge_first = next + face_count;
+  add_groups(first_face, face_count, true);
+  const std::size_t gauge_first = first_face + face_count;
   const std::size_t gauge_groups_begin = groups.size();
   add_groups(gauge_first, std::size_t(gauge), false);
   for (std::size_t g = 0; g < groups.size(); ++g) groups[g].angle = wrap_angle(double(g + 1) * kGoldenAngle);
@@ -177,9 +172,16 @@ CutterheadLayout make_cutterhead_layout(double diameter, double spacing, const L
     for (std::size_t i = 0; i < groups[g].size; ++i)
       cutters[groups[g].first + i].tilt = options.max_gauge_tilt * outermost / double(gauge);
   }
+  return groups;
+}
 
+/// Each group is turned the way that leaves the smaller imbalance, deciding from the rim
+/// inward: the gauge groups' moment comes first and the many face pairs, whose turns
+/// shift the moment by only about S·F_N, cancel it. The group's members take the angles
+/// angle + 2π·slot/size; every assignment is tried.
+void turn_groups(std::vector<CutterPosition>& cutters, const std::vector<SpiralGroup>& groups, Imbalance imbalance,
+                 double rim) {
   for (auto group = groups.rbegin(); group != groups.rend(); ++group) {
-    // The group's members take the angles angle + 2π·slot/size; try every assignment.
     std::array<std::size_t, 3> order{0, 1, 2}, best = order;
     double best_cost = INFINITY;
     Imbalance best_imbalance;
@@ -194,6 +196,36 @@ CutterheadLayout make_cutterhead_layout(double diameter, double spacing, const L
           wrap_angle(group->angle + 2.0 * units::kPi * double(i) / double(group->size));
     imbalance = best_imbalance;
   }
+}
+
+}  // namespace
+
+CutterheadLayout make_cutterhead_layout(double diameter, double spacing, const LayoutOptions& options) {
+  options.validate();
+  require_in_range("diameter_m (cutterhead diameter)", diameter, 0.5, 25.0);
+  require_positive("spacing_mm (cutter spacing)", units::to_mm(spacing));
+  const double rim = 0.5 * diameter;
+  const int gauge = options.gauge_cutters.value_or(automatic_gauge_cutters(diameter));
+  const double q = options.gauge_spacing_ratio;
+  const TrackPlan plan = plan_tracks(diameter, spacing, gauge, q, options);
+
+  CutterheadLayout layout;
+  layout.diameter = diameter;
+  layout.spacing = spacing;
+  auto& cutters = layout.cutters;
+  cutters = place_cutters(rim, spacing, gauge, q, plan, options);
+
+  // Angles. Centre block: Thue–Morse sides of one diameter.
+  Imbalance imbalance;
+  std::size_t next = 0;
+  for (; next < cutters.size() && cutters[next].role == CutterRole::Centre; ++next) {
+    const bool far_side = std::popcount(next) % 2 == 1;
+    cutters[next].angle = far_side ? units::kPi : 0.0;
+    imbalance.add(cutters[next], cutters[next].angle);
+  }
+  const std::size_t face_count = plan.tracks - std::min<std::size_t>(std::size_t(plan.tracks), next);
+  const std::vector<SpiralGroup> groups = spiral_groups(cutters, next, face_count, gauge, options);
+  turn_groups(cutters, groups, imbalance, rim);
   return layout;
 }
 
