@@ -45,11 +45,10 @@ void CuttingFidelityOptions::validate(const models::DiscCutter& cutter) const {
 
 FidelityTable make_cutting_fidelity_table() { return FidelityTable({"F_N", "F_R", "SE"}, {"kN", "kN", "kWh/m3"}); }
 
-FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, const models::DiscCutter& cutter,
-                                         const CuttingFidelityOptions& o, tbb::task_arena* arena,
-                                         const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done,
-                                         const FidelityRunMapper& map) {
-  o.validate(cutter);
+namespace {
+
+/// The study's runs: the reference, its other seeds, then one knob at a time.
+std::vector<Setting> study_settings(const CuttingFidelityOptions& o, const models::DiscCutter& cutter) {
   const LinearCuttingOptions& ref = o.reference;
   std::vector<Setting> settings;
   settings.push_back({"reference", "", ref, o.reference_radius});
@@ -95,51 +94,65 @@ FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, 
     s.options.margins.steady_length = l;
     settings.push_back(s);
   }
-
   if (settings.size() != o.run_count())
     throw std::logic_error("cutting fidelity study: run_count() disagrees with its runs");
-  auto run_one = [&](std::size_t k) {
-    const Setting& s = settings[k];
-    const ResolutionMaterial m = material_for(s.radius);
-    LinearCuttingOptions options = s.options;
-    if (!o.checkpoint_dir.empty()) {
-      std::filesystem::create_directories(o.checkpoint_dir);
-      options.checkpoint.file = o.checkpoint_dir / ("run-" + std::to_string(k) + ".checkpoint");
-      options.checkpoint.every_seconds = o.checkpoint_every_seconds;
-      options.checkpoint.resume = o.resume_checkpoints;
-    }
-    auto cut = [&] { return run_linear_cutting_test(m.material, cutter, options, arena); };
-    LinearCuttingResult r;
-    try {
-      r = cut();
-    } catch (const InputError&) {
-      // A checkpoint this program cannot resume (written by another version, or damaged)
-      // holds no result, only time: the run starts again from nothing. A cut that is
-      // refused for another reason is refused again, without it.
-      if (!options.checkpoint.resume || !std::filesystem::exists(options.checkpoint.file)) throw;
-      std::filesystem::remove(options.checkpoint.file);
-      r = cut();
-    }
-    if (r.interrupted)  // the reference's stop_after_step (tests): the checkpoint stays for a resume
-      throw SimulationError("the fidelity run " + s.knob + " " + s.label + " stopped at its checkpoint at step " +
-                            std::to_string(options.checkpoint.stop_after_step) + ": resume the study to finish it.");
-    if (!options.checkpoint.file.empty()) std::filesystem::remove(options.checkpoint.file);  // the cut is done
-    const PassResult& pass = s.options.second_pass ? r.pass2 : r.pass1;
-    FidelityRun run;
-    run.knob = s.knob;
-    run.setting = s.label.empty() ? text(s.radius * 1e3, "mm") : s.label;
-    run.seed = s.options.seed;
-    run.particles = r.particles;
-    run.steps = r.steps;
-    run.wall_seconds = r.wall_seconds;
-    run.cpu_seconds = r.cpu_seconds;
-    run.values = {pass.normal.mean / 1e3, pass.rolling.mean / 1e3, pass.specific_energy / kJoulesPerKwh};
-    run.note = m.note;
-    for (double v : run.values)
-      if (!std::isfinite(v))
-        throw SimulationError("the fidelity run " + run.knob + " " + run.setting + " gave a non-finite force.");
-    return run;
-  };
+  return settings;
+}
+
+/// One run of the study: its cut (resumed from its checkpoint, or started again when
+/// that checkpoint cannot be resumed), reduced to the table's F_N, F_R and SE.
+FidelityRun run_setting(const Setting& s, std::size_t k, const MaterialForRadius& material_for,
+                        const models::DiscCutter& cutter, const CuttingFidelityOptions& o, tbb::task_arena* arena) {
+  const ResolutionMaterial m = material_for(s.radius);
+  LinearCuttingOptions options = s.options;
+  if (!o.checkpoint_dir.empty()) {
+    std::filesystem::create_directories(o.checkpoint_dir);
+    options.checkpoint.file = o.checkpoint_dir / ("run-" + std::to_string(k) + ".checkpoint");
+    options.checkpoint.every_seconds = o.checkpoint_every_seconds;
+    options.checkpoint.resume = o.resume_checkpoints;
+  }
+  auto cut = [&] { return run_linear_cutting_test(m.material, cutter, options, arena); };
+  LinearCuttingResult r;
+  try {
+    r = cut();
+  } catch (const InputError&) {
+    // A checkpoint this program cannot resume (written by another version, or damaged)
+    // holds no result, only time: the run starts again from nothing. A cut that is
+    // refused for another reason is refused again, without it.
+    if (!options.checkpoint.resume || !std::filesystem::exists(options.checkpoint.file)) throw;
+    std::filesystem::remove(options.checkpoint.file);
+    r = cut();
+  }
+  if (r.interrupted)  // the reference's stop_after_step (tests): the checkpoint stays for a resume
+    throw SimulationError("the fidelity run " + s.knob + " " + s.label + " stopped at its checkpoint at step " +
+                          std::to_string(options.checkpoint.stop_after_step) + ": resume the study to finish it.");
+  if (!options.checkpoint.file.empty()) std::filesystem::remove(options.checkpoint.file);  // the cut is done
+  const PassResult& pass = s.options.second_pass ? r.pass2 : r.pass1;
+  FidelityRun run;
+  run.knob = s.knob;
+  run.setting = s.label.empty() ? text(s.radius * 1e3, "mm") : s.label;
+  run.seed = s.options.seed;
+  run.particles = r.particles;
+  run.steps = r.steps;
+  run.wall_seconds = r.wall_seconds;
+  run.cpu_seconds = r.cpu_seconds;
+  run.values = {pass.normal.mean / 1e3, pass.rolling.mean / 1e3, pass.specific_energy / kJoulesPerKwh};
+  run.note = m.note;
+  for (double v : run.values)
+    if (!std::isfinite(v))
+      throw SimulationError("the fidelity run " + run.knob + " " + run.setting + " gave a non-finite force.");
+  return run;
+}
+
+}  // namespace
+
+FidelityTable run_cutting_fidelity_study(const MaterialForRadius& material_for, const models::DiscCutter& cutter,
+                                         const CuttingFidelityOptions& o, tbb::task_arena* arena,
+                                         const std::function<void(const FidelityRun&, std::size_t, std::size_t)>& done,
+                                         const FidelityRunMapper& map) {
+  o.validate(cutter);
+  const std::vector<Setting> settings = study_settings(o, cutter);
+  auto run_one = [&](std::size_t k) { return run_setting(settings[k], k, material_for, cutter, o, arena); };
   FidelityTable table = make_cutting_fidelity_table();
   for (auto& run : map_fidelity_runs(settings.size(), run_one, map, done)) table.add(std::move(run));
   table.finish();
