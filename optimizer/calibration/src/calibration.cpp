@@ -200,6 +200,60 @@ HeldOutStatistics held_out_statistics(const CalibrationTargets& targets, std::ve
   return h;
 }
 
+namespace {
+
+/// Levenberg–Marquardt on the relative residuals from `x`, which it moves to the fit;
+/// fills the result's Ceres reports, termination and iteration count.
+void solve_with_ceres(LabObjective& objective, const CalibrationTargets& targets, const CalibrationOptions& options,
+                      const std::function<void(const CalibrationProgress&)>& progress, std::vector<double>& x,
+                      CalibrationResult& result) {
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  problem.AddResidualBlock(new LabCostFunction(objective, targets, options), nullptr, x.data());
+  // No Ceres bounds: with bounds its trust region adds a projected line search that
+  // asks for the gradient (a full finite-difference Jacobian) at trial points. The
+  // bounds hold anyway: MicroParameters::material clamps every unknown to them.
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = options.function_tolerance;
+  so.parameter_tolerance = options.parameter_tolerance;
+  so.gradient_tolerance = 1e-10;
+  so.num_threads = 1;  // the simulations are the parallel part (the arena)
+  so.minimizer_progress_to_stdout = false;
+  so.logging_type = ceres::SILENT;
+  so.update_state_every_iteration = true;
+  ProgressCallback callback(objective, targets, x.data(), progress);
+  so.callbacks.push_back(&callback);
+  std::string error;
+  if (!so.IsValid(&error)) throw InputError("calibration options are not valid: " + error + ".");
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  result.ceres_full_report = summary.FullReport();
+  result.ceres_brief_report = summary.BriefReport();
+  result.termination = summary.message;
+  result.iterations = int(summary.iterations.size()) - 1;  // iteration 0 is the start
+}
+
+/// Step 4: the fit saw one packing; the pure scales E_c and σ_b are corrected with the
+/// mean over it and the scale seeds (ν and the ratios are left as fitted).
+void correct_scales(const CalibrationTargets& targets, const CalibrationOptions& options, bool fitted,
+                    std::vector<dem::LabProperties> measured, CalibrationResult& result) {
+  ScaleCorrection& c = result.scale_correction;
+  c.seeds = options.scale_seeds;
+  if (fitted) measured.insert(measured.begin(), result.achieved);
+  c.mean_before = mean_properties(measured);
+  std::tie(c.bond_modulus_factor, c.tensile_strength_factor) = scale_factors(targets, c.mean_before);
+  result.material.bond_youngs_modulus *= c.bond_modulus_factor;
+  result.material.bond_tensile_strength *= c.tensile_strength_factor;
+  result.material.bond_shear_strength *= c.tensile_strength_factor;
+}
+
+}  // namespace
+
 CalibrationResult calibrate(const MicroParameters& parameters, const CalibrationTargets& targets,
                             const CalibrationOptions& options, tbb::task_arena& arena,
                             const std::function<void(const CalibrationProgress&)>& progress,
@@ -212,38 +266,8 @@ CalibrationResult calibrate(const MicroParameters& parameters, const Calibration
   std::vector<double> x = parameters.log_values();
   result.start = objective.evaluate(x);
   if (options.dimensional_start) x = dimensional_start(parameters, targets, result.start);
-
   if (options.max_iterations > 0) {
-    ceres::Problem::Options problem_options;
-    problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-    ceres::Problem problem(problem_options);
-    problem.AddResidualBlock(new LabCostFunction(objective, targets, options), nullptr, x.data());
-    // No Ceres bounds: with bounds its trust region adds a projected line search that
-    // asks for the gradient (a full finite-difference Jacobian) at trial points. The
-    // bounds hold anyway: MicroParameters::material clamps every unknown to them.
-    ceres::Solver::Options so;
-    so.minimizer_type = ceres::TRUST_REGION;
-    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = options.max_iterations;
-    so.function_tolerance = options.function_tolerance;
-    so.parameter_tolerance = options.parameter_tolerance;
-    so.gradient_tolerance = 1e-10;
-    so.num_threads = 1;  // the simulations are the parallel part (the arena)
-    so.minimizer_progress_to_stdout = false;
-    so.logging_type = ceres::SILENT;
-    so.update_state_every_iteration = true;
-    ProgressCallback callback(objective, targets, x.data(), progress);
-    so.callbacks.push_back(&callback);
-    std::string error;
-    if (!so.IsValid(&error)) throw InputError("calibration options are not valid: " + error + ".");
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-
-    result.ceres_full_report = summary.FullReport();
-    result.ceres_brief_report = summary.BriefReport();
-    result.termination = summary.message;
-    result.iterations = int(summary.iterations.size()) - 1;  // iteration 0 is the start
+    solve_with_ceres(objective, targets, options, progress, x, result);
   } else {
     result.ceres_full_report = result.ceres_brief_report =
         "Ceres not run (max iterations 0): dimensional-analysis start only.";
@@ -261,18 +285,7 @@ CalibrationResult calibrate(const MicroParameters& parameters, const Calibration
   result.within_tolerance = targets.within_tolerance(result.achieved);
   result.simulations = objective.simulations() + measured.size();
   result.cache_hits = objective.cache_hits();
-  if (!options.scale_seeds.empty()) {
-    // Step 4: the fit saw one packing; the pure scales E_c and σ_b are corrected with
-    // the mean over it and the scale seeds (ν and the ratios are left as fitted).
-    ScaleCorrection& c = result.scale_correction;
-    c.seeds = options.scale_seeds;
-    if (fitted) measured.insert(measured.begin(), result.achieved);
-    c.mean_before = mean_properties(measured);
-    std::tie(c.bond_modulus_factor, c.tensile_strength_factor) = scale_factors(targets, c.mean_before);
-    result.material.bond_youngs_modulus *= c.bond_modulus_factor;
-    result.material.bond_tensile_strength *= c.tensile_strength_factor;
-    result.material.bond_shear_strength *= c.tensile_strength_factor;
-  }
+  if (!options.scale_seeds.empty()) correct_scales(targets, options, fitted, std::move(measured), result);
   result.wall_seconds = seconds_since(t0);
   if (!options.held_out_seeds.empty()) {
     const auto t1 = Clock::now();
