@@ -558,81 +558,130 @@ void Simulation::breakage(const StepContext& context) {
   (void)context;
 }
 
+namespace {
+
+/// What one block of spheres adds up in a step (summed per block, then in block order).
+struct IntegrationSums {
+  double kinetic = 0, potential = 0, prescribed_power = 0, local_damping = 0, max_disp2 = 0;
+  // Σ over free spheres of |v|²: above (r_min/Δt)² only if some sphere may have moved
+  // more than its radius in the step; NaN or ∞ if a value was.
+  double speed2 = 0;
+  std::uint64_t ejected = 0, awake = 0;
+  double ejected_kinetic = 0;
+
+  IntegrationSums& operator+=(const IntegrationSums& s) {
+    kinetic += s.kinetic;
+    potential += s.potential;
+    prescribed_power += s.prescribed_power;
+    local_damping += s.local_damping;
+    max_disp2 = std::max(max_disp2, s.max_disp2);
+    ejected += s.ejected;
+    ejected_kinetic += s.ejected_kinetic;
+    awake += s.awake;
+    speed2 += s.speed2;
+    return *this;
+  }
+};
+
+/// The step's constants of the integration.
+struct IntegrationStep {
+  double dt = 0.0;     ///< s
+  double alpha = 0.0;  ///< Cundall local damping
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  bool limited = false;  ///< spheres outside [lower, upper] are ejected
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero();
+  bool measure_energy = false;
+};
+
+/// A free sphere: local damping, the velocity and spin half steps (eqs. 9–10), the
+/// position step, and ejection when it leaves the domain.
+[[gnu::always_inline]] inline void integrate_free_sphere(ParticleArrays& p, std::size_t i, const IntegrationStep& st,
+                                                         IntegrationSums& s) {
+  const double dt = st.dt, alpha = st.alpha;
+  ++s.awake;
+  double f[3] = {p.fx[i], p.fy[i], p.fz[i]}, t[3] = {p.tx[i], p.ty[i], p.tz[i]};
+  double* v[3] = {&p.vx[i], &p.vy[i], &p.vz[i]};
+  double* w[3] = {&p.wx[i], &p.wy[i], &p.wz[i]};
+  if (alpha > 0.0) {  // Cundall: oppose the motion with a fraction of the unbalanced force
+    for (int k = 0; k < 3; ++k) {
+      const double df = alpha * std::abs(f[k]) * (*v[k] > 0.0 ? 1.0 : (*v[k] < 0.0 ? -1.0 : 0.0));
+      const double dm = alpha * std::abs(t[k]) * (*w[k] > 0.0 ? 1.0 : (*w[k] < 0.0 ? -1.0 : 0.0));
+      f[k] -= df;
+      t[k] -= dm;
+      s.local_damping += (df * *v[k] + dm * *w[k]) * dt;
+    }
+  }
+  const double m = p.mass[i], inv_m = p.inv_mass[i], inv_I = p.inv_inertia[i];
+  double kin = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double v_new = *v[k] + dt * f[k] * inv_m;  // eq. 9's velocity half step
+    const double w_new = *w[k] + dt * t[k] * inv_I;  // eq. 10
+    kin += m * (*v[k]) * v_new + (*w[k]) * w_new / inv_I;
+    *v[k] = v_new;
+    *w[k] = w_new;
+    s.speed2 += v_new * v_new;
+  }
+  if (st.measure_energy) {
+    const Eigen::Vector3d& g = st.gravity;
+    s.kinetic += 0.5 * kin;
+    s.potential -= m * (g.x() * p.x[i] + g.y() * p.y[i] + g.z() * p.z[i]);
+  }
+  p.x[i] += dt * p.vx[i];  // eq. 9
+  p.y[i] += dt * p.vy[i];
+  p.z[i] += dt * p.vz[i];
+  const Eigen::Vector3d &lo = st.lower, &hi = st.upper;
+  if (st.limited && (p.x[i] < lo.x() || p.x[i] > hi.x() || p.y[i] < lo.y() || p.y[i] > hi.y() || p.z[i] < lo.z() ||
+                     p.z[i] > hi.z())) {
+    // Ejected: removed from the scene at the next list rebuild (now); its
+    // kinetic energy is booked as gone.
+    s.ejected_kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                         0.5 / inv_I * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+    p.motion[i] = std::uint8_t(Motion::Removed);
+    p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+    ++s.ejected;
+  }
+}
+
+/// A sphere at a prescribed velocity: the agent holding it does work −F·v on the rest
+/// of the system; it moves on.
+[[gnu::always_inline]] inline void move_prescribed_sphere(ParticleArrays& p, std::size_t i, const IntegrationStep& st,
+                                                          IntegrationSums& s) {
+  const double dt = st.dt;
+  s.prescribed_power -= p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i] + p.tx[i] * p.wx[i] +
+                        p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
+  if (st.measure_energy) {
+    const double m = p.mass[i];
+    s.kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                 0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+  }
+  p.x[i] += dt * p.vx[i];
+  p.y[i] += dt * p.vy[i];
+  p.z[i] += dt * p.vz[i];
+}
+
+}  // namespace
+
 void Simulation::integrate(bool measure_energy) {
   auto& p = particles_;
   const std::size_t n = p.size();
   const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
-  struct Sums {
-    double kinetic = 0, potential = 0, prescribed_power = 0, local_damping = 0, max_disp2 = 0;
-    // Σ over free spheres of |v|²: above (r_min/Δt)² only if some sphere may have moved
-    // more than its radius in the step; NaN or ∞ if a value was.
-    double speed2 = 0;
-    std::uint64_t ejected = 0, awake = 0;
-    double ejected_kinetic = 0;
-  };
-  const bool limited = options_.has_domain();
-  const Eigen::Vector3d lo = options_.domain_lower, hi = options_.domain_upper;
-  const double dt = dt_, alpha = options_.local_damping;
-  const Eigen::Vector3d g = options_.gravity;
+  IntegrationStep st;
+  st.dt = dt_;
+  st.alpha = options_.local_damping;
+  st.gravity = options_.gravity;
+  st.limited = options_.has_domain();
+  st.lower = options_.domain_lower;
+  st.upper = options_.domain_upper;
+  st.measure_energy = measure_energy;
   auto integrate_range = [&](std::size_t begin, std::size_t end) {
-    Sums s;
+    IntegrationSums s;
     for (std::size_t i = begin; i < end; ++i) {
       const auto motion = Motion(p.motion[i]);
       if (motion == Motion::Free && p.asleep[i]) continue;  // at rest: not integrated
-      if (motion == Motion::Free) {
-        ++s.awake;
-        double f[3] = {p.fx[i], p.fy[i], p.fz[i]}, t[3] = {p.tx[i], p.ty[i], p.tz[i]};
-        double* v[3] = {&p.vx[i], &p.vy[i], &p.vz[i]};
-        double* w[3] = {&p.wx[i], &p.wy[i], &p.wz[i]};
-        if (alpha > 0.0) {  // Cundall: oppose the motion with a fraction of the unbalanced force
-          for (int k = 0; k < 3; ++k) {
-            const double df = alpha * std::abs(f[k]) * (*v[k] > 0.0 ? 1.0 : (*v[k] < 0.0 ? -1.0 : 0.0));
-            const double dm = alpha * std::abs(t[k]) * (*w[k] > 0.0 ? 1.0 : (*w[k] < 0.0 ? -1.0 : 0.0));
-            f[k] -= df;
-            t[k] -= dm;
-            s.local_damping += (df * *v[k] + dm * *w[k]) * dt;
-          }
-        }
-        const double m = p.mass[i], inv_m = p.inv_mass[i], inv_I = p.inv_inertia[i];
-        double kin = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          const double v_new = *v[k] + dt * f[k] * inv_m;  // eq. 9's velocity half step
-          const double w_new = *w[k] + dt * t[k] * inv_I;  // eq. 10
-          kin += m * (*v[k]) * v_new + (*w[k]) * w_new / inv_I;
-          *v[k] = v_new;
-          *w[k] = w_new;
-          s.speed2 += v_new * v_new;
-        }
-        if (measure_energy) {
-          s.kinetic += 0.5 * kin;
-          s.potential -= m * (g.x() * p.x[i] + g.y() * p.y[i] + g.z() * p.z[i]);
-        }
-        p.x[i] += dt * p.vx[i];  // eq. 9
-        p.y[i] += dt * p.vy[i];
-        p.z[i] += dt * p.vz[i];
-        if (limited && (p.x[i] < lo.x() || p.x[i] > hi.x() || p.y[i] < lo.y() || p.y[i] > hi.y() || p.z[i] < lo.z() ||
-                        p.z[i] > hi.z())) {
-          // Ejected: removed from the scene at the next list rebuild (now); its
-          // kinetic energy is booked as gone.
-          s.ejected_kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
-                               0.5 / inv_I * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
-          p.motion[i] = std::uint8_t(Motion::Removed);
-          p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
-          ++s.ejected;
-        }
-      } else if (motion == Motion::Prescribed) {
-        // The agent holding the velocity does work −F·v on the rest of the system.
-        s.prescribed_power -= p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i] + p.tx[i] * p.wx[i] +
-                              p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
-        if (measure_energy) {
-          const double m = p.mass[i];
-          s.kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
-                       0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
-        }
-        p.x[i] += dt * p.vx[i];
-        p.y[i] += dt * p.vy[i];
-        p.z[i] += dt * p.vz[i];
-      }
+      if (motion == Motion::Free)
+        integrate_free_sphere(p, i, st, s);
+      else if (motion == Motion::Prescribed)
+        move_prescribed_sphere(p, i, st, s);
       const double dx = p.x[i] - p.x_ref[i], dy = p.y[i] - p.y_ref[i], dz = p.z[i] - p.z_ref[i];
       s.max_disp2 = std::max(s.max_disp2, dx * dx + dy * dy + dz * dz);
     }
@@ -643,7 +692,7 @@ void Simulation::integrate(bool measure_energy) {
   // displacement since the last rebuild stays what it was, below the rebuild
   // threshold). Its sums, summed per chunk, then in chunk order.
   const bool skip = options_.sleep.enabled && !dormant_particle_chunk_.empty();
-  std::vector<Sums> sums(skip ? dormant_particle_chunk_.size() : blocks);
+  std::vector<IntegrationSums> sums(skip ? dormant_particle_chunk_.size() : blocks);
   if (!skip) {
     for_blocks(n, kParticleBlock,
                [&](std::size_t blk, std::size_t b, std::size_t e) { sums[blk] = integrate_range(b, e); });
@@ -651,18 +700,9 @@ void Simulation::integrate(bool measure_energy) {
     for_chunks(awake_particle_chunks_, kParticleChunksPerTask,
                [&](std::size_t c) { sums[c] = integrate_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk)); });
   }
-  Sums total;
-  for (const auto& s : sums) {
-    total.kinetic += s.kinetic;
-    total.potential += s.potential;
-    total.prescribed_power += s.prescribed_power;
-    total.local_damping += s.local_damping;
-    total.max_disp2 = std::max(total.max_disp2, s.max_disp2);
-    total.ejected += s.ejected;
-    total.ejected_kinetic += s.ejected_kinetic;
-    total.awake += s.awake;
-    total.speed2 += s.speed2;
-  }
+  IntegrationSums total;
+  for (const auto& s : sums) total += s;
+  const double dt = dt_;
   // Rare: the exact check, sphere by sphere (spins included).
   if (!(total.speed2 * dt_ * dt_ <= min_radius_ * min_radius_)) check_divergence();
   stats_.awake_sphere_steps += double(total.awake);
