@@ -117,6 +117,59 @@ nlohmann::ordered_json run_sweep_study(const DesignSetup& setup, const SweepGrid
   return j;
 }
 
+namespace {
+/// The local stage: DEM cuts around the CFM optimum (a stencil in one batch, then
+/// COBYLA), each point beside the CFM at it; writes the stage into `j`, the DEM–CFM pairs
+/// and points, and moves the optimum to the best DEM point that meets the limits.
+void run_local_stage(const DesignSetup& setup, const OptimizeSettings& settings, const DesignProblem& problem,
+                     const StageReport& global, const char* command, nlohmann::ordered_json& j,
+                     std::vector<std::pair<Evaluation, Evaluation>>& pairs, nlohmann::ordered_json& dem_points,
+                     DesignPoint& final_point, std::string& final_stage) {
+  const Objective dem(setup.inputs, *settings.local);
+  const auto cache = study_cache(setup);
+  LocalSearchOptions lo;
+  lo.start = global.best->evaluation.at;
+  lo.spacing_step = settings.spacing_step > 0.0 ? settings.spacing_step : kDefaultSpacingStep;
+  lo.penetration_step = settings.penetration_step > 0.0 ? settings.penetration_step : kDefaultPenetrationStep;
+  lo.max_evaluations = settings.local_evaluations;
+  lo.prefetch_stencil = settings.stencil;
+  std::fprintf(stderr,
+               "tbm %s: local search on DEM (%s) from the CFM optimum: %s%zu cuts in one batch, then up to %d "
+               "COBYLA evaluations\n",
+               command, dem.fidelity().key().c_str(), settings.stencil ? "stencil of " : "",
+               settings.stencil ? local_stencil(problem.bounds, lo).size() : std::size_t(0), lo.max_evaluations);
+  const StageReport local =
+      local_search(problem, dem, cache ? &*cache : nullptr, progress_runner(setup.threads, command), lo);
+  std::fprintf(stderr, "tbm %s: local stage: %zu DEM points, %zu cuts run, the others read from the cache\n", command,
+               local.evaluated.size(), local.simulations);
+  j["local"] = stage_json(local, problem.machine, true);
+  // How far from quasi-static the DEM cuts ran (cutting_speed.hpp): v/v* of the scene.
+  const double speed = dem.cutting_options(lo.start).speed;
+  j["local"]["cutter_speed_m_s"] = speed;
+  j["local"]["cutting_speed_number"] = dem::cutting_speed_number(speed, setup.inputs.material);
+  for (const auto& d : local.evaluated) {
+    const Evaluation c = cfm_evaluation(setup.inputs, d.evaluation.at);
+    pairs.emplace_back(d.evaluation, c);
+    nlohmann::ordered_json p;
+    p["dem"] = evaluation_json(d.evaluation);
+    p["cfm"] = evaluation_json(c);
+    p["dem_feasible"] = d.feasible();
+    p["dem_minus_cfm_percent"] = difference_json(d.evaluation, c);
+    if (cache)
+      p["force_history"] = std::filesystem::relative(cache->history_file(d.evaluation.key), setup.out).string();
+    dem_points.push_back(p);
+  }
+  if (local.best) {
+    final_point = *local.best;
+    final_stage = "local";
+  } else {
+    std::fprintf(stderr, "tbm %s: no DEM point of the local stage meets the limits; the optimum stays the CFM one\n",
+                 command);
+    j["local_note"] = "no DEM-evaluated point meets the cutter's and the machine's limits; the optimum is the CFM one";
+  }
+}
+}  // namespace
+
 nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const OptimizeSettings& settings,
                                           const char* command) {
   DesignProblem problem;
@@ -146,51 +199,8 @@ nlohmann::ordered_json run_optimize_study(const DesignSetup& setup, const Optimi
   std::string final_stage = "global";
   std::vector<std::pair<Evaluation, Evaluation>> pairs;
   nlohmann::ordered_json dem_points = nlohmann::ordered_json::array();
-  if (settings.local) {
-    const Objective dem(setup.inputs, *settings.local);
-    const auto cache = study_cache(setup);
-    LocalSearchOptions lo;
-    lo.start = global.best->evaluation.at;
-    lo.spacing_step = settings.spacing_step > 0.0 ? settings.spacing_step : kDefaultSpacingStep;
-    lo.penetration_step = settings.penetration_step > 0.0 ? settings.penetration_step : kDefaultPenetrationStep;
-    lo.max_evaluations = settings.local_evaluations;
-    lo.prefetch_stencil = settings.stencil;
-    std::fprintf(stderr,
-                 "tbm %s: local search on DEM (%s) from the CFM optimum: %s%zu cuts in one batch, then up to %d "
-                 "COBYLA evaluations\n",
-                 command, dem.fidelity().key().c_str(), settings.stencil ? "stencil of " : "",
-                 settings.stencil ? local_stencil(problem.bounds, lo).size() : std::size_t(0), lo.max_evaluations);
-    const StageReport local =
-        local_search(problem, dem, cache ? &*cache : nullptr, progress_runner(setup.threads, command), lo);
-    std::fprintf(stderr, "tbm %s: local stage: %zu DEM points, %zu cuts run, the others read from the cache\n", command,
-                 local.evaluated.size(), local.simulations);
-    j["local"] = stage_json(local, problem.machine, true);
-    // How far from quasi-static the DEM cuts ran (cutting_speed.hpp): v/v* of the scene.
-    const double speed = dem.cutting_options(lo.start).speed;
-    j["local"]["cutter_speed_m_s"] = speed;
-    j["local"]["cutting_speed_number"] = dem::cutting_speed_number(speed, setup.inputs.material);
-    for (const auto& d : local.evaluated) {
-      const Evaluation c = cfm_evaluation(setup.inputs, d.evaluation.at);
-      pairs.emplace_back(d.evaluation, c);
-      nlohmann::ordered_json p;
-      p["dem"] = evaluation_json(d.evaluation);
-      p["cfm"] = evaluation_json(c);
-      p["dem_feasible"] = d.feasible();
-      p["dem_minus_cfm_percent"] = difference_json(d.evaluation, c);
-      if (cache)
-        p["force_history"] = std::filesystem::relative(cache->history_file(d.evaluation.key), setup.out).string();
-      dem_points.push_back(p);
-    }
-    if (local.best) {
-      final_point = *local.best;
-      final_stage = "local";
-    } else {
-      std::fprintf(stderr, "tbm %s: no DEM point of the local stage meets the limits; the optimum stays the CFM one\n",
-                   command);
-      j["local_note"] =
-          "no DEM-evaluated point meets the cutter's and the machine's limits; the optimum is the CFM one";
-    }
-  }
+  if (settings.local)
+    run_local_stage(setup, settings, problem, global, command, j, pairs, dem_points, final_point, final_stage);
   const Evaluation cfm_at = cfm_evaluation(setup.inputs, final_point.evaluation.at);
   j["optimum_stage"] = final_stage;
   j["optimum"] = point_json(final_point, problem.machine);
