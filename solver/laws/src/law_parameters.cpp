@@ -7,15 +7,21 @@ namespace tbmdem::dem::law_rows {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-LawParameterSpec positive(std::string key, std::string unit, std::string meaning, std::string label) {
-  LawParameterSpec s{std::move(key), std::move(unit), std::move(meaning), std::move(label), 0.0, kInfinity};
-  s.positive = true;
-  return s;
-}
 LawParameterSpec ranged(std::string key, std::string unit, std::string meaning, std::string label, double lower,
                         double upper, std::optional<double> fallback = std::nullopt) {
-  LawParameterSpec s{std::move(key), std::move(unit), std::move(meaning), std::move(label), lower, upper};
+  LawParameterSpec s;
+  s.key = std::move(key);
+  s.unit = std::move(unit);
+  s.meaning = std::move(meaning);
+  s.label = std::move(label);
+  s.lower = lower;
+  s.upper = upper;
   s.default_value = fallback;
+  return s;
+}
+LawParameterSpec positive(std::string key, std::string unit, std::string meaning, std::string label) {
+  LawParameterSpec s = ranged(std::move(key), std::move(unit), std::move(meaning), std::move(label), 0.0, kInfinity);
+  s.positive = true;
   return s;
 }
 }  // namespace
@@ -38,8 +44,8 @@ LawParameterSpec bond_friction_coefficient(std::optional<double> fallback) {
                 "friction_coefficient (tan of the bond friction angle)", 0.0, 10.0, fallback);
 }
 LawParameterSpec contact_youngs_modulus() {
-  LawParameterSpec s = positive("contact_youngs_modulus_Pa", "Pa", "modulus of unbonded contacts (default: E_c)",
-                                "youngs_modulus (Pa)");
+  LawParameterSpec s =
+      positive("contact_youngs_modulus_Pa", "Pa", "modulus of unbonded contacts (default: E_c)", "youngs_modulus (Pa)");
   s.default_from = "youngs_modulus_Pa";
   return s;
 }
@@ -63,8 +69,8 @@ LawParameterSpec damping_ratio() {
 
 LawParameterSpec own_row(std::string key, std::string unit, std::string meaning, std::string label, double lower,
                          double upper, double fallback, CalibrationRange calibration) {
-  LawParameterSpec s = ranged(std::move(key), std::move(unit), std::move(meaning), std::move(label), lower, upper,
-                              fallback);
+  LawParameterSpec s =
+      ranged(std::move(key), std::move(unit), std::move(meaning), std::move(label), lower, upper, fallback);
   s.calibration = calibration;
   return s;
 }
