@@ -255,13 +255,7 @@ void print_table(const nlohmann::ordered_json& j) {
   if (j.contains("ucs_to_bts")) row("UCS/BTS", j["ucs_to_bts"], "");
 }
 
-int run_lab(const std::vector<std::string>& args) {
-  const std::string usage = "usage: tbm lab ucs|brazilian|triaxial|all --material F [options]";
-  if (args.empty() || (args[0] != "ucs" && args[0] != "brazilian" && args[0] != "triaxial" && args[0] != "all" &&
-                       args[0] != "--help" && args[0] != "-h"))
-    throw InputError("tbm lab needs the test as its first word, '" + (args.empty() ? std::string() : args[0]) +
-                     "' is not one: it must be ucs, brazilian, triaxial or all (" + usage + ").");
-  LabFlags f;
+po::options_description lab_options(LabFlags& f) {
   po::options_description options(
       "tbm lab ucs|brazilian|triaxial|all: virtual rock tests on bonded DEM specimens of a material.\n"
       "UCS: cylinder H/D = 2 between flat, frictionless platens; E and ν at 50 % of the peak (ISRM).\n"
@@ -284,6 +278,43 @@ int run_lab(const std::vector<std::string>& args) {
       ("json", po::bool_switch(&f.json), "print one JSON object on stdout")
       ("help,h", "show this help");
   // clang-format on
+  return options;
+}
+
+/// Runs `test` and adds its results to `j`: one test's keys at the top level; for
+/// `all`, each test's object, and the four properties with the totals on top.
+void run_tests(const std::string& test, const LabMaterial& material, const LabFlags& f, tbb::task_arena& arena,
+               nlohmann::ordered_json& j) {
+  if (test != "all") {
+    const auto r = test == "ucs"        ? run_ucs(material, f, arena, false)
+                   : test == "triaxial" ? run_triaxial(material, f, arena)
+                                        : run_brazilian(material, f, arena, false);
+    for (const auto& [key, value] : r.items()) j[key] = value;
+    return;
+  }
+  j["test"] = "all";
+  j["ucs"] = run_ucs(material, f, arena, true);
+  j["brazilian"] = run_brazilian(material, f, arena, true);
+  const auto u = j["ucs"];  // copies: adding keys to j may move its members
+  const auto b = j["brazilian"];
+  j["ucs_MPa"] = u["ucs_MPa"];
+  j["bts_MPa"] = b["bts_MPa"];
+  j["youngs_modulus_GPa"] = u["youngs_modulus_GPa"];
+  j["poisson_ratio"] = u["poisson_ratio"];
+  j["ucs_to_bts"] = u["ucs_MPa"].get<double>() / b["bts_MPa"].get<double>();
+  for (const auto* key : {"broken_bonds_tension", "broken_bonds_shear", "particles"})
+    j[key] = u[key].get<std::size_t>() + b[key].get<std::size_t>();
+  j["wall_seconds"] = u["wall_seconds"].get<double>() + b["wall_seconds"].get<double>();
+}
+
+int run_lab(const std::vector<std::string>& args) {
+  const std::string usage = "usage: tbm lab ucs|brazilian|triaxial|all --material F [options]";
+  if (args.empty() || (args[0] != "ucs" && args[0] != "brazilian" && args[0] != "triaxial" && args[0] != "all" &&
+                       args[0] != "--help" && args[0] != "-h"))
+    throw InputError("tbm lab needs the test as its first word, '" + (args.empty() ? std::string() : args[0]) +
+                     "' is not one: it must be ucs, brazilian, triaxial or all (" + usage + ").");
+  LabFlags f;
+  const po::options_description options = lab_options(f);
   po::variables_map vm;
   if (!parse_flags(std::vector<std::string>(args.begin() + 1, args.end()), options, vm) || args[0][0] == '-') {
     if (args[0][0] == '-') std::cout << options << "\n";
@@ -304,29 +335,7 @@ int run_lab(const std::vector<std::string>& args) {
   j["particles_across"] = f.particles_across;
   j["seed"] = f.seed;
   j["threads"] = f.threads;
-  const bool both = test == "all";
-  if (!both) {
-    // One test: its keys at the top level.
-    const auto r = test == "ucs"        ? run_ucs(material, f, arena, false)
-                   : test == "triaxial" ? run_triaxial(material, f, arena)
-                                        : run_brazilian(material, f, arena, false);
-    for (const auto& [key, value] : r.items()) j[key] = value;
-  } else {
-    // Both: each test's object, and the four properties with the totals on top.
-    j["test"] = "all";
-    j["ucs"] = run_ucs(material, f, arena, true);
-    j["brazilian"] = run_brazilian(material, f, arena, true);
-    const auto u = j["ucs"];  // copies: adding keys to j may move its members
-    const auto b = j["brazilian"];
-    j["ucs_MPa"] = u["ucs_MPa"];
-    j["bts_MPa"] = b["bts_MPa"];
-    j["youngs_modulus_GPa"] = u["youngs_modulus_GPa"];
-    j["poisson_ratio"] = u["poisson_ratio"];
-    j["ucs_to_bts"] = u["ucs_MPa"].get<double>() / b["bts_MPa"].get<double>();
-    for (const auto* key : {"broken_bonds_tension", "broken_bonds_shear", "particles"})
-      j[key] = u[key].get<std::size_t>() + b[key].get<std::size_t>();
-    j["wall_seconds"] = u["wall_seconds"].get<double>() + b["wall_seconds"].get<double>();
-  }
+  run_tests(test, material, f, arena, j);
   if (f.json) {
     std::cout << j.dump(2) << "\n";
     return kExitOk;
