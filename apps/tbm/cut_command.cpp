@@ -130,10 +130,10 @@ int report_indentation(const DiscIndentationResult& r, const models::DemMaterial
   return kExitOk;
 }
 
-int run_cut(const std::vector<std::string>& args) {
+struct CutFlags {
   std::string material_file = kDefaultCutMaterial, preset_name = "paper", block = "auto", out_dir;
-  RockFlags rock_flags;
-  CutterFlags cutter_flags;
+  RockFlags rock;
+  CutterFlags cutter;
   double spacing_mm = 0.0, penetration_mm = 0.0, speed = 0.0, steady_mm = 0.0, side_mm = 0.0, below_mm = 0.0;
   double time_step_safety = 0.0, local_damping = 0.0;
   double fine_radius_mm = 0.0, coarse_radius_mm = 0.0, band_depth_mm = 0.0, fine_diameters = 3.0;
@@ -143,164 +143,210 @@ int run_cut(const std::vector<std::string>& args) {
   std::uint64_t seed = 1;
   int threads = tbb::info::default_concurrency();
   bool json = false, no_sleep = false, no_gravity = false, progress_flag = false, resume = false;
+};
 
+/// The files a cut reads: the fidelity preset, the cutter, the rock of the CSM model
+/// beside it and the DEM material (re-sized by the preset).
+struct CutInputs {
+  const CuttingPreset* preset = nullptr;
+  Loaded<models::DiscCutter> cutter;
+  Loaded<models::Rock> rock;
+  std::filesystem::path material_path;
+  models::DemMaterial dem;
+  LabMaterial material;
+};
+
+/// The CSM model for the same case (the zero-cost cross-check).
+struct CsmCheck {
+  models::CuttingGeometry geometry;
+  models::CsmOptions options;
+  models::CsmForces forces;
+};
+
+po::options_description cut_options(CutFlags& f) {
   po::options_description options(
       "tbm cut: the linear cutting test in DEM — a disc cutter rolls over a bonded rock block at penetration p\n"
       "(pass 1, unrelieved), then beside that groove at spacing S (pass 2, relieved: the force at spacing S).\n"
       "Forces are the reactions on the cutter: F_N up, F_R against the cut, F_S along the axle; means, spread\n"
       "and peaks over each pass's steady part, SE = F_R/(p S) (eq. 1), and the CSM model's forces beside them.\n\n"
       "options");
-  add_cutter_options(options, cutter_flags);
-  add_rock_options(options, rock_flags);
+  add_cutter_options(options, f.cutter);
+  add_rock_options(options, f.rock);
   // clang-format off
   options.add_options()
-      ("material", po::value(&material_file)->default_value(material_file), "DEM material file or preset name (data/materials)")
-      ("spacing-mm", po::value(&spacing_mm)->required(), "spacing S between the two grooves, mm (required)")
-      ("penetration-mm", po::value(&penetration_mm)->required(), "penetration p, mm (required)")
-      ("preset", po::value(&preset_name)->default_value(preset_name), ("fidelity: " + cutting_presets_help()).c_str())
-      ("speed-m-s", po::value(&speed), "cutter speed, m/s (default: the preset's)")
-      ("block", po::value(&block)->default_value(block), "auto (sized from the scene) or paper (0.4 x 0.2 x 0.05 m)")
-      ("steady-mm", po::value(&steady_mm), "steady length of each pass, mm (auto block; default: the preset's)")
-      ("side-margin-mm", po::value(&side_mm), "rock beyond each outer groove edge, mm (default max(S, 40))")
-      ("depth-margin-mm", po::value(&below_mm), "rock below the cut, mm (default max(5p, 45))")
-      ("no-sleep", po::bool_switch(&no_sleep), "integrate every sphere every step (sleeping off)")
-      ("local-damping", po::value(&local_damping),
+      ("material", po::value(&f.material_file)->default_value(f.material_file), "DEM material file or preset name (data/materials)")
+      ("spacing-mm", po::value(&f.spacing_mm)->required(), "spacing S between the two grooves, mm (required)")
+      ("penetration-mm", po::value(&f.penetration_mm)->required(), "penetration p, mm (required)")
+      ("preset", po::value(&f.preset_name)->default_value(f.preset_name), ("fidelity: " + cutting_presets_help()).c_str())
+      ("speed-m-s", po::value(&f.speed), "cutter speed, m/s (default: the preset's)")
+      ("block", po::value(&f.block)->default_value(f.block), "auto (sized from the scene) or paper (0.4 x 0.2 x 0.05 m)")
+      ("steady-mm", po::value(&f.steady_mm), "steady length of each pass, mm (auto block; default: the preset's)")
+      ("side-margin-mm", po::value(&f.side_mm), "rock beyond each outer groove edge, mm (default max(S, 40))")
+      ("depth-margin-mm", po::value(&f.below_mm), "rock below the cut, mm (default max(5p, 45))")
+      ("no-sleep", po::bool_switch(&f.no_sleep), "integrate every sphere every step (sleeping off)")
+      ("local-damping", po::value(&f.local_damping),
        "Cundall local damping in the cut, in [0, 1) (default: the material's, that of its lab tests)")
-      ("free-disc", po::bool_switch(&free_disc),
+      ("free-disc", po::bool_switch(&f.free_disc),
        "the disc turns freely on its bearing, spun by the rock (bearing_rolling_resistance of the cutter file), "
        "instead of the prescribed rolling spin v/R")
-      ("single-pass", po::bool_switch(&single_pass),
+      ("single-pass", po::bool_switch(&f.single_pass),
        "the first (unrelieved) pass only: a quick screen; the relieved force at spacing S needs both passes")
-      ("at-rest", po::bool_switch(&at_rest),
+      ("at-rest", po::bool_switch(&f.at_rest),
        "no cut: build the block as the cut would, bond it and leave it without the cutter, with the cut's damping "
        "and gravity, for the time both passes take; report broken bonds, ejected spheres and the fastest sphere")
-      ("indent", po::bool_switch(&indent),
+      ("indent", po::bool_switch(&f.indent),
        "no cut: press the disc, not turning, straight down into the block (first groove's line, mid-length) to "
        "p; report the force at p, the mean pressure over the nominal footprint and the damage")
-      ("indent-speed-m-s", po::value(&indent_speed)->default_value(indent_speed),
+      ("indent-speed-m-s", po::value(&f.indent_speed)->default_value(f.indent_speed),
        "--indent: the disc's downward speed, m/s")
-      ("graded", po::bool_switch(&graded),
+      ("graded", po::bool_switch(&f.graded),
        "a graded block: fine spheres only in the cutting band (both grooves and the ridge, p beyond them, down "
        "to the band depth), growing to the coarse radius away from it")
-      ("fine-radius-mm", po::value(&fine_radius_mm), "graded: mean sphere radius in the band, mm (default p / (2 x "
+      ("fine-radius-mm", po::value(&f.fine_radius_mm), "graded: mean sphere radius in the band, mm (default p / (2 x "
        "--fine-diameters-per-p))")
-      ("fine-diameters-per-p", po::value(&fine_diameters)->default_value(fine_diameters),
+      ("fine-diameters-per-p", po::value(&f.fine_diameters)->default_value(f.fine_diameters),
        "graded: p over the fine sphere diameter when --fine-radius-mm is not given, in [0.5, 10]")
-      ("coarse-radius-mm", po::value(&coarse_radius_mm), "graded: mean sphere radius far from the band, mm "
+      ("coarse-radius-mm", po::value(&f.coarse_radius_mm), "graded: mean sphere radius far from the band, mm "
        "(default: the material's, or the preset's)")
-      ("band-depth-mm", po::value(&band_depth_mm), "graded: the band's depth below the top face, mm (default 3 p)")
-      ("no-gravity", po::bool_switch(&no_gravity), "a scene without gravity (to study what settles the debris)")
-      ("seed", po::value(&seed)->default_value(seed), "packing seed")
-      ("threads", po::value(&threads)->default_value(threads), "TBB threads")
-      ("out", po::value(&out_dir), "write summary.json and forces.csv into DIR")
-      ("vtk-every-mm", po::value(&vtk_every_mm),
+      ("band-depth-mm", po::value(&f.band_depth_mm), "graded: the band's depth below the top face, mm (default 3 p)")
+      ("no-gravity", po::bool_switch(&f.no_gravity), "a scene without gravity (to study what settles the debris)")
+      ("seed", po::value(&f.seed)->default_value(f.seed), "packing seed")
+      ("threads", po::value(&f.threads)->default_value(f.threads), "TBB threads")
+      ("out", po::value(&f.out_dir), "write summary.json and forces.csv into DIR")
+      ("vtk-every-mm", po::value(&f.vtk_every_mm),
        "with --out: ParaView frames (DIR/vtk/*.pvd: spheres with damage and displacement, cracks, the cutter) every\n"
        "X mm of cutter travel (0: the start and the end of each pass only)")
-      ("time-step-safety", po::value(&time_step_safety),
+      ("time-step-safety", po::value(&f.time_step_safety),
        "time step as a fraction of the estimated critical step, in (0, 1] (default: the preset's, 0.5 coarse, "
        "0.8 paper and fine; a fidelity knob: docs/cut.md)")
-      ("checkpoint-minutes", po::value(&checkpoint_minutes)->default_value(checkpoint_minutes),
+      ("checkpoint-minutes", po::value(&f.checkpoint_minutes)->default_value(f.checkpoint_minutes),
        "with --out: write DIR/cut.checkpoint every M minutes of wall time (0: never); removed when the cut ends")
-      ("resume", po::bool_switch(&resume), "with --out: continue from DIR/cut.checkpoint (bitwise the same result)")
-      ("progress", po::bool_switch(&progress_flag), "progress on stderr even when it is not a terminal")
-      ("json", po::bool_switch(&json), "print one JSON object on stdout")
+      ("resume", po::bool_switch(&f.resume), "with --out: continue from DIR/cut.checkpoint (bitwise the same result)")
+      ("progress", po::bool_switch(&f.progress_flag), "progress on stderr even when it is not a terminal")
+      ("json", po::bool_switch(&f.json), "print one JSON object on stdout")
       ("help,h", "show this help");
   // clang-format on
-  po::variables_map vm;
-  if (!parse_flags(args, options, vm)) return kExitOk;
-  require_in_range("--threads", threads, 1, 256);
-  if (at_rest && (resume || vm.count("vtk-every-mm")))
+  return options;
+}
+
+/// The modes (cut, --at-rest, --indent) and the flags each takes.
+void refuse_mode_conflicts(const po::variables_map& vm, const CutFlags& f) {
+  require_in_range("--threads", f.threads, 1, 256);
+  if (f.at_rest && (f.resume || vm.count("vtk-every-mm")))
     throw InputError("--at-rest runs no cut: it takes neither --resume nor --vtk-every-mm.");
-  if (indent && (at_rest || resume || free_disc || vm.count("vtk-every-mm")))
+  if (f.indent && (f.at_rest || f.resume || f.free_disc || vm.count("vtk-every-mm")))
     throw InputError(
         "--indent presses the disc without a cut: it takes none of --at-rest, --resume, --free-disc "
         "and --vtk-every-mm.");
-  if (!indent && !vm["indent-speed-m-s"].defaulted())
+  if (!f.indent && !vm["indent-speed-m-s"].defaulted())
     throw InputError("--indent-speed-m-s is the speed of an indentation: give --indent with it.");
-  if (block != "auto" && block != "paper")
-    throw InputError("--block = " + block + " is not allowed: it must be auto or paper.");
+  if (f.block != "auto" && f.block != "paper")
+    throw InputError("--block = " + f.block + " is not allowed: it must be auto or paper.");
+}
 
-  const CuttingPreset& preset = cutting_preset(preset_name);
-  const auto cutter = load_cutter_input(vm, cutter_flags);
-  const auto rock = load_rock_input(vm, rock_flags);
-  const auto material_path = models::resolve_preset_file(material_file, models::PresetKind::Material);
-  models::DemMaterial dem = models::load_dem_material(material_path);
-  if (preset.radius > 0.0) dem.radius_mean = preset.radius;
-  const LabMaterial material = make_lab_material(dem);
+CutInputs load_cut_inputs(const po::variables_map& vm, const CutFlags& f) {
+  CutInputs in;
+  in.preset = &cutting_preset(f.preset_name);
+  in.cutter = load_cutter_input(vm, f.cutter);
+  in.rock = load_rock_input(vm, f.rock);
+  in.material_path = models::resolve_preset_file(f.material_file, models::PresetKind::Material);
+  in.dem = models::load_dem_material(in.material_path);
+  if (in.preset->radius > 0.0) in.dem.radius_mean = in.preset->radius;
+  in.material = make_lab_material(in.dem);
+  return in;
+}
 
-  LinearCuttingOptions o;
-  apply_cutting_preset(preset, dem, o);
-  o.spacing = models::units::from_mm(spacing_mm);
-  o.penetration = models::units::from_mm(penetration_mm);
-  if (vm.count("speed-m-s")) o.speed = speed;
-  o.paper_block = block == "paper";
-  if (vm.count("steady-mm")) o.margins.steady_length = models::units::from_mm(steady_mm);
-  if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(side_mm);
-  if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(below_mm);
-  o.sleeping = !no_sleep;
-  if (vm.count("local-damping")) {
-    require_in_range("--local-damping", local_damping, 0.0, 1.0, true, false);
-    o.local_damping = local_damping;
-  }
-  if (free_disc) o.spin = DiscSpin::Free;
-  o.second_pass = !single_pass;
+/// --graded and the flags that shape the graded block (refused without it).
+void apply_graded_flags(const po::variables_map& vm, const CutFlags& f, LinearCuttingOptions& o) {
   const bool graded_flags = vm.count("fine-radius-mm") || vm.count("coarse-radius-mm") || vm.count("band-depth-mm") ||
                             !vm["fine-diameters-per-p"].defaulted();
-  if (graded_flags && !graded)
+  if (graded_flags && !f.graded)
     throw InputError(
         "--fine-radius-mm, --coarse-radius-mm, --band-depth-mm and --fine-diameters-per-p shape a "
         "graded block: give --graded with them.");
-  if (graded) {
-    o.graded.enabled = true;
-    if (vm.count("fine-radius-mm")) {
-      require_positive("--fine-radius-mm", fine_radius_mm);
-      o.graded.fine_radius = models::units::from_mm(fine_radius_mm);
-    }
-    require_in_range("--fine-diameters-per-p", fine_diameters, 0.5, 10.0);
-    o.graded.penetration_diameters = fine_diameters;
-    if (vm.count("coarse-radius-mm")) {
-      require_positive("--coarse-radius-mm", coarse_radius_mm);
-      o.graded.coarse_radius = models::units::from_mm(coarse_radius_mm);
-    }
-    if (vm.count("band-depth-mm")) {
-      require_positive("--band-depth-mm", band_depth_mm);
-      o.graded.band_depth = models::units::from_mm(band_depth_mm);
-    }
+  if (!f.graded) return;
+  o.graded.enabled = true;
+  if (vm.count("fine-radius-mm")) {
+    require_positive("--fine-radius-mm", f.fine_radius_mm);
+    o.graded.fine_radius = models::units::from_mm(f.fine_radius_mm);
   }
+  require_in_range("--fine-diameters-per-p", f.fine_diameters, 0.5, 10.0);
+  o.graded.penetration_diameters = f.fine_diameters;
+  if (vm.count("coarse-radius-mm")) {
+    require_positive("--coarse-radius-mm", f.coarse_radius_mm);
+    o.graded.coarse_radius = models::units::from_mm(f.coarse_radius_mm);
+  }
+  if (vm.count("band-depth-mm")) {
+    require_positive("--band-depth-mm", f.band_depth_mm);
+    o.graded.band_depth = models::units::from_mm(f.band_depth_mm);
+  }
+}
+
+/// The scene: the preset's, then each flag given.
+LinearCuttingOptions cut_scene_options(const po::variables_map& vm, const CutFlags& f, const CutInputs& in) {
+  LinearCuttingOptions o;
+  apply_cutting_preset(*in.preset, in.dem, o);
+  o.spacing = models::units::from_mm(f.spacing_mm);
+  o.penetration = models::units::from_mm(f.penetration_mm);
+  if (vm.count("speed-m-s")) o.speed = f.speed;
+  o.paper_block = f.block == "paper";
+  if (vm.count("steady-mm")) o.margins.steady_length = models::units::from_mm(f.steady_mm);
+  if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(f.side_mm);
+  if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(f.below_mm);
+  o.sleeping = !f.no_sleep;
+  if (vm.count("local-damping")) {
+    require_in_range("--local-damping", f.local_damping, 0.0, 1.0, true, false);
+    o.local_damping = f.local_damping;
+  }
+  if (f.free_disc) o.spin = DiscSpin::Free;
+  o.second_pass = !f.single_pass;
+  apply_graded_flags(vm, f, o);
   if (vm.count("time-step-safety")) {
-    require_in_range("--time-step-safety", time_step_safety, 0.0, 1.0, false, true);
-    o.safety_factor = time_step_safety;
+    require_in_range("--time-step-safety", f.time_step_safety, 0.0, 1.0, false, true);
+    o.safety_factor = f.time_step_safety;
   }
-  o.gravity = !no_gravity;
-  o.seed = seed;
-  std::unique_ptr<VtkFrameSeries> frames;
-  if (vm.count("vtk-every-mm")) {
-    require_non_negative("--vtk-every-mm", vtk_every_mm);
-    if (out_dir.empty()) throw InputError("--vtk-every-mm was given without --out: the frames need a folder.");
-    o.frame_every = models::units::from_mm(vtk_every_mm);
-    const std::filesystem::path vtk_dir = std::filesystem::path(out_dir) / "vtk";
-    o.frame = [&frames, vtk_dir](const Simulation& sim, const DiscCutterTool& tool, int pass) {
-      if (pass == 0) frames = std::make_unique<VtkFrameSeries>(vtk_dir, capture_particle_reference(sim));
-      // The cutter's turn: the distance rolled from x = 0 over R (rolling without slip).
-      frames->write(sim, &tool, tool.pivot().x() / tool.radius());
-    };
-  }
-  require_in_range("--checkpoint-minutes", checkpoint_minutes, 0.0, 1e4);
-  if (resume && out_dir.empty())
+  o.gravity = !f.no_gravity;
+  o.seed = f.seed;
+  return o;
+}
+
+/// --vtk-every-mm: the scene writes a frame into `frames` (made at the first) as the cutter moves.
+void add_vtk_frames(const po::variables_map& vm, const CutFlags& f, LinearCuttingOptions& o,
+                    std::unique_ptr<VtkFrameSeries>& frames) {
+  if (!vm.count("vtk-every-mm")) return;
+  require_non_negative("--vtk-every-mm", f.vtk_every_mm);
+  if (f.out_dir.empty()) throw InputError("--vtk-every-mm was given without --out: the frames need a folder.");
+  o.frame_every = models::units::from_mm(f.vtk_every_mm);
+  const std::filesystem::path vtk_dir = std::filesystem::path(f.out_dir) / "vtk";
+  o.frame = [&frames, vtk_dir](const Simulation& sim, const DiscCutterTool& tool, int pass) {
+    if (pass == 0) frames = std::make_unique<VtkFrameSeries>(vtk_dir, capture_particle_reference(sim));
+    // The cutter's turn: the distance rolled from x = 0 over R (rolling without slip).
+    frames->write(sim, &tool, tool.pivot().x() / tool.radius());
+  };
+}
+
+/// DIR/cut.checkpoint with --out (unless --checkpoint-minutes 0 without --resume); empty: none.
+std::filesystem::path add_checkpoint(const CutFlags& f, LinearCuttingOptions& o) {
+  require_in_range("--checkpoint-minutes", f.checkpoint_minutes, 0.0, 1e4);
+  if (f.resume && f.out_dir.empty())
     throw InputError("--resume was given without --out: the checkpoint is DIR/cut.checkpoint.");
-  const std::filesystem::path checkpoint_file = out_dir.empty() || (checkpoint_minutes == 0.0 && !resume)
+  const std::filesystem::path checkpoint_file = f.out_dir.empty() || (f.checkpoint_minutes == 0.0 && !f.resume)
                                                     ? std::filesystem::path()
-                                                    : std::filesystem::path(out_dir) / "cut.checkpoint";
+                                                    : std::filesystem::path(f.out_dir) / "cut.checkpoint";
   if (!checkpoint_file.empty()) {
-    std::filesystem::create_directories(out_dir);
+    std::filesystem::create_directories(f.out_dir);
     o.checkpoint.file = checkpoint_file;
-    o.checkpoint.every_seconds = checkpoint_minutes > 0.0 ? 60.0 * checkpoint_minutes : 1e30;
-    o.checkpoint.resume = resume;
-    if (resume && !std::filesystem::exists(checkpoint_file))
+    o.checkpoint.every_seconds = f.checkpoint_minutes > 0.0 ? 60.0 * f.checkpoint_minutes : 1e30;
+    o.checkpoint.resume = f.resume;
+    if (f.resume && !std::filesystem::exists(checkpoint_file))
       std::fprintf(stderr, "tbm cut: no checkpoint %s yet: starting from the beginning\n", checkpoint_file.c_str());
   }
-  o.validate(cutter.value);
-  const double disc_speed = indent ? indent_speed : o.speed;  // m/s: the disc's motion, down or along
+  return checkpoint_file;
+}
+
+/// v/v* of the disc's motion (`disc_speed`, m/s, down or along), with a warning above
+/// the quasi-static bound.
+double checked_speed_number(double disc_speed, const models::DemMaterial& dem) {
   const double speed_number = cutting_speed_number(disc_speed, dem);
   if (speed_number > kQuasiStaticSpeedNumber)
     std::fprintf(
@@ -309,80 +355,92 @@ int run_cut(const std::vector<std::string>& args) {
         "above %.2f v* the forces grow with the speed (docs/cut.md), so they overstate the "
         "quasi-static forces.\n",
         disc_speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(), kQuasiStaticSpeedNumber);
+  return speed_number;
+}
 
-  if (at_rest) {
-    o.checkpoint = {};
-    tbb::task_arena arena(threads);
-    BlockAtRest rest;
-    arena.execute([&] { rest = run_block_at_rest(material, cutter.value, o); });
-    nlohmann::ordered_json j;
-    j["material"] = dem.name;
-    j["preset"] = preset.name;
-    j["spacing_mm"] = spacing_mm;
-    j["penetration_mm"] = penetration_mm;
-    j["local_damping"] = o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
-    j["graded"] = o.graded.enabled;
-    j["particles"] = rest.spheres;
-    j["bonds"] = rest.bonds;
-    j["simulated_seconds"] = rest.simulated_seconds;
-    j["steps"] = rest.steps;
-    j["broken_bonds"] = rest.broken_bonds;
-    j["ejected_particles"] = rest.ejected;
-    j["max_speed_m_s"] = rest.max_speed;
-    j["kinetic_energy_J"] = rest.kinetic_energy;
-    j["fastest_bonds"] = rest.fastest_bonds;
-    j["stands"] = rest.broken_bonds == 0 && rest.ejected == 0;
-    if (!out_dir.empty()) {
-      std::filesystem::create_directories(out_dir);
-      write_file_atomically(std::filesystem::path(out_dir) / "at_rest.json", j.dump(2) + "\n");
-    }
-    if (json) {
-      std::cout << j.dump(2) << "\n";
-    } else {
-      std::cout << "tbm cut --at-rest: " << material.law->name() << " material " << dem.name << ", block of S "
-                << table_number(spacing_mm) << " / p " << table_number(penetration_mm) << " mm, " << rest.spheres
-                << " spheres, " << rest.bonds << " bonds, left " << table_number(rest.simulated_seconds, 3)
-                << " s without the cutter (" << rest.steps << " steps, local damping "
-                << table_number(o.local_damping >= 0.0 ? o.local_damping : material.local_damping, 3)
-                << "): " << rest.broken_bonds << " bonds broken, " << rest.ejected
-                << " spheres ejected, fastest sphere " << table_number(rest.max_speed * 1e3, 3) << " mm/s ("
-                << rest.fastest_bonds << " bonds) — "
-                << (rest.broken_bonds == 0 && rest.ejected == 0 ? "it stands" : "it does NOT stand") << "\n";
-    }
-    return rest.broken_bonds == 0 && rest.ejected == 0 ? kExitOk : kExitSimulation;
+/// The cut's local damping: the flag's, or the material's (that of its lab tests).
+double cut_damping(const LinearCuttingOptions& o, const LabMaterial& material) {
+  return o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
+}
+
+/// `tbm cut --at-rest`: the block left without the cutter; exit 0 when it stands.
+int run_at_rest(const CutInputs& in, const CutFlags& f, LinearCuttingOptions& o) {
+  o.checkpoint = {};
+  tbb::task_arena arena(f.threads);
+  BlockAtRest rest;
+  arena.execute([&] { rest = run_block_at_rest(in.material, in.cutter.value, o); });
+  nlohmann::ordered_json j;
+  j["material"] = in.dem.name;
+  j["preset"] = in.preset->name;
+  j["spacing_mm"] = f.spacing_mm;
+  j["penetration_mm"] = f.penetration_mm;
+  j["local_damping"] = cut_damping(o, in.material);
+  j["graded"] = o.graded.enabled;
+  j["particles"] = rest.spheres;
+  j["bonds"] = rest.bonds;
+  j["simulated_seconds"] = rest.simulated_seconds;
+  j["steps"] = rest.steps;
+  j["broken_bonds"] = rest.broken_bonds;
+  j["ejected_particles"] = rest.ejected;
+  j["max_speed_m_s"] = rest.max_speed;
+  j["kinetic_energy_J"] = rest.kinetic_energy;
+  j["fastest_bonds"] = rest.fastest_bonds;
+  j["stands"] = rest.broken_bonds == 0 && rest.ejected == 0;
+  if (!f.out_dir.empty()) {
+    std::filesystem::create_directories(f.out_dir);
+    write_file_atomically(std::filesystem::path(f.out_dir) / "at_rest.json", j.dump(2) + "\n");
   }
-
-  // The CSM model for the same case (the zero-cost cross-check).
-  models::CuttingGeometry geometry;
-  geometry.spacing = o.spacing;
-  geometry.penetration = o.penetration;
-  geometry.validate(cutter.value, "--spacing-mm", "--penetration-mm");
-  const models::CsmOptions csm;
-  const models::CsmForces cfm = models::csm_forces(rock.value, cutter.value, geometry, csm);
-
-  if (indent) {
-    DiscIndentationOptions io;
-    io.scene = o;
-    io.scene.checkpoint = {};
-    require_in_range("--indent-speed-m-s", indent_speed, 1e-4, 10.0);
-    io.speed = indent_speed;
-    const bool show = progress_flag || ::isatty(2);
-    if (show)
-      io.progress = [](const IndentationProgress& p) {
-        const double done = (p.depth - p.start_depth) / (p.final_depth - p.start_depth);
-        std::fprintf(stderr, "\rtbm cut --indent: disc at %6.2f of %5.2f mm, wall %.0f s, ETA %.0f s   ", p.depth * 1e3,
-                     p.final_depth * 1e3, p.wall_seconds, done > 0.0 ? p.wall_seconds * (1.0 - done) / done : 0.0);
-        std::fflush(stderr);
-      };
-    tbb::task_arena arena(threads);
-    const double cpu0 = process_cpu_seconds();
-    const DiscIndentationResult r = run_disc_indentation(material, cutter.value, io, &arena);
-    if (show) std::fprintf(stderr, "\n");
-    return report_indentation(r, dem, preset.name, penetration_mm, rock.value, cfm, process_cpu_seconds() - cpu0,
-                              out_dir, json);
+  if (f.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "tbm cut --at-rest: " << in.material.law->name() << " material " << in.dem.name << ", block of S "
+              << table_number(f.spacing_mm) << " / p " << table_number(f.penetration_mm) << " mm, " << rest.spheres
+              << " spheres, " << rest.bonds << " bonds, left " << table_number(rest.simulated_seconds, 3)
+              << " s without the cutter (" << rest.steps << " steps, local damping "
+              << table_number(cut_damping(o, in.material), 3) << "): " << rest.broken_bonds << " bonds broken, "
+              << rest.ejected << " spheres ejected, fastest sphere " << table_number(rest.max_speed * 1e3, 3)
+              << " mm/s (" << rest.fastest_bonds << " bonds) — "
+              << (rest.broken_bonds == 0 && rest.ejected == 0 ? "it stands" : "it does NOT stand") << "\n";
   }
+  return rest.broken_bonds == 0 && rest.ejected == 0 ? kExitOk : kExitSimulation;
+}
 
-  const bool show_progress = progress_flag || ::isatty(2);
+CsmCheck csm_check(const LinearCuttingOptions& o, const CutInputs& in) {
+  CsmCheck c;
+  c.geometry.spacing = o.spacing;
+  c.geometry.penetration = o.penetration;
+  c.geometry.validate(in.cutter.value, "--spacing-mm", "--penetration-mm");
+  c.forces = models::csm_forces(in.rock.value, in.cutter.value, c.geometry, c.options);
+  return c;
+}
+
+/// `tbm cut --indent`: the disc pressed into the block of the cut's scene.
+int run_indentation(const CutInputs& in, const CutFlags& f, const LinearCuttingOptions& o,
+                    const models::CsmForces& cfm) {
+  DiscIndentationOptions io;
+  io.scene = o;
+  io.scene.checkpoint = {};
+  require_in_range("--indent-speed-m-s", f.indent_speed, 1e-4, 10.0);
+  io.speed = f.indent_speed;
+  const bool show = f.progress_flag || ::isatty(2);
+  if (show)
+    io.progress = [](const IndentationProgress& p) {
+      const double done = (p.depth - p.start_depth) / (p.final_depth - p.start_depth);
+      std::fprintf(stderr, "\rtbm cut --indent: disc at %6.2f of %5.2f mm, wall %.0f s, ETA %.0f s   ", p.depth * 1e3,
+                   p.final_depth * 1e3, p.wall_seconds, done > 0.0 ? p.wall_seconds * (1.0 - done) / done : 0.0);
+      std::fflush(stderr);
+    };
+  tbb::task_arena arena(f.threads);
+  const double cpu0 = process_cpu_seconds();
+  const DiscIndentationResult r = run_disc_indentation(in.material, in.cutter.value, io, &arena);
+  if (show) std::fprintf(stderr, "\n");
+  return report_indentation(r, in.dem, in.preset->name, f.penetration_mm, in.rock.value, cfm,
+                            process_cpu_seconds() - cpu0, f.out_dir, f.json);
+}
+
+/// Both passes (or the first), with progress on stderr when it is a terminal or --progress.
+LinearCuttingResult run_cutting(const CutInputs& in, const CutFlags& f, const LinearCuttingOptions& o) {
+  const bool show_progress = f.progress_flag || ::isatty(2);
   auto progress = [&](const LinearCuttingProgress& p) {
     if (!show_progress) return;
     std::fprintf(stderr,
@@ -390,30 +448,34 @@ int run_cut(const std::vector<std::string>& args) {
                  p.pass, p.cutter_x * 1e3, p.pass_end_x * 1e3, p.simulated_time, p.wall_seconds, p.eta_seconds);
     std::fflush(stderr);
   };
-  tbb::task_arena arena(threads);
-  const LinearCuttingResult r = run_linear_cutting_test(material, cutter.value, o, &arena, progress);
+  tbb::task_arena arena(f.threads);
+  LinearCuttingResult r = run_linear_cutting_test(in.material, in.cutter.value, o, &arena, progress);
   if (show_progress) std::fprintf(stderr, "\n");
-  if (!checkpoint_file.empty()) std::filesystem::remove(checkpoint_file);  // the cut is complete
+  return r;
+}
 
+/// summary.json: the reported pass's numbers on top, then the scene, the run and the CSM model.
+nlohmann::ordered_json cut_json(const LinearCuttingResult& r, const CutInputs& in, const CutFlags& f,
+                                const LinearCuttingOptions& o, double speed_number, const CsmCheck& csm) {
   // The reported pass: the relieved one (the force at spacing S), or the only one.
-  nlohmann::ordered_json j = pass_json(single_pass ? r.pass1 : r.pass2);
-  j["reported_pass"] = single_pass ? 1 : 2;
+  nlohmann::ordered_json j = pass_json(f.single_pass ? r.pass1 : r.pass2);
+  j["reported_pass"] = f.single_pass ? 1 : 2;
   j["pass1"] = pass_json(r.pass1);
-  j["spacing_mm"] = spacing_mm;
-  j["penetration_mm"] = penetration_mm;
-  j["spacing_to_penetration"] = spacing_mm / penetration_mm;
-  j["preset"] = preset.name;
+  j["spacing_mm"] = f.spacing_mm;
+  j["penetration_mm"] = f.penetration_mm;
+  j["spacing_to_penetration"] = f.spacing_mm / f.penetration_mm;
+  j["preset"] = in.preset->name;
   j["speed_m_s"] = o.speed;
-  j["strength_wave_speed_m_s"] = bond_strength_wave_speed(dem);  // v* = σ_b/√(ρ E_c)
-  j["cutting_speed_number"] = speed_number;                      // v/v*
+  j["strength_wave_speed_m_s"] = bond_strength_wave_speed(in.dem);  // v* = σ_b/√(ρ E_c)
+  j["cutting_speed_number"] = speed_number;                         // v/v*
   // At or below the presets' bound 0.27 v*: not proof of rate-free forces (docs/studies/2026-12-12-fidelity/README.md
   // "A slower cutter").
   j["quasi_static"] = speed_number <= kQuasiStaticSpeedNumber;
   j["sleeping"] = o.sleeping;
   j["gravity"] = o.gravity;
-  j["local_damping"] = o.local_damping >= 0.0 ? o.local_damping : material.local_damping;
+  j["local_damping"] = cut_damping(o, in.material);
   j["free_disc"] = o.spin == DiscSpin::Free;
-  j["single_pass"] = single_pass;
+  j["single_pass"] = f.single_pass;
   j["graded"] = o.graded.enabled;
   j["zones"] = {{"fine", r.zones.fine},
                 {"graded", r.zones.graded},
@@ -426,14 +488,14 @@ int run_cut(const std::vector<std::string>& args) {
   j["bonds"] = r.bonds;
   j["particles"] = r.particles;
   j["ejected_particles"] = r.ejected;
-  j["sphere_radius_mm"] = dem.radius_mean * 1e3;
+  j["sphere_radius_mm"] = in.dem.radius_mean * 1e3;
   j["block_mm"] = {r.block_length * 1e3, r.block_width * 1e3, r.block_depth * 1e3};
   j["cuts_y_mm"] = {r.first_cut_y * 1e3, r.second_cut_y * 1e3};
   j["steps"] = r.steps;
   j["time_step_s"] = r.time_step;
   j["time_step_safety"] = o.safety_factor;
-  j["threads"] = threads;
-  j["seed"] = seed;
+  j["threads"] = f.threads;
+  j["seed"] = f.seed;
   j["packing_seconds"] = r.packing_seconds;
   j["wall_seconds"] = r.wall_seconds;
   j["cpu_seconds"] = r.cpu_seconds;  // all threads; a resumed run counts the time before its checkpoint
@@ -451,52 +513,57 @@ int run_cut(const std::vector<std::string>& args) {
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
     j["state_hash"] = hash;  // the engine's final state: equal hashes, equal runs
   }
-  j["material"] = dem.name;
-  j["material_file"] = models::data_relative_name(material_path);
-  j["cutter"] = cutter_json(cutter);
-  nlohmann::ordered_json c = csm_json(cfm, csm, cutter.value, geometry);
-  c["rock"] = rock.value.name;
-  c["specific_energy_kWh_m3"] = models::specific_energy(cfm.rolling, geometry) / kJoulesPerKwh;
+  j["material"] = in.dem.name;
+  j["material_file"] = models::data_relative_name(in.material_path);
+  j["cutter"] = cutter_json(in.cutter);
+  nlohmann::ordered_json c = csm_json(csm.forces, csm.options, in.cutter.value, csm.geometry);
+  c["rock"] = in.rock.value.name;
+  c["specific_energy_kWh_m3"] = models::specific_energy(csm.forces.rolling, csm.geometry) / kJoulesPerKwh;
   j["cfm"] = c;
+  return j;
+}
 
-  if (!out_dir.empty()) {
-    const std::filesystem::path dir(out_dir);
-    write_file_atomically(dir / "forces.csv", design::force_history_csv(r.history));
-    j["forces_file"] = (dir / "forces.csv").string();
-    if (frames) j["vtk_frames"] = frames->frames(), j["vtk_folder"] = frames->directory().string();
-    write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
-  }
-  if (json) {
-    std::cout << j.dump(2) << "\n";
-    return kExitOk;
-  }
-  auto& out = std::cout;
-  out << "tbm cut: linear cutting test, " << material.law->name() << " material " << dem.name << " ("
-      << table_number(dem.radius_mean * 1e3, 3) << " mm spheres, preset " << preset.name << "), S "
-      << table_number(spacing_mm) << " mm, p " << table_number(penetration_mm) << " mm, v " << table_number(o.speed)
+/// DIR/forces.csv and DIR/summary.json (`j` gains the names of the files and frames).
+void write_cut_files(const std::string& out_dir, const LinearCuttingResult& r, const VtkFrameSeries* frames,
+                     nlohmann::ordered_json& j) {
+  const std::filesystem::path dir(out_dir);
+  write_file_atomically(dir / "forces.csv", design::force_history_csv(r.history));
+  j["forces_file"] = (dir / "forces.csv").string();
+  if (frames) j["vtk_frames"] = frames->frames(), j["vtk_folder"] = frames->directory().string();
+  write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
+}
+
+/// The scene in two lines, then both passes and the CSM model side by side.
+void print_cut(std::ostream& out, const LinearCuttingResult& r, const CutInputs& in, const CutFlags& f,
+               const LinearCuttingOptions& o, double speed_number, const CsmCheck& csm) {
+  const models::DemMaterial& dem = in.dem;
+  out << "tbm cut: linear cutting test, " << in.material.law->name() << " material " << dem.name << " ("
+      << table_number(dem.radius_mean * 1e3, 3) << " mm spheres, preset " << in.preset->name << "), S "
+      << table_number(f.spacing_mm) << " mm, p " << table_number(f.penetration_mm) << " mm, v " << table_number(o.speed)
       << " m/s (" << table_number(speed_number, 3) << " v*; paper and fine cut at "
       << table_number(kQuasiStaticSpeedNumber, 3) << " v*, where forces may still read high)\n  block "
       << table_number(r.block_length * 1e3) << " x " << table_number(r.block_width * 1e3) << " x "
       << table_number(r.block_depth * 1e3) << " mm, " << r.particles << " spheres, " << r.bonds << " bonds, " << r.steps
-      << " steps, " << table_number(r.wall_seconds, 3) << " s on " << threads << " thread(s)\n";
+      << " steps, " << table_number(r.wall_seconds, 3) << " s on " << f.threads << " thread(s)\n";
   if (o.graded.enabled)
     out << "  graded: " << r.zones.fine << " fine (" << table_number(r.zones.fine_radius * 1e3, 3) << " mm), "
         << r.zones.graded << " graded, " << r.zones.coarse << " coarse ("
         << table_number(r.zones.coarse_radius * 1e3, 3) << " mm) spheres\n";
-  out << "  local damping " << table_number(o.local_damping >= 0.0 ? o.local_damping : material.local_damping, 3)
-      << ", disc " << (o.spin == DiscSpin::Free ? "turning freely on its bearing" : "spin prescribed (v/R)") << "\n\n";
+  out << "  local damping " << table_number(cut_damping(o, in.material), 3) << ", disc "
+      << (o.spin == DiscSpin::Free ? "turning freely on its bearing" : "spin prescribed (v/R)") << "\n\n";
   out << "  " << pad("", 28) << pad("pass 1", 12, true) << pad("pass 2", 12, true) << pad("CSM", 12, true) << "\n";
   auto line = [&](const std::string& name, double a, double b, double c_value, const std::string& unit) {
     auto cell = [](double v) { return std::isnan(v) ? std::string("—") : table_number(v); };  // — : undefined
-    if (single_pass) b = std::nan("");                                                        // no second pass was cut
+    if (f.single_pass) b = std::nan("");                                                      // no second pass was cut
     out << "  " << pad(name, 28) << pad(cell(a), 12, true) << pad(cell(b), 12, true)
         << pad(std::isnan(c_value) ? "" : table_number(c_value), 12, true) << "  " << unit << "\n";
   };
+  const models::CsmForces& cfm = csm.forces;
   const double none = std::nan("");
   line("normal force F_N (mean)", r.pass1.normal.mean / 1e3, r.pass2.normal.mean / 1e3, cfm.normal / 1e3, "kN");
   line("rolling force F_R (mean)", r.pass1.rolling.mean / 1e3, r.pass2.rolling.mean / 1e3, cfm.rolling / 1e3, "kN");
   line("side force F_S (mean)", r.pass1.side.mean / 1e3, r.pass2.side.mean / 1e3, none, "kN");
-  auto error = [&](const ForceStatistics& f) { return f.has_standard_error() ? f.standard_error / 1e3 : none; };
+  auto error = [&](const ForceStatistics& s) { return s.has_standard_error() ? s.standard_error / 1e3 : none; };
   line("F_R + spin share (F_R - T/R)", r.pass1.rolling_equivalent.mean / 1e3, r.pass2.rolling_equivalent.mean / 1e3,
        none, "kN");
   line("F_N standard error of mean", error(r.pass1.normal), error(r.pass2.normal), none, "kN");
@@ -504,7 +571,7 @@ int run_cut(const std::vector<std::string>& args) {
   line("F_N peak (max / 95 %)", r.pass1.normal.maximum / 1e3, r.pass2.normal.maximum / 1e3, none, "kN");
   line("F_N 95th percentile", r.pass1.normal.percentile95 / 1e3, r.pass2.normal.percentile95 / 1e3, none, "kN");
   line("specific energy (eq. 1)", r.pass1.specific_energy / kJoulesPerKwh, r.pass2.specific_energy / kJoulesPerKwh,
-       c["specific_energy_kWh_m3"].get<double>(), "kWh/m³");
+       models::specific_energy(cfm.rolling, csm.geometry) / kJoulesPerKwh, "kWh/m³");
   line("work / excavated volume", r.pass1.specific_energy_by_volume / kJoulesPerKwh,
        r.pass2.specific_energy_by_volume / kJoulesPerKwh, none, "kWh/m³");
   line("broken bonds", double(r.pass1.broken_bonds_tension + r.pass1.broken_bonds_shear),
@@ -515,6 +582,35 @@ int run_cut(const std::vector<std::string>& args) {
   line("detached spheres", double(r.pass1.detached_particles), double(r.pass2.detached_particles), none, "");
   line("steady part from", r.pass1.steady_from * 1e3, r.pass2.steady_from * 1e3, none, "mm");
   line("steady part to", r.pass1.steady_to * 1e3, r.pass2.steady_to * 1e3, none, "mm");
+}
+
+int run_cut(const std::vector<std::string>& args) {
+  CutFlags f;
+  const po::options_description options = cut_options(f);
+  po::variables_map vm;
+  if (!parse_flags(args, options, vm)) return kExitOk;
+  refuse_mode_conflicts(vm, f);
+  const CutInputs in = load_cut_inputs(vm, f);
+  LinearCuttingOptions o = cut_scene_options(vm, f, in);
+  std::unique_ptr<VtkFrameSeries> frames;  // made by the scene at its first frame
+  add_vtk_frames(vm, f, o, frames);
+  const std::filesystem::path checkpoint_file = add_checkpoint(f, o);
+  o.validate(in.cutter.value);
+  const double speed_number = checked_speed_number(f.indent ? f.indent_speed : o.speed, in.dem);
+  if (f.at_rest) return run_at_rest(in, f, o);
+
+  const CsmCheck csm = csm_check(o, in);
+  if (f.indent) return run_indentation(in, f, o, csm.forces);
+
+  const LinearCuttingResult r = run_cutting(in, f, o);
+  if (!checkpoint_file.empty()) std::filesystem::remove(checkpoint_file);  // the cut is complete
+  nlohmann::ordered_json j = cut_json(r, in, f, o, speed_number, csm);
+  if (!f.out_dir.empty()) write_cut_files(f.out_dir, r, frames.get(), j);
+  if (f.json) {
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  print_cut(std::cout, r, in, f, o, speed_number, csm);
   return kExitOk;
 }
 
