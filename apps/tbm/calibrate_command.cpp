@@ -131,8 +131,18 @@ bool meets_table1(const CalibrationTargets& targets, const HeldOutStatistics& h)
   return true;
 }
 
-int run_calibrate(const std::vector<std::string>& args) {
-  CalibrateFlags f;
+/// What the fit starts from: the rock (its properties are the targets), the start
+/// material as the fit takes it and the unknowns it frees.
+struct CalibrationInputs {
+  const dem::CuttingPreset* preset = nullptr;
+  std::filesystem::path rock_file, start_file;
+  models::Rock rock;
+  CalibrationTargets targets;
+  std::vector<UnknownSpec> unknowns;
+  models::DemMaterial base;
+};
+
+po::options_description calibrate_options(CalibrateFlags& f) {
   po::options_description options(
       "tbm calibrate: fit a DEM material's micro-parameters (E_c, k_t/k_n, σ_b, τ_b/σ_b, and tan φ_b for the\n"
       "mohr-coulomb law) to a rock's UCS, BTS, E and ν with Ceres (Levenberg–Marquardt on relative residuals,\n"
@@ -180,41 +190,53 @@ int run_calibrate(const std::vector<std::string>& args) {
        "E_c and σ_b columns: dimensional (from E ∝ E_c, strengths ∝ σ_b) or differences")
       ("help,h", "show this help");
   // clang-format on
-  po::variables_map vm;
-  if (!parse_flags(args, options, vm)) return kExitOk;
+  return options;
+}
 
-  // Everything is checked before the first simulation.
+void check_run_flags(const CalibrateFlags& f) {
   require_in_range("--threads", f.threads, 1, 256);
   require_in_range("--held-out-seeds", f.held_out, 0, 64);
   require_in_range("--scale-seeds", f.scale_seeds, 0, 64);
   if (f.jacobian != "dimensional" && f.jacobian != "differences")
     throw InputError("--jacobian '" + f.jacobian + "' is not allowed: it must be dimensional or differences.");
-  const dem::CuttingPreset& preset = dem::cutting_preset(f.preset);
-  const auto rock_file = models::resolve_preset_file(f.rock, models::PresetKind::Rock);
-  const models::Rock rock = models::load_rock(rock_file);
+}
+
+/// The rock's properties, with the weights and tolerances of the flags.
+CalibrationTargets calibration_targets(const CalibrateFlags& f, const models::Rock& rock) {
   CalibrationTargets targets = targets_from_rock(rock);
   targets.weights = {f.weight_ucs, f.weight_bts, f.weight_e, f.weight_nu};
   targets.relative_tolerance = f.tolerance;
   targets.poisson_tolerance = f.tolerance_nu;
   targets.validate();
+  return targets;
+}
+
+/// The law's unknowns less those --fix holds at their start values.
+std::vector<UnknownSpec> free_unknowns(const CalibrateFlags& f) {
   auto unknowns = default_unknowns(f.law, f.free_friction, f.free_bond_range);
-  if (!f.fix.empty()) {
-    std::istringstream list(f.fix);
-    for (std::string key; std::getline(list, key, ',');) {
-      const auto it = std::find_if(unknowns.begin(), unknowns.end(),
-                                   [&](const UnknownSpec& u) { return unknown_key(u.unknown) == key; });
-      if (it == unknowns.end()) {
-        std::string known;
-        for (const auto& u : unknowns) known += (known.empty() ? "" : ", ") + unknown_key(u.unknown);
-        throw InputError("--fix '" + key + "' is not allowed: it must name free unknowns of law " + f.law + " (" +
-                         known + ").");
-      }
-      unknowns.erase(it);
+  if (f.fix.empty()) return unknowns;
+  std::istringstream list(f.fix);
+  for (std::string key; std::getline(list, key, ',');) {
+    const auto it = std::find_if(unknowns.begin(), unknowns.end(),
+                                 [&](const UnknownSpec& u) { return unknown_key(u.unknown) == key; });
+    if (it == unknowns.end()) {
+      std::string known;
+      for (const auto& u : unknowns) known += (known.empty() ? "" : ", ") + unknown_key(u.unknown);
+      throw InputError("--fix '" + key + "' is not allowed: it must name free unknowns of law " + f.law + " (" + known +
+                       ").");
     }
-    if (unknowns.empty()) throw InputError("--fix '" + f.fix + "' is not allowed: it leaves nothing to fit.");
+    unknowns.erase(it);
   }
-  const auto start_file = models::resolve_preset_file(f.start, models::PresetKind::Material);
-  models::DemMaterial base = models::load_dem_material(start_file);
+  if (unknowns.empty()) throw InputError("--fix '" + f.fix + "' is not allowed: it leaves nothing to fit.");
+  return unknowns;
+}
+
+/// The start material as the fit takes it: the rock's μ and density, the preset's
+/// calibration radius, the start flags. `f` is only read (the start flags' table points into it).
+models::DemMaterial start_material(CalibrateFlags& f, const CalibrationInputs& in) {
+  const models::Rock& rock = in.rock;
+  const dem::CuttingPreset& preset = *in.preset;
+  models::DemMaterial base = models::load_dem_material(in.start_file);
   base.name = f.name.empty() ? rock.name + "-" + preset.name : f.name;
   base.law = f.law;
   base.provenance.clear();
@@ -236,10 +258,26 @@ int run_calibrate(const std::vector<std::string>& args) {
     require_in_range(std::string("--") + start.flag, *start.value, row->calibration->lower, row->calibration->upper);
     base.*start.member = *start.value;
   }
-  base.source = "tbm calibrate --rock " + rock_file.filename().string() + " --preset " + preset.name + " --law " +
+  base.source = "tbm calibrate --rock " + in.rock_file.filename().string() + " --preset " + preset.name + " --law " +
                 f.law + " (Ceres, virtual laboratory); provenance below";
   (void)dem::make_lab_material(base);  // validates the start material under its law
-  const MicroParameters parameters(base, unknowns);
+  return base;
+}
+
+/// Reads and checks the rock, the targets, the unknowns and the start material, in that order.
+CalibrationInputs load_calibration_inputs(CalibrateFlags& f) {
+  CalibrationInputs in;
+  in.preset = &dem::cutting_preset(f.preset);
+  in.rock_file = models::resolve_preset_file(f.rock, models::PresetKind::Rock);
+  in.rock = models::load_rock(in.rock_file);
+  in.targets = calibration_targets(f, in.rock);
+  in.unknowns = free_unknowns(f);
+  in.start_file = models::resolve_preset_file(f.start, models::PresetKind::Material);
+  in.base = start_material(f, in);
+  return in;
+}
+
+CalibrationOptions calibration_options(const CalibrateFlags& f) {
   CalibrationOptions o;
   o.lab.particles_across = f.particles_across;
   o.lab.strain_rate = f.strain_rate;
@@ -247,19 +285,31 @@ int run_calibrate(const std::vector<std::string>& args) {
   o.max_iterations = f.max_iterations;
   o.difference_step = f.difference_step;
   o.scale_jacobian = f.jacobian == "dimensional" ? ScaleJacobian::Dimensional : ScaleJacobian::Differences;
-  std::vector<std::uint64_t> held_out_seeds;
   for (int k = 1; k <= f.scale_seeds; ++k) o.scale_seeds.push_back(f.seed + std::uint64_t(k));
-  for (int k = 1; k <= f.held_out; ++k) held_out_seeds.push_back(f.seed + std::uint64_t(f.scale_seeds + k));
   o.validate();
-  if (!f.out.empty()) {
-    const auto dir = std::filesystem::absolute(f.out).parent_path();
-    if (!std::filesystem::is_directory(dir))
-      throw InputError("--out '" + f.out + "' is not allowed: its folder " + dir.string() + " does not exist.");
-  }
+  return o;
+}
 
-  std::cerr << "tbm calibrate: " << rock.name << " -> law " << f.law << ", preset " << preset.name << " ("
-            << base.radius_mean * 1e3 << " mm spheres), " << f.particles_across << " across, seed " << f.seed << ", "
-            << f.threads << " thread(s), " << unknowns.size() << " unknowns\n";
+/// The seeds of the held-out check: after the calibration seed and the scale seeds.
+std::vector<std::uint64_t> held_out_seed_list(const CalibrateFlags& f) {
+  std::vector<std::uint64_t> seeds;
+  for (int k = 1; k <= f.held_out; ++k) seeds.push_back(f.seed + std::uint64_t(f.scale_seeds + k));
+  return seeds;
+}
+
+void require_out_folder(const CalibrateFlags& f) {
+  if (f.out.empty()) return;
+  const auto dir = std::filesystem::absolute(f.out).parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw InputError("--out '" + f.out + "' is not allowed: its folder " + dir.string() + " does not exist.");
+}
+
+/// The fit, a line on stderr per iteration.
+CalibrationResult fit(const CalibrateFlags& f, const CalibrationInputs& in, const MicroParameters& parameters,
+                      const CalibrationOptions& o, tbb::task_arena& arena) {
+  std::cerr << "tbm calibrate: " << in.rock.name << " -> law " << f.law << ", preset " << in.preset->name << " ("
+            << in.base.radius_mean * 1e3 << " mm spheres), " << f.particles_across << " across, seed " << f.seed << ", "
+            << f.threads << " thread(s), " << in.unknowns.size() << " unknowns\n";
   const auto progress = [&](const CalibrationProgress& p) {
     const auto v = in_key_units(p.best);
     std::cerr << "  iteration " << p.iteration << ": cost " << std::setprecision(4) << p.cost << ", UCS " << v[0]
@@ -269,29 +319,31 @@ int run_calibrate(const std::vector<std::string>& args) {
               << std::showpos << 100 * p.relative_errors[3] << std::noshowpos << " %), " << p.simulations
               << " simulations" << std::endl;
   };
-  // Under mpirun each rank simulates its share of every batch with its share of the threads.
-  tbb::task_arena arena(threads_per_rank(f.threads));
-  CalibrationResult r = calibrate(parameters, targets, o, arena, progress, &job_ranks());
+  return calibrate(parameters, in.targets, o, arena, progress, &job_ranks());
+}
 
-  // The file's text is the material; the held-out check runs on the material read back from it.
-  const std::string header =
-      "DEM micro-parameters of " + rock.name + " (" + rock_file.filename().string() + ") at the " + preset.name +
-      " resolution, calibrated by `tbm calibrate`.\nTargets, achieved values per seed and how it was done: "
-      "[provenance] below.";
+std::string material_header(const CalibrationInputs& in) {
+  return "DEM micro-parameters of " + in.rock.name + " (" + in.rock_file.filename().string() + ") at the " +
+         in.preset->name +
+         " resolution, calibrated by `tbm calibrate`.\nTargets, achieved values per seed and how it was done: "
+         "[provenance] below.";
+}
+
+/// The held-out check (into r.held_out), on the material read back from its file's text.
+void check_held_out(CalibrationResult& r, const std::string& header, const CalibrationInputs& in,
+                    const CalibrationOptions& o, const std::vector<std::uint64_t>& seeds, tbb::task_arena& arena) {
   const models::DemMaterial written =
       models::parse_dem_material(format_material_file(r.material, header, ""), "calibrated material");
   const auto t1 = std::chrono::steady_clock::now();
-  if (!held_out_seeds.empty()) {
-    std::cerr << "  held-out check on " << held_out_seeds.size() << " seed(s)" << std::endl;
-    r.held_out = held_out_statistics(targets, held_out_seeds,
-                                     measure_on_seeds(written, o.lab, held_out_seeds, arena, &job_ranks()));
+  if (!seeds.empty()) {
+    std::cerr << "  held-out check on " << seeds.size() << " seed(s)" << std::endl;
+    r.held_out = held_out_statistics(in.targets, seeds, measure_on_seeds(written, o.lab, seeds, arena, &job_ranks()));
   }
   r.held_out_wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  const bool table1 = !held_out_seeds.empty() && meets_table1(targets, r.held_out);
+}
 
-  // [provenance]
-  std::ostringstream p;
-  const auto tv = in_key_units(targets.target);
+/// The provenance's `method`: how the fit went.
+std::string method_text(const CalibrateFlags& f, const CalibrationOptions& o, const CalibrationResult& r) {
   const std::string solve =
       r.iterations > 0 || f.max_iterations > 0
           ? "Ceres Levenberg-Marquardt (" + std::to_string(r.iterations) +
@@ -299,33 +351,39 @@ int run_calibrate(const std::vector<std::string>& args) {
                 f.jacobian + " Jacobian for E_c and sigma_b, forward differences (step " +
                 format_number(f.difference_step) + " in ln) for the others"
           : "no Ceres iterations (--max-iterations 0): the dimensional-analysis solve alone";
-  p << "method = "
-    << quoted(
-           "start material measured once on the calibration seed, E_c and sigma_b rescaled by E ~ E_c, "
-           "strengths ~ sigma_b (weighted compromise of UCS and BTS); then " +
-           solve +
-           (o.scale_seeds.empty() ? std::string()
-                                  : "; then E_c and sigma_b rescaled to the mean over the calibration seed and "
-                                    "the scale seeds"))
-    << "\n";
-  p << "start = " << quoted(models::data_relative_name(start_file)) << "\n";
-  p << "rock = " << quoted(models::data_relative_name(rock_file)) << "\n";
+  return "start material measured once on the calibration seed, E_c and sigma_b rescaled by E ~ E_c, "
+         "strengths ~ sigma_b (weighted compromise of UCS and BTS); then " +
+         solve +
+         (o.scale_seeds.empty() ? std::string()
+                                : "; then E_c and sigma_b rescaled to the mean over the calibration seed and "
+                                  "the scale seeds");
+}
+
+/// The material file's [provenance] table (TOML): the inputs, the targets, the achieved
+/// values per seed and the held-out statistics. A flat list of keys.
+std::string provenance_text(const CalibrateFlags& f, const CalibrationInputs& in, const CalibrationOptions& o,
+                            const CalibrationResult& r, bool table1) {
+  std::ostringstream p;
+  const auto tv = in_key_units(in.targets.target);
+  p << "method = " << quoted(method_text(f, o, r)) << "\n";
+  p << "start = " << quoted(models::data_relative_name(in.start_file)) << "\n";
+  p << "rock = " << quoted(models::data_relative_name(in.rock_file)) << "\n";
   p << "law = " << quoted(f.law) << "\n";
-  p << "preset = " << quoted(preset.name) << "\n";
-  p << "radius_mm = " << format_number(base.radius_mean * 1e3) << "\n";
+  p << "preset = " << quoted(in.preset->name) << "\n";
+  p << "radius_mm = " << format_number(in.base.radius_mean * 1e3) << "\n";
   p << "particles_across = " << format_number(f.particles_across) << "\n";
   p << "strain_rate_per_s = " << format_number(f.strain_rate) << "\n";
   p << "packing = "
-    << quoted("random sphere packing, porosity target " + format_number(base.porosity) + ", radii spread " +
-              format_number(base.radius_spread) + ", bond range " + format_number(r.material.bond_range))
+    << quoted("random sphere packing, porosity target " + format_number(in.base.porosity) + ", radii spread " +
+              format_number(in.base.radius_spread) + ", bond range " + format_number(r.material.bond_range))
     << "\n";
   p << "calibration_seed = " << f.seed << "\n";
   std::string free_list;
-  for (const auto& u : unknowns) free_list += (free_list.empty() ? "" : ", ") + quoted(unknown_key(u.unknown));
+  for (const auto& u : in.unknowns) free_list += (free_list.empty() ? "" : ", ") + quoted(unknown_key(u.unknown));
   p << "unknowns = [" << free_list << "]\n";
   for (int i = 0; i < kPropertyCount; ++i)
     p << "target_" << property_keys()[i] << " = " << format_number(tv[i]) << "\n";
-  p << "weights = " << toml_array({targets.weights.begin(), targets.weights.end()}) << "\n";
+  p << "weights = " << toml_array({in.targets.weights.begin(), in.targets.weights.end()}) << "\n";
   std::vector<double> seeds{double(f.seed)};
   std::vector<dem::LabProperties> all{r.achieved};
   for (std::size_t k = 0; k < r.held_out.seeds.size(); ++k) {
@@ -362,19 +420,50 @@ int run_calibrate(const std::vector<std::string>& args) {
   p << "held_out_wall_seconds = " << format_number(std::round(r.held_out_wall_seconds * 10) / 10) << "\n";
   p << "termination = " << quoted(r.termination) << "\n";
   p << "date = " << quoted(utc_now()) << "\n";
-  const std::string text = format_material_file(r.material, header, p.str());
-  (void)models::parse_dem_material(text, "calibrated material");                    // the file must load
-  if (!f.out.empty() && job_ranks().is_root()) write_file_atomically(f.out, text);  // rank 0 writes
+  return p.str();
+}
 
+nlohmann::ordered_json micro_parameters_json(const models::DemMaterial& m) {
+  nlohmann::ordered_json micro;
+  micro["bond_youngs_modulus_GPa"] = m.bond_youngs_modulus / 1e9;
+  micro["stiffness_ratio"] = m.stiffness_ratio;
+  micro["bond_tensile_strength_MPa"] = m.bond_tensile_strength / 1e6;
+  micro["bond_shear_strength_MPa"] = m.bond_shear_strength / 1e6;
+  micro["bond_friction_coefficient"] = m.bond_friction_coefficient;
+  micro["friction"] = m.friction;
+  micro["bond_range"] = m.bond_range;
+  micro["bond_radius_factor"] = m.bond_radius_factor;
+  micro["bond_moment_factor"] = m.bond_moment_factor;
+  return micro;
+}
+
+nlohmann::ordered_json held_out_json(const HeldOutStatistics& held_out, bool table1, double wall_seconds) {
+  nlohmann::ordered_json h;
+  h["seeds"] = held_out.seeds;
+  h["per_seed"] = nlohmann::ordered_json::array();
+  for (const auto& a : held_out.per_seed) h["per_seed"].push_back(properties_json(a));
+  h["mean"] = properties_json(held_out.mean);
+  h["spread"] = properties_json(held_out.spread);
+  h["min"] = properties_json(held_out.min);
+  h["max"] = properties_json(held_out.max);
+  h["relative_error"] = properties_json(held_out.relative_error);
+  h["ucs_to_bts"] = held_out.mean[1] > 0 ? held_out.mean[0] / held_out.mean[1] : 0.0;
+  h["meets_table1"] = table1;
+  h["wall_seconds"] = wall_seconds;
+  return h;
+}
+
+nlohmann::ordered_json calibration_json(const CalibrateFlags& f, const CalibrationInputs& in,
+                                        const CalibrationResult& r, bool table1, const std::string& text) {
   nlohmann::ordered_json j;
-  j["rock"] = models::data_relative_name(rock_file);
+  j["rock"] = models::data_relative_name(in.rock_file);
   j["law"] = f.law;
-  j["preset"] = preset.name;
-  j["radius_mm"] = base.radius_mean * 1e3;
+  j["preset"] = in.preset->name;
+  j["radius_mm"] = in.base.radius_mean * 1e3;
   j["particles_across"] = f.particles_across;
   j["seed"] = f.seed;
   j["threads"] = f.threads;
-  j["target"] = properties_json(targets.target);
+  j["target"] = properties_json(in.targets.target);
   j["start"] = properties_json(r.start);
   j["achieved"] = properties_json(r.achieved);
   j["relative_error"] = properties_json(r.relative_error);
@@ -386,30 +475,8 @@ int run_calibrate(const std::vector<std::string>& args) {
   sc["bond_modulus_factor"] = r.scale_correction.bond_modulus_factor;
   sc["bond_strength_factor"] = r.scale_correction.tensile_strength_factor;
   j["scale_correction"] = sc;
-  nlohmann::ordered_json micro;
-  micro["bond_youngs_modulus_GPa"] = r.material.bond_youngs_modulus / 1e9;
-  micro["stiffness_ratio"] = r.material.stiffness_ratio;
-  micro["bond_tensile_strength_MPa"] = r.material.bond_tensile_strength / 1e6;
-  micro["bond_shear_strength_MPa"] = r.material.bond_shear_strength / 1e6;
-  micro["bond_friction_coefficient"] = r.material.bond_friction_coefficient;
-  micro["friction"] = r.material.friction;
-  micro["bond_range"] = r.material.bond_range;
-  micro["bond_radius_factor"] = r.material.bond_radius_factor;
-  micro["bond_moment_factor"] = r.material.bond_moment_factor;
-  j["micro_parameters"] = micro;
-  nlohmann::ordered_json h;
-  h["seeds"] = r.held_out.seeds;
-  h["per_seed"] = nlohmann::ordered_json::array();
-  for (const auto& a : r.held_out.per_seed) h["per_seed"].push_back(properties_json(a));
-  h["mean"] = properties_json(r.held_out.mean);
-  h["spread"] = properties_json(r.held_out.spread);
-  h["min"] = properties_json(r.held_out.min);
-  h["max"] = properties_json(r.held_out.max);
-  h["relative_error"] = properties_json(r.held_out.relative_error);
-  h["ucs_to_bts"] = r.held_out.mean[1] > 0 ? r.held_out.mean[0] / r.held_out.mean[1] : 0.0;
-  h["meets_table1"] = table1;
-  h["wall_seconds"] = r.held_out_wall_seconds;
-  j["held_out"] = h;
+  j["micro_parameters"] = micro_parameters_json(r.material);
+  j["held_out"] = held_out_json(r.held_out, table1, r.held_out_wall_seconds);
   j["iterations"] = r.iterations;
   j["evaluations"] = r.simulations;
   j["cache_hits"] = r.cache_hits;
@@ -419,13 +486,14 @@ int run_calibrate(const std::vector<std::string>& args) {
   j["ceres_full_report"] = r.ceres_full_report;
   if (!f.out.empty()) j["out"] = f.out;
   j["material_toml"] = text;
-  if (f.json) {
-    std::cout << j.dump(2) << "\n";
-    return kExitOk;
-  }
-  std::cout << "tbm calibrate: " << rock.name << ", law " << f.law << ", preset " << preset.name << "\n";
+  return j;
+}
+
+void print_calibration(const CalibrateFlags& f, const CalibrationInputs& in, const CalibrationResult& r, bool table1) {
+  std::cout << "tbm calibrate: " << in.rock.name << ", law " << f.law << ", preset " << in.preset->name << "\n";
   std::cout << "  " << pad("property", 22) << pad("target", 12, true) << pad("achieved", 12, true)
             << pad("error", 10, true) << pad("held-out mean", 16, true) << pad("spread", 10, true) << "\n";
+  const auto tv = in_key_units(in.targets.target);
   const auto av = in_key_units(r.achieved);
   for (int i = 0; i < kPropertyCount; ++i)
     std::cout << "  " << pad(property_keys()[i], 22) << pad(table_number(tv[i]), 12, true)
@@ -440,6 +508,39 @@ int run_calibrate(const std::vector<std::string>& args) {
   print_row(std::cout, "termination", r.termination);
   if (!f.out.empty()) print_row(std::cout, "written", f.out);
   std::cout << "\n" << r.ceres_brief_report << "\n";
+}
+
+int run_calibrate(const std::vector<std::string>& args) {
+  CalibrateFlags f;
+  const po::options_description options = calibrate_options(f);
+  po::variables_map vm;
+  if (!parse_flags(args, options, vm)) return kExitOk;
+
+  // Everything is checked before the first simulation.
+  check_run_flags(f);
+  const CalibrationInputs in = load_calibration_inputs(f);
+  const MicroParameters parameters(in.base, in.unknowns);
+  const CalibrationOptions o = calibration_options(f);
+  const std::vector<std::uint64_t> held_out_seeds = held_out_seed_list(f);
+  require_out_folder(f);
+
+  // Under mpirun each rank simulates its share of every batch with its share of the threads.
+  tbb::task_arena arena(threads_per_rank(f.threads));
+  CalibrationResult r = fit(f, in, parameters, o, arena);
+  // The file's text is the material; the held-out check runs on the material read back from it.
+  const std::string header = material_header(in);
+  check_held_out(r, header, in, o, held_out_seeds, arena);
+  const bool table1 = !held_out_seeds.empty() && meets_table1(in.targets, r.held_out);
+  const std::string text = format_material_file(r.material, header, provenance_text(f, in, o, r, table1));
+  (void)models::parse_dem_material(text, "calibrated material");                    // the file must load
+  if (!f.out.empty() && job_ranks().is_root()) write_file_atomically(f.out, text);  // rank 0 writes
+
+  const nlohmann::ordered_json j = calibration_json(f, in, r, table1, text);
+  if (f.json) {
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  print_calibration(f, in, r, table1);
   return kExitOk;
 }
 
