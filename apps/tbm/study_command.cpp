@@ -458,7 +458,7 @@ std::string study_key(const std::string& study, const std::vector<std::string>& 
   return key.str();
 }
 
-int run_fidelity(const std::vector<std::string>& args) {
+struct FidelityFlags {
   std::string material_file = kDefaultDemMaterial, preset_name = "coarse", case_text = "80,6", out_dir;
   std::string calibrated = "granite-coarse,granite-paper,granite-fine", knobs_text = "all";
   std::string radii_text, safety_text, speeds_text, dampings_text = "0.5,0.85", margins_text = "0.5,1.5", steady_text;
@@ -467,71 +467,93 @@ int run_fidelity(const std::vector<std::string>& args) {
   int threads = tbb::info::default_concurrency();
   std::string runs_text;
   bool json = false, single_pass = false, resume = false;
-  CutterFlags cutter_flags;
+  CutterFlags cutter;
+};
+
+/// The materials of a cutting study: the base (re-sized for a resolution without a
+/// calibrated one) and those calibrated at their own radius.
+struct StudyMaterials {
+  std::filesystem::path base_path;
+  models::DemMaterial base;
+  std::vector<models::DemMaterial> calibrated;
+  std::vector<std::string> missing;               ///< warned about once the inputs are accepted
+  std::vector<std::filesystem::path> read_files;  ///< what the results depend on (the resume key)
+};
+
+po::options_description fidelity_options(FidelityFlags& f) {
   po::options_description options(
       "tbm study fidelity: one linear cut repeated while one knob at a time moves from the reference (a preset):\n"
       "sphere radius (each with its calibrated material when there is one), Δt safety factor, cutter speed, local\n"
       "damping, block margins, sleeping, steady length; plus packing seeds at the reference for the scatter. For each\n"
       "run: spheres, steps, wall and CPU time, mean F_N, F_R and SE of the relieved pass, their errors against\n"
       "the reference, marked when within the seed scatter; the Pareto front of CPU time against error.\n\noptions");
-  add_cutter_options(options, cutter_flags);
+  add_cutter_options(options, f.cutter);
   // clang-format off
   options.add_options()
-      ("case", po::value(&case_text)->default_value(case_text), "S,p: spacing and penetration, mm")
-      ("preset", po::value(&preset_name)->default_value(preset_name),
+      ("case", po::value(&f.case_text)->default_value(f.case_text), "S,p: spacing and penetration, mm")
+      ("preset", po::value(&f.preset_name)->default_value(f.preset_name),
        ("the reference: " + cutting_presets_help()).c_str())
-      ("material", po::value(&material_file)->default_value(material_file),
+      ("material", po::value(&f.material_file)->default_value(f.material_file),
        "material for resolutions without a calibrated one (file or name in data/materials)")
-      ("calibrated", po::value(&calibrated)->default_value(calibrated),
+      ("calibrated", po::value(&f.calibrated)->default_value(f.calibrated),
        "materials calibrated at their own radius, comma-separated: a resolution uses the one at its radius")
-      ("knobs", po::value(&knobs_text)->default_value(knobs_text),
+      ("knobs", po::value(&f.knobs_text)->default_value(f.knobs_text),
        "all, or some of radius,safety,speed,damping,margins,sleeping,steady")
-      ("radii-mm", po::value(&radii_text), "other sphere radii, mm (default: the reference's x 1.25, 0.8, 0.675)")
-      ("safety-factors", po::value(&safety_text), "other Δt/Δt_crit (default: the reference's x 0.5 and x 1.6, at most 0.95)")
-      ("speeds-m-s", po::value(&speeds_text), "other cutter speeds, m/s (default: the reference's x 0.5, 2)")
-      ("dampings", po::value(&dampings_text)->default_value(dampings_text), "other local damping α")
-      ("margin-factors", po::value(&margins_text)->default_value(margins_text), "the reference's side and below margins x these")
-      ("steady-mm", po::value(&steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
-      ("seeds", po::value(&seeds)->default_value(seeds), "packings at the reference (>= 3 for a scatter)")
-      ("reference-steady-mm", po::value(&steady_mm), "the reference's steady length, mm (default: the preset's)")
-      ("reference-side-margin-mm", po::value(&side_mm), "the reference's side margin, mm (default max(S, 40))")
-      ("reference-depth-margin-mm", po::value(&below_mm), "the reference's rock below the cut, mm (default max(5p, 45))")
-      ("single-pass", po::bool_switch(&single_pass), "the unrelieved pass only (half the cost)")
-      ("threads", po::value(&threads)->default_value(threads), "TBB threads")
-      ("out", po::value(&out_dir),
+      ("radii-mm", po::value(&f.radii_text), "other sphere radii, mm (default: the reference's x 1.25, 0.8, 0.675)")
+      ("safety-factors", po::value(&f.safety_text), "other Δt/Δt_crit (default: the reference's x 0.5 and x 1.6, at most 0.95)")
+      ("speeds-m-s", po::value(&f.speeds_text), "other cutter speeds, m/s (default: the reference's x 0.5, 2)")
+      ("dampings", po::value(&f.dampings_text)->default_value(f.dampings_text), "other local damping α")
+      ("margin-factors", po::value(&f.margins_text)->default_value(f.margins_text), "the reference's side and below margins x these")
+      ("steady-mm", po::value(&f.steady_text), "other steady lengths, mm (default: the reference's x 0.5, 2)")
+      ("seeds", po::value(&f.seeds)->default_value(f.seeds), "packings at the reference (>= 3 for a scatter)")
+      ("reference-steady-mm", po::value(&f.steady_mm), "the reference's steady length, mm (default: the preset's)")
+      ("reference-side-margin-mm", po::value(&f.side_mm), "the reference's side margin, mm (default max(S, 40))")
+      ("reference-depth-margin-mm", po::value(&f.below_mm), "the reference's rock below the cut, mm (default max(5p, 45))")
+      ("single-pass", po::bool_switch(&f.single_pass), "the unrelieved pass only (half the cost)")
+      ("threads", po::value(&f.threads)->default_value(f.threads), "TBB threads")
+      ("out", po::value(&f.out_dir),
        "write fidelity.csv/.json/.md and the plot fidelity.svg into DIR; each finished run is kept in DIR/runs, and "
        "the running cut checkpoints there every 5 minutes")
-      ("resume", po::bool_switch(&resume),
+      ("resume", po::bool_switch(&f.resume),
        "with --out: read the runs DIR/runs holds for the same inputs, continue a cut from its checkpoint")
-      ("runs", po::value(&runs_text), kRunsHelp)
-      ("json", po::bool_switch(&json), "print one JSON object on stdout")
+      ("runs", po::value(&f.runs_text), kRunsHelp)
+      ("json", po::bool_switch(&f.json), "print one JSON object on stdout")
       ("help,h", "show this help");
   // clang-format on
-  po::variables_map vm;
-  if (!parse_flags(args, options, vm)) return kExitOk;
-  require_in_range("--threads", threads, 1, 256);
-  require_out_for_saved_runs(resume, vm, runs_text, out_dir);
+  return options;
+}
+
+/// --case: S and p, mm.
+std::vector<double> study_case(const std::string& case_text) {
   const std::vector<double> sp = number_list(case_text, "--case");
   if (sp.size() != 2) throw InputError("--case = " + case_text + " is not allowed: it must be S,p in mm (e.g. 80,6).");
-  const CuttingPreset& preset = cutting_preset(preset_name);
-  const auto cutter = load_cutter_input(vm, cutter_flags);
-  const auto base_path = models::resolve_preset_file(material_file, models::PresetKind::Material);
-  const models::DemMaterial base = models::load_dem_material(base_path);
-  std::vector<models::DemMaterial> calibrated_materials;
-  std::vector<std::string> missing;                             // warned about once the inputs are accepted
-  std::vector<std::filesystem::path> read_files = {base_path};  // what the results depend on (the resume key)
-  for (const auto& name : word_list(calibrated)) {
+  return sp;
+}
+
+/// The base material and the calibrated ones that are there (the others: `missing`).
+StudyMaterials load_study_materials(const FidelityFlags& f) {
+  StudyMaterials m;
+  m.base_path = models::resolve_preset_file(f.material_file, models::PresetKind::Material);
+  m.base = models::load_dem_material(m.base_path);
+  m.read_files = {m.base_path};
+  for (const auto& name : word_list(f.calibrated)) {
     try {
       const auto file = models::resolve_preset_file(name, models::PresetKind::Material);
-      calibrated_materials.push_back(models::load_dem_material(file));
-      read_files.push_back(file);
+      m.calibrated.push_back(models::load_dem_material(file));
+      m.read_files.push_back(file);
     } catch (const InputError&) {
-      missing.push_back(name);
+      m.missing.push_back(name);
     }
   }
-  const MaterialForRadius material_for = [&](double r) {
-    for (const auto& m : calibrated_materials)
+  return m;
+}
+
+/// A resolution's material: the calibrated one at its radius, or the base re-sized (with a note).
+MaterialForRadius material_for_radius(const StudyMaterials& materials) {
+  return [&materials](double r) {
+    for (const auto& m : materials.calibrated)
       if (std::abs(m.radius_mean - r) <= kSameRadius * r) return ResolutionMaterial{make_lab_material(m), m.name, ""};
+    const models::DemMaterial& base = materials.base;
     models::DemMaterial m = base;
     m.radius_mean = r;
     std::ostringstream note;
@@ -539,18 +561,10 @@ int run_fidelity(const std::vector<std::string>& args) {
          << base.radius_mean * 1e3 << " mm) re-sized";
     return ResolutionMaterial{make_lab_material(m), base.name, note.str()};
   };
+}
 
-  CuttingFidelityOptions o;
-  LinearCuttingOptions& ref = o.reference;
-  ref.spacing = models::units::from_mm(sp[0]);
-  ref.penetration = models::units::from_mm(sp[1]);
-  apply_cutting_preset(preset, base, ref);
-  if (vm.count("reference-steady-mm")) ref.margins.steady_length = models::units::from_mm(steady_mm);
-  if (vm.count("reference-side-margin-mm")) ref.margins.side = models::units::from_mm(side_mm);
-  if (vm.count("reference-depth-margin-mm")) ref.margins.below = models::units::from_mm(below_mm);
-  ref.second_pass = !single_pass;
-  o.reference_radius = preset.radius > 0.0 ? preset.radius : base.radius_mean;
-  o.seeds = seeds;
+/// --knobs: all, or the knobs named (checked).
+std::vector<std::string> study_knobs(const std::string& knobs_text) {
   std::vector<std::string> knobs = word_list(knobs_text);
   const std::vector<std::string> all = {"radius", "safety", "speed", "damping", "margins", "sleeping", "steady"};
   if (knobs == std::vector<std::string>{"all"}) knobs = all;
@@ -559,61 +573,130 @@ int run_fidelity(const std::vector<std::string>& args) {
       throw InputError("--knobs = " + knobs_text +
                        " is not allowed: it must be all or some of radius, safety, speed, "
                        "damping, margins, sleeping, steady.");
+  return knobs;
+}
+
+/// The settings each knob moves to: the flag's, or the reference's scaled.
+void add_knob_settings(const FidelityFlags& f, CuttingFidelityOptions& o) {
+  const LinearCuttingOptions& ref = o.reference;
+  const std::vector<std::string> knobs = study_knobs(f.knobs_text);
   auto wants = [&](const char* k) { return std::find(knobs.begin(), knobs.end(), k) != knobs.end(); };
   auto scaled = [](double v, std::initializer_list<double> factors) {
     std::vector<double> out;
-    for (double f : factors) out.push_back(v * f);
+    for (double x : factors) out.push_back(v * x);
     return out;
   };
   if (wants("radius")) {
     o.radii =
-        radii_text.empty() ? scaled(o.reference_radius, {1.25, 0.8, 0.675}) : number_list(radii_text, "--radii-mm");
-    if (!radii_text.empty())
+        f.radii_text.empty() ? scaled(o.reference_radius, {1.25, 0.8, 0.675}) : number_list(f.radii_text, "--radii-mm");
+    if (!f.radii_text.empty())
       for (double& r : o.radii) r = models::units::from_mm(r);
   }
   if (wants("safety"))
-    o.safety_factors = safety_text.empty()
+    o.safety_factors = f.safety_text.empty()
                            ? std::vector<double>{0.5 * ref.safety_factor, std::min(0.95, 1.6 * ref.safety_factor)}
-                           : number_list(safety_text, "--safety-factors");
+                           : number_list(f.safety_text, "--safety-factors");
   if (wants("speed"))
-    o.speeds = speeds_text.empty() ? scaled(ref.speed, {0.5, 2.0}) : number_list(speeds_text, "--speeds-m-s");
-  if (wants("damping")) o.dampings = number_list(dampings_text, "--dampings");
-  if (wants("margins")) o.margin_factors = number_list(margins_text, "--margin-factors");
+    o.speeds = f.speeds_text.empty() ? scaled(ref.speed, {0.5, 2.0}) : number_list(f.speeds_text, "--speeds-m-s");
+  if (wants("damping")) o.dampings = number_list(f.dampings_text, "--dampings");
+  if (wants("margins")) o.margin_factors = number_list(f.margins_text, "--margin-factors");
   o.vary_sleeping = wants("sleeping");
   if (wants("steady")) {
-    o.steady_lengths =
-        steady_text.empty() ? scaled(ref.margins.steady_length, {0.5, 2.0}) : number_list(steady_text, "--steady-mm");
-    if (!steady_text.empty())
+    o.steady_lengths = f.steady_text.empty() ? scaled(ref.margins.steady_length, {0.5, 2.0})
+                                             : number_list(f.steady_text, "--steady-mm");
+    if (!f.steady_text.empty())
       for (double& l : o.steady_lengths) l = models::units::from_mm(l);
   }
+}
+
+/// The reference cut (the preset's, with the reference flags) and the knobs' settings.
+CuttingFidelityOptions cutting_study_options(const po::variables_map& vm, const FidelityFlags& f,
+                                             const std::vector<double>& sp, const CuttingPreset& preset,
+                                             const models::DemMaterial& base) {
+  CuttingFidelityOptions o;
+  LinearCuttingOptions& ref = o.reference;
+  ref.spacing = models::units::from_mm(sp[0]);
+  ref.penetration = models::units::from_mm(sp[1]);
+  apply_cutting_preset(preset, base, ref);
+  if (vm.count("reference-steady-mm")) ref.margins.steady_length = models::units::from_mm(f.steady_mm);
+  if (vm.count("reference-side-margin-mm")) ref.margins.side = models::units::from_mm(f.side_mm);
+  if (vm.count("reference-depth-margin-mm")) ref.margins.below = models::units::from_mm(f.below_mm);
+  ref.second_pass = !f.single_pass;
+  o.reference_radius = preset.radius > 0.0 ? preset.radius : base.radius_mean;
+  o.seeds = f.seeds;
+  add_knob_settings(f, o);
+  return o;
+}
+
+/// With --out: the runs kept in DIR/runs under the key of these inputs, and the cuts'
+/// checkpoints beside them (set in `o`).
+std::optional<SavedRuns> fidelity_saved_runs(const std::vector<std::string>& args, const FidelityFlags& f,
+                                             std::vector<std::filesystem::path> read_files,
+                                             const Loaded<models::DiscCutter>& cutter, CuttingFidelityOptions& o) {
+  if (f.out_dir.empty()) return std::nullopt;
+  if (!cutter.file.empty()) read_files.push_back(cutter.file);
+  SavedRuns saved{std::filesystem::path(f.out_dir) / "runs", "fidelity",
+                  study_key("fidelity", args, cutting_study_settings(o), read_files), f.resume};
+  // Checkpoints in a folder of their inputs' own: a study started with other flags never
+  // meets (and refuses) a cut checkpoint of these.
+  char folder[40];
+  std::snprintf(folder, sizeof folder, "checkpoints-%016llx",
+                static_cast<unsigned long long>(models::fnv1a_64(saved.key)));
+  o.checkpoint_dir = saved.dir / folder;
+  o.resume_checkpoints = f.resume;
+  return saved;
+}
+
+/// The study's JSON: the table and the reference it was measured against.
+nlohmann::ordered_json fidelity_json(const FidelityTable& table, const FidelityFlags& f, const std::vector<double>& sp,
+                                     const CuttingPreset& preset, const CuttingFidelityOptions& o,
+                                     const BlockMargins& ref_margins, const Loaded<models::DiscCutter>& cutter) {
+  nlohmann::ordered_json j = table_json(table);
+  j["study"] = "fidelity";
+  j["spacing_mm"] = sp[0];
+  j["penetration_mm"] = sp[1];
+  j["preset"] = preset.name;
+  j["reference_radius_mm"] = o.reference_radius * 1e3;
+  j["reference_speed_m_s"] = o.reference.speed;
+  j["reference_steady_mm"] = o.reference.margins.steady_length * 1e3;
+  j["reference_side_margin_mm"] = ref_margins.side * 1e3;
+  j["reference_below_margin_mm"] = ref_margins.below * 1e3;
+  j["pass"] = f.single_pass ? 1 : 2;
+  j["threads"] = f.threads;
+  j["cutter"] = cutter_json(cutter);
+  return j;
+}
+
+int run_fidelity(const std::vector<std::string>& args) {
+  FidelityFlags f;
+  const po::options_description options = fidelity_options(f);
+  po::variables_map vm;
+  if (!parse_flags(args, options, vm)) return kExitOk;
+  require_in_range("--threads", f.threads, 1, 256);
+  require_out_for_saved_runs(f.resume, vm, f.runs_text, f.out_dir);
+  const std::vector<double> sp = study_case(f.case_text);
+  const CuttingPreset& preset = cutting_preset(f.preset_name);
+  const auto cutter = load_cutter_input(vm, f.cutter);
+  const StudyMaterials materials = load_study_materials(f);
+  const MaterialForRadius material_for = material_for_radius(materials);
+
+  CuttingFidelityOptions o = cutting_study_options(vm, f, sp, preset, materials.base);
   o.validate(cutter.value);
-  const auto only = selected_runs(vm, runs_text, o.run_count());
-  for (const auto& name : missing)
+  const auto only = selected_runs(vm, f.runs_text, o.run_count());
+  for (const auto& name : materials.missing)
     std::fprintf(stderr, "tbm study: warning: calibrated material '%s' was not found; not used.\n", name.c_str());
   const ResolutionMaterial reference_material = material_for(o.reference_radius);
   if (!reference_material.note.empty())
     std::fprintf(stderr, "tbm study: warning: %s\n", reference_material.note.c_str());
 
-  std::optional<SavedRuns> saved;
-  if (!out_dir.empty()) {
-    if (!cutter.file.empty()) read_files.push_back(cutter.file);
-    saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "fidelity",
-                      study_key("fidelity", args, cutting_study_settings(o), read_files), resume};
-    // Checkpoints in a folder of their inputs' own: a study started with other flags never
-    // meets (and refuses) a cut checkpoint of these.
-    char folder[40];
-    std::snprintf(folder, sizeof folder, "checkpoints-%016llx",
-                  static_cast<unsigned long long>(models::fnv1a_64(saved->key)));
-    o.checkpoint_dir = saved->dir / folder;
-    o.resume_checkpoints = resume;
-  }
-  tbb::task_arena arena(threads_per_rank(threads));
+  const std::optional<SavedRuns> saved = fidelity_saved_runs(args, f, materials.read_files, cutter, o);
+  tbb::task_arena arena(threads_per_rank(f.threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(
       [&] {
         return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved, only));
       },
-      json);
+      f.json);
   if (!o.checkpoint_dir.empty()) {
     std::error_code ignored;
     std::filesystem::remove(o.checkpoint_dir, ignored);  // the folder, once its cuts are done (empty)
@@ -621,27 +704,16 @@ int run_fidelity(const std::vector<std::string>& args) {
   if (!made) return kExitOk;
   const FidelityTable& table = *made;
 
+  const LinearCuttingOptions& ref = o.reference;
   const BlockMargins ref_margins = effective_margins(ref, cutter.value);
   std::ostringstream title;
   title << "Fidelity of the linear cutting test: S " << sp[0] << " mm, p " << sp[1] << " mm, reference preset "
         << preset.name << " (" << o.reference_radius * 1e3 << " mm spheres, " << ref.speed << " m/s, steady "
         << ref.margins.steady_length * 1e3 << " mm, side " << ref_margins.side * 1e3 << " / below "
-        << ref_margins.below * 1e3 << " mm), " << (single_pass ? "unrelieved pass" : "relieved pass") << ", " << threads
-        << " thread(s)";
-  nlohmann::ordered_json j = table_json(table);
-  j["study"] = "fidelity";
-  j["spacing_mm"] = sp[0];
-  j["penetration_mm"] = sp[1];
-  j["preset"] = preset.name;
-  j["reference_radius_mm"] = o.reference_radius * 1e3;
-  j["reference_speed_m_s"] = ref.speed;
-  j["reference_steady_mm"] = ref.margins.steady_length * 1e3;
-  j["reference_side_margin_mm"] = ref_margins.side * 1e3;
-  j["reference_below_margin_mm"] = ref_margins.below * 1e3;
-  j["pass"] = single_pass ? 1 : 2;
-  j["threads"] = threads;
-  j["cutter"] = cutter_json(cutter);
-  return finish_study(out_dir, "fidelity", table, j, title.str(), json);
+        << ref_margins.below * 1e3 << " mm), " << (f.single_pass ? "unrelieved pass" : "relieved pass") << ", "
+        << f.threads << " thread(s)";
+  const nlohmann::ordered_json j = fidelity_json(table, f, sp, preset, o, ref_margins, cutter);
+  return finish_study(f.out_dir, "fidelity", table, j, title.str(), f.json);
 }
 
 int run_lab_study(const std::vector<std::string>& args) {
