@@ -76,14 +76,6 @@ std::array<LawStartFlag, 3> law_start_flags(CalibrateFlags& f) {
             &f.bond_moment_factor, &models::DemMaterial::bond_moment_factor, 1.0}}};
 }
 
-/// "a, b or c": the laws the calibration knows.
-std::string calibratable_law_list() {
-  const auto laws = calibratable_laws();
-  std::string text;
-  for (std::size_t i = 0; i < laws.size(); ++i) text += (i == 0 ? "" : i + 1 == laws.size() ? " or " : ", ") + laws[i];
-  return text;
-}
-
 /// The help of a law start flag, from the registry: which laws take it, in what range,
 /// and which fit it.
 std::string law_start_help(const LawStartFlag& start) {
@@ -152,7 +144,7 @@ po::options_description calibrate_options(CalibrateFlags& f) {
   options.add_options()
       ("rock", po::value(&f.rock)->default_value(f.rock), "rock file or preset name: the targets")
       ("preset", po::value(&f.preset)->default_value(f.preset), "resolution: coarse (4 mm spheres), paper (2.7 mm) or fine (2 mm)")
-      ("law", po::value(&f.law)->default_value(f.law), ("bond law to calibrate: " + calibratable_law_list()).c_str())
+      ("law", po::value(&f.law)->default_value(f.law), ("bond law to calibrate: " + dem::joined_with_or(calibratable_laws())).c_str())
       ("start", po::value(&f.start)->default_value(f.start), "start material (file or preset name)")
       ("out", po::value(&f.out), "write the calibrated material file here (atomically)")
       ("name", po::value(&f.name), "material name (default <rock>-<preset>)")

@@ -35,14 +35,14 @@ Registered& registered() {
   return r;
 }
 
-std::string joined_or(const std::vector<std::string>& names) {
+}  // namespace
+
+std::string joined_with_or(const std::vector<std::string>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i)
     text += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
   return text;
 }
-
-}  // namespace
 
 void LawParameterSpec::check(const std::string& prefix, double value) const {
   if (positive)
@@ -88,7 +88,7 @@ std::string laws_with_parameter(const std::string& key) {
   std::vector<std::string> names;
   for (const auto* law : contact_laws())
     if (law->parameter(key)) names.push_back(law->name);
-  return joined_or(names);
+  return joined_with_or(names);
 }
 
 void register_contact_law(LawDescriptor law) {

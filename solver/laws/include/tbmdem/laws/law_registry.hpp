@@ -65,7 +65,9 @@ const LawDescriptor& contact_law(const std::string& name);
 void register_contact_law(LawDescriptor law);
 /// Registered names, in registry order.
 std::vector<std::string> contact_law_names();
-/// "a", "a or b", "a, b or c": the laws whose table has `key`.
+/// "a", "a or b", "a, b or c".
+std::string joined_with_or(const std::vector<std::string>& names);
+/// The laws whose table has `key`, joined_with_or.
 std::string laws_with_parameter(const std::string& key);
 
 /// Builds a registered law; throws InputError for an unknown name or a missing,
