@@ -40,6 +40,7 @@ tbmdem_solver_library(tbmdem_engine engine ROOMS engine
     engine/src/simulation.cpp
     engine/src/simulation_checkpoint.cpp
     engine/src/cpu_time.cpp
+    engine/src/run_identity.cpp
   LINKS tbmdem::models TBB::tbb Eigen3::Eigen)
 
 tbmdem_solver_library(tbmdem_laws laws ROOMS laws
@@ -72,6 +73,7 @@ tbmdem_solver_library(tbmdem_solver solver ROOMS tools scenes io
     scenes/src/lab_properties.cpp
     scenes/src/cutting_block.cpp
     scenes/src/linear_cutting.cpp
+    scenes/src/linear_cutting_identity.cpp
     scenes/src/disc_indentation.cpp
     scenes/src/cutting_presets.cpp
     scenes/src/cutting_speed.cpp

@@ -24,8 +24,8 @@
 #include "command_line.hpp"
 #include "job_ranks.hpp"
 #include "model_inputs.hpp"
-#include "tbmdem/design/cutting_scene_json.hpp"
 #include "tbmdem/design/objective.hpp"
+#include "tbmdem/design/run_identity_json.hpp"
 #include "tbmdem/distributed/case_distribution.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
@@ -33,6 +33,7 @@
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
 #include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/linear_cutting_identity.hpp"
 #include "tbmdem/scenes/material.hpp"
 #include "tbmdem/studies/cutting_fidelity_study.hpp"
 #include "tbmdem/studies/lab_fidelity_study.hpp"
@@ -405,7 +406,7 @@ nlohmann::ordered_json cutting_study_settings(const CuttingFidelityOptions& o) {
   nlohmann::ordered_json j;
   j["spacing_m"] = o.reference.spacing;
   j["penetration_m"] = o.reference.penetration;
-  j["reference"] = design::cutting_scene_json(o.reference);
+  j["reference"] = design::run_identity_json(dem::linear_cutting_options_identity(o.reference));
   j["reference_radius_m"] = o.reference_radius;
   j["radii_m"] = o.radii;
   j["safety_factors"] = o.safety_factors;

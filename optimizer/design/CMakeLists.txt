@@ -10,7 +10,7 @@ endif()
 add_library(tbmdem_design
   src/fidelity.cpp
   src/objective.cpp
-  src/cutting_scene_json.cpp
+  src/run_identity_json.cpp
   src/evaluation_cache.cpp
   src/evaluation_batch.cpp
   src/design_search.cpp

@@ -10,8 +10,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "common/small_cutting_scene.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
@@ -243,5 +246,102 @@ TEST(LinearCutting, CheckpointOfAnotherSceneIsRefused) {
     std::filesystem::remove(file);
     const std::string what = e.what();
     EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("cut.penetration_m = 0.0040000000000000001 in the checkpoint"), std::string::npos) << what;
   }
+}
+
+namespace {
+/// Writes the checkpoint of a short single-pass cut of `m` to `file` (stopped at step 200).
+LinearCuttingOptions checkpointed_cut(const LabMaterial& m, const std::filesystem::path& file) {
+  LinearCuttingOptions k = scene(0.004);
+  k.second_pass = false;
+  std::filesystem::remove(file);
+  k.checkpoint.file = file;
+  k.checkpoint.resume = true;
+  k.checkpoint.stop_after_step = 200;
+  EXPECT_TRUE(cut(m, k).interrupted);
+  return k;
+}
+
+/// The refusal of resuming `k` with `m`, or "" when it resumed.
+std::string refusal(const LabMaterial& m, LinearCuttingOptions k) {
+  try {
+    cut(m, k);
+  } catch (const tbmdem::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// A checkpoint made with another rock is refused, naming the micro-parameter that
+// differs: only the bond strength or only the friction changed is another cut.
+TEST(LinearCutting, CheckpointOfAnotherMaterialIsRefusedByName) {
+  const auto file = std::filesystem::temp_directory_path() / ("tbmdem_cut_rock_" + std::to_string(::getpid()) + ".chk");
+  const LinearCuttingOptions k = checkpointed_cut(rock(true), file);
+  LabMaterial weaker = rock(true);
+  weaker.law = make_elastic_brittle_law({76.5e9, 0.19, 30e6, 66e6}, {76.5e9, 0.19, 0.879}, {0.05});
+  EXPECT_NE(refusal(weaker, k).find("material.tensile_strength_Pa = 33000000 in the checkpoint, 30000000 now"),
+            std::string::npos)
+      << refusal(weaker, k);
+  LabMaterial smoother = rock(true);
+  smoother.law = make_elastic_brittle_law({76.5e9, 0.19, 33e6, 66e6}, {76.5e9, 0.19, 0.5}, {0.05});
+  EXPECT_NE(refusal(smoother, k).find("material.friction = 0.879"), std::string::npos) << refusal(smoother, k);
+  // Another disc (its tip only) and another option (the cutter's friction only).
+  auto blunter = small_cutter();
+  blunter.tip_width *= 1.1;
+  try {
+    tbb::task_arena arena(2);
+    run_linear_cutting_test(rock(true), blunter, k, &arena);
+    ADD_FAILURE() << "a checkpoint of another disc was resumed";
+  } catch (const tbmdem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cutter.tip_width_mm"), std::string::npos) << e.what();
+  }
+  LinearCuttingOptions other = k;
+  other.cutter_friction = 0.2;
+  EXPECT_NE(refusal(rock(true), other).find("cut.cutter_friction = 0.29999999999999999 in the checkpoint"),
+            std::string::npos)
+      << refusal(rock(true), other);
+  std::filesystem::remove(file);
+}
+
+// Every byte of a cut's checkpoint is covered: a flipped bit anywhere (the force
+// history and the cut's state at its end included), a byte appended or one cut off is
+// refused with a sentence, and the intact file still resumes.
+TEST(LinearCutting, DamagedCheckpointIsRefusedWhereverTheDamageIs) {
+  const auto file = std::filesystem::temp_directory_path() / ("tbmdem_cut_bits_" + std::to_string(::getpid()) + ".chk");
+  const LinearCuttingOptions k = checkpointed_cut(rock(true), file);
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_GT(bytes.size(), 4000u);
+  const auto write = [&](const std::string& b) {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(b.data(), std::streamsize(b.size()));
+  };
+  // The last 2,000 bytes (the cut's own state and history) in steps, and the very last byte.
+  std::vector<std::size_t> positions;
+  for (std::size_t back : {2000u, 1500u, 1000u, 500u, 9u}) positions.push_back(bytes.size() - back);
+  positions.push_back(bytes.size() - 1);
+  positions.push_back(20);                                                                   // the header
+  for (std::size_t quarter : {1u, 2u, 3u}) positions.push_back(bytes.size() * quarter / 4);  // the engine's state
+  for (std::size_t at : positions) {
+    std::string damaged = bytes;
+    damaged[at] = char(damaged[at] ^ 0x10);
+    write(damaged);
+    const std::string why = refusal(rock(true), k);
+    EXPECT_NE(why.find("cannot be resumed"), std::string::npos)
+        << "byte " << at << " of " << bytes.size() << ": " << why;
+  }
+  write(bytes + std::string(140, 'x'));
+  EXPECT_NE(refusal(rock(true), k).find("goes on beyond"), std::string::npos) << refusal(rock(true), k);
+  write(bytes.substr(0, bytes.size() - 1));
+  EXPECT_NE(refusal(rock(true), k).find("truncated"), std::string::npos) << refusal(rock(true), k);
+  write(bytes);
+  LinearCuttingOptions rest = k;
+  rest.checkpoint.stop_after_step = 0;
+  EXPECT_EQ(refusal(rock(true), rest), "");
+  std::filesystem::remove(file);
 }

@@ -5,7 +5,7 @@
 // budget, bond counts and boundary loads — whatever the step it was saved at and
 // the thread count it resumes on. And every file that is not such a checkpoint is
 // refused with one sentence, leaving the Simulation as it was.
-#include "checkpoint.hpp"
+#include "tbmdem/engine/checkpoint.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -34,26 +34,31 @@ struct TensionCutoffBond {
     law_rows::bond_stiffness_ratio().check(prefix, stiffness_ratio);
     law_rows::bond_tensile_strength().check(prefix, tensile_strength);
   }
+  void describe(RunIdentity& id) const {
+    id.add("youngs_modulus_Pa", youngs_modulus);
+    id.add("stiffness_ratio", stiffness_ratio);
+    id.add("tensile_strength_Pa", tensile_strength);
+  }
   std::uint8_t failure(double normal_force, double, double area) const {
     return normal_force >= tensile_strength * area ? std::uint8_t(BreakMode::Tension) : std::uint8_t(0);
   }
 };
 
 LawDescriptor tension_cutoff_law() {
-  return {"tension-cutoff",
-          "a bond that breaks in tension only (a test law)",
-          true,
-          {law_rows::bond_youngs_modulus(), law_rows::bond_stiffness_ratio(), law_rows::bond_tensile_strength(),
-           law_rows::contact_youngs_modulus(), law_rows::contact_stiffness_ratio(), law_rows::contact_friction(),
-           law_rows::damping_ratio()},
-          [](const LawParameters& p) {
-            const TensionCutoffBond bond{p.at("youngs_modulus_Pa"), p.at("stiffness_ratio"),
-                                         p.at("tensile_strength_Pa")};
-            const CoulombContact contact{p.at("contact_youngs_modulus_Pa"), p.at("contact_stiffness_ratio"),
-                                         p.at("friction")};
-            return make_validated_law("tension-cutoff", ContactKernel<TensionCutoffBond>{
-                                                            bond, contact, NormalViscousDamping{p.at("damping_ratio")}});
-          }};
+  return {
+      "tension-cutoff",
+      "a bond that breaks in tension only (a test law)",
+      true,
+      {law_rows::bond_youngs_modulus(), law_rows::bond_stiffness_ratio(), law_rows::bond_tensile_strength(),
+       law_rows::contact_youngs_modulus(), law_rows::contact_stiffness_ratio(), law_rows::contact_friction(),
+       law_rows::damping_ratio()},
+      [](const LawParameters& p) {
+        const TensionCutoffBond bond{p.at("youngs_modulus_Pa"), p.at("stiffness_ratio"), p.at("tensile_strength_Pa")};
+        const CoulombContact contact{p.at("contact_youngs_modulus_Pa"), p.at("contact_stiffness_ratio"),
+                                     p.at("friction")};
+        return make_validated_law("tension-cutoff", ContactKernel<TensionCutoffBond>{
+                                                        bond, contact, NormalViscousDamping{p.at("damping_ratio")}});
+      }};
 }
 
 /// Registers the law once for every test of this suite (the registry lives as long as the process).
@@ -111,8 +116,9 @@ TEST(RegisteredLaw, ItsTableRefusesMissingUnknownAndOutOfRangeParameters) {
             "contact law tension-cutoff has no parameter shear_strength_Pa (value 2e+07).");
   LawParameters out_of_range = parameters();
   out_of_range["stiffness_ratio"] = 1.5;
-  EXPECT_NE(refusal([&] { make_contact_law("tension-cutoff", out_of_range); }).find("tension-cutoff.bond.stiffness_ratio"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal([&] { make_contact_law("tension-cutoff", out_of_range); }).find("tension-cutoff.bond.stiffness_ratio"),
+      std::string::npos);
   EXPECT_NE(refusal([] { register_contact_law(tension_cutoff_law()); }).find("registered already"), std::string::npos);
 }
 

@@ -103,7 +103,7 @@ TEST(FidelityStudy, CheckpointOfAnotherFormatIsRunAgainNotResumed) {
     run_linear_cutting_test(tbmdem::test::small_scene_rock(), tbmdem::test::small_cutter(), cut, &arena);
     ADD_FAILURE() << "a checkpoint of format 2 was resumed";
   } catch (const tbmdem::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("has format version 2: this program reads version"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("has format version 2 but this build reads version"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("delete it to start the cut again"), std::string::npos) << e.what();
   }

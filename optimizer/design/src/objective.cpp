@@ -3,12 +3,13 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "tbmdem/design/cutting_scene_json.hpp"
+#include "tbmdem/design/run_identity_json.hpp"
 #include "tbmdem/models/cutting_geometry.hpp"
 #include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/specific_energy.hpp"
 #include "tbmdem/models/validation.hpp"
 #include "tbmdem/scenes/cutting_presets.hpp"
+#include "tbmdem/scenes/linear_cutting_identity.hpp"
 #include "tbmdem/scenes/material.hpp"
 
 namespace tbmdem::design {
@@ -17,13 +18,9 @@ namespace {
 
 /// Bumped whenever a change to the cutting test or to this file could change a
 /// result that the version number does not already separate.
-constexpr const char* kEvaluationSchema = "lct-1";
+constexpr const char* kEvaluationSchema = "lct-2";
 
-std::string hash_key(const std::string& text) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(models::fnv1a_64(text)));
-  return buffer;
-}
+std::string hash_key(const std::string& text) { return models::fnv1a_hex(text); }
 
 template <class T, class Fields>
 nlohmann::ordered_json fields_json(const T& object, const Fields& fields) {
@@ -92,13 +89,12 @@ CanonicalCase Objective::canonical(const DesignCase& at) const {
   j["fidelity"] = fidelity_.key();
   j["spacing_m"] = at.spacing;
   j["penetration_m"] = at.penetration;
-  j["cutter"] = fields_json(inputs_.cutter, models::disc_cutter_fields());
   if (fidelity_.is_dem()) {
-    nlohmann::ordered_json m = fields_json(inputs_.material, models::dem_material_fields());
-    m["law"] = inputs_.material.law;
-    j["material"] = m;
-    j["scene"] = cutting_scene_json(cutting_options(at));
+    // The cut's identity: every option, the disc's shape and every micro-parameter of
+    // the rock at the preset's radius, as the checkpoint of the same cut holds them.
+    j["cut"] = run_identity_json(dem::linear_cutting_identity(material_, inputs_.cutter, cutting_options(at)));
   } else {
+    j["cutter"] = fields_json(inputs_.cutter, models::disc_cutter_fields());
     j["rock"] = fields_json(inputs_.rock, models::rock_fields());
     j["csm"] = {{"psi", inputs_.csm.psi},
                 {"beta_rule", std::string(models::resultant_angle_rule_key(inputs_.csm.beta_rule))},

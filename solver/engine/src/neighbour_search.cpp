@@ -122,6 +122,35 @@ void CellGrid::build(const double* px, const double* py, const double* pz, std::
   for (std::size_t k = 0; k < n; ++k) order_[fill[cell_[k]]++] = std::uint32_t(k);
 }
 
+namespace {
+
+/// Merges particle i's sorted candidates with its old pairs [b, b_end) of `pairs`: old
+/// state is kept; old bonded pairs that are no longer candidates stay; old unbonded ones
+/// beyond the cutoff (not touching, so carrying no state) go. emit(j, old_index or -1).
+template <class Emit>
+void merge_with_old_pairs(const ParticleArrays& p, const PairList& pairs, std::uint32_t i, std::size_t b,
+                          std::size_t b_end, const std::vector<std::uint32_t>& cand, Emit&& emit) {
+  const std::uint8_t removed = std::uint8_t(Motion::Removed);
+  std::size_t a = 0;
+  while (a < cand.size() || b < b_end) {
+    if (b < b_end && (a == cand.size() || pairs.j[b] < cand[a])) {
+      // Old bonded pairs stay however far apart, unless a sphere was removed.
+      if (pairs.bonded[b] && p.motion[i] != removed && p.motion[pairs.j[b]] != removed)
+        emit(pairs.j[b], std::int64_t(b));
+      ++b;
+    } else if (b < b_end && pairs.j[b] == cand[a]) {
+      emit(cand[a], std::int64_t(b));
+      ++a;
+      ++b;
+    } else {
+      emit(cand[a], std::int64_t(-1));
+      ++a;
+    }
+  }
+}
+
+}  // namespace
+
 std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pairs, double skin) {
   const std::size_t n = p.size();
   const double r_max = n ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
@@ -146,27 +175,8 @@ std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pa
     });
     std::sort(out.begin(), out.end());
   };
-  // Merges candidates with i's old pairs: old state is kept; old bonded pairs that
-  // are no longer candidates stay; old unbonded ones beyond the cutoff (not
-  // touching, so carrying no state) go. emit(j, old_index or -1).
   auto merge = [&](std::uint32_t i, const std::vector<std::uint32_t>& cand, auto&& emit) {
-    std::size_t a = 0, b = old_start[i];
-    const std::size_t b_end = old_start[i + 1];
-    while (a < cand.size() || b < b_end) {
-      if (b < b_end && (a == cand.size() || pairs.j[b] < cand[a])) {
-        // Old bonded pairs stay however far apart, unless a sphere was removed.
-        if (pairs.bonded[b] && p.motion[i] != removed && p.motion[pairs.j[b]] != removed)
-          emit(pairs.j[b], std::int64_t(b));
-        ++b;
-      } else if (b < b_end && pairs.j[b] == cand[a]) {
-        emit(cand[a], std::int64_t(b));
-        ++a;
-        ++b;
-      } else {
-        emit(cand[a], std::int64_t(-1));
-        ++a;
-      }
-    }
+    merge_with_old_pairs(p, pairs, i, old_start[i], old_start[i + 1], cand, emit);
   };
 
   std::size_t bonds_dropped = 0;  // bonds of removed spheres leave with them

@@ -419,6 +419,48 @@ PassSums Simulation::boundary_forces(const StepContext& context, double& boundar
   return total;
 }
 
+namespace {
+
+/// Bond moments of `count` spheres (from slot row `slot`, K slots a sphere, `used` of
+/// them summed): +M on i, −M on j, in slot order, added to their torques.
+[[gnu::always_inline]] inline void add_bond_moments(const std::uint32_t* __restrict slot, std::uint32_t K,
+                                                    std::uint32_t used, const double* __restrict MX,
+                                                    const double* __restrict MY, const double* __restrict MZ,
+                                                    std::size_t count, double* __restrict ptx, double* __restrict pty,
+                                                    double* __restrict ptz) {
+#pragma omp simd
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t* s = slot + i * K;
+    double mx = 0.0, my = 0.0, mz = 0.0;
+    for (std::uint32_t k = 0; k < used; ++k) {
+      const std::uint32_t e = s[k];
+      const std::uint32_t q = e >> 1;
+      const double sign = 1.0 - 2.0 * double(e & 1u);
+      mx += sign * MX[q];
+      my += sign * MY[q];
+      mz += sign * MZ[q];
+    }
+    ptx[i] += mx;
+    pty[i] += my;
+    ptz[i] += mz;
+  }
+}
+
+/// Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
+void add_boundary_loads(const BoundaryPairList& bp, ParticleArrays& p) {
+  for (std::size_t q = 0; q < bp.size(); ++q) {
+    const std::uint32_t i = bp.particle[q];
+    p.fx[i] += bp.fx[q];
+    p.fy[i] += bp.fy[q];
+    p.fz[i] += bp.fz[q];
+    p.tx[i] += bp.tx[q];
+    p.ty[i] += bp.ty[q];
+    p.tz[i] += bp.tz[q];
+  }
+}
+
+}  // namespace
+
 void Simulation::gather() {
   auto& p = particles_;
   const std::size_t n = p.size();
@@ -478,24 +520,7 @@ void Simulation::gather() {
         pty[i] = r * sy;
         ptz[i] = r * sz;
       }
-      if (!moments) continue;
-        // Bond moments: +M on i, −M on j, summed in the same slot order.
-#pragma omp simd
-      for (std::size_t i = g; i < g_end; ++i) {
-        const std::uint32_t* s = slot + i * K;
-        double mx = 0.0, my = 0.0, mz = 0.0;
-        for (std::uint32_t k = 0; k < used; ++k) {
-          const std::uint32_t e = s[k];
-          const std::uint32_t q = e >> 1;
-          const double sign = 1.0 - 2.0 * double(e & 1u);
-          mx += sign * MX[q];
-          my += sign * MY[q];
-          mz += sign * MZ[q];
-        }
-        ptx[i] += mx;
-        pty[i] += my;
-        ptz[i] += mz;
-      }
+      if (moments) add_bond_moments(slot + g * K, K, used, MX, MY, MZ, g_end - g, ptx + g, pty + g, ptz + g);
     }
   };
   if (!skip) {
@@ -506,17 +531,7 @@ void Simulation::gather() {
     for_chunks(awake_particle_chunks_, kParticleChunksPerTask,
                [&](std::size_t c) { gather_range(c * kSleepChunk, std::min(n, (c + 1) * kSleepChunk)); });
   }
-  // Boundary contributions, in pair order (few pairs; serial keeps the sum order fixed).
-  const auto& bp = boundary_pairs_;
-  for (std::size_t q = 0; q < bp.size(); ++q) {
-    const std::uint32_t i = bp.particle[q];
-    p.fx[i] += bp.fx[q];
-    p.fy[i] += bp.fy[q];
-    p.fz[i] += bp.fz[q];
-    p.tx[i] += bp.tx[q];
-    p.ty[i] += bp.ty[q];
-    p.tz[i] += bp.tz[q];
-  }
+  add_boundary_loads(boundary_pairs_, p);
 }
 
 void Simulation::breakage(const StepContext& context) {

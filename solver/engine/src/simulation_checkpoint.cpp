@@ -14,8 +14,10 @@
 #include <utility>
 #include <vector>
 
-#include "checkpoint.hpp"
+#include "tbmdem/engine/checkpoint.hpp"
+#include "tbmdem/engine/checkpoint_fields.hpp"
 #include "tbmdem/engine/neighbour_search.hpp"
+#include "tbmdem/engine/run_identity.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/fnv1a.hpp"
 #include "tbmdem/models/validation.hpp"
@@ -56,101 +58,6 @@ T get(const std::string& in, std::size_t at) {
   return v;
 }
 
-[[noreturn]] void refuse_malformed(const std::string& what) {
-  throw InputError("the checkpoint " + what + ": it was not written by tbmdem's checkpoint writer.");
-}
-
-/// Appends fields to a string (save_state).
-class Writer {
- public:
-  explicit Writer(std::string& out) : out_(out) {}
-  template <Raw T>
-  void operator()(const T& v) {
-    append(&v, sizeof v);
-  }
-  void operator()(const Eigen::Vector3d& v) { append(v.data(), 3 * sizeof(double)); }
-  /// The first n elements of v.
-  template <Raw T>
-  void array(const std::vector<T>& v, std::size_t n) {
-    if (v.size() < n) throw std::logic_error("checkpoint writer: an array is shorter than its count");
-    append(v.data(), n * sizeof(T));
-  }
-  /// The length of a variable-length list (min_bytes: what one element takes at least).
-  void count(const std::size_t& n, std::size_t /*min_bytes*/) { (*this)(std::uint64_t(n)); }
-  template <class V>
-  void resize(const V&, std::size_t) {}
-  /// A variable-length array: its length, then its elements.
-  template <Raw T>
-  void list(const std::vector<T>& v) {
-    count(v.size(), sizeof(T));
-    array(v, v.size());
-  }
-  /// Only restoring runs `apply` (to put back state that lives behind setters).
-  template <class F>
-  void restored(F&&) {}
-
- private:
-  void append(const void* data, std::size_t bytes) { out_.append(static_cast<const char*>(data), bytes); }
-  std::string& out_;
-};
-
-/// Reads fields from a payload in memory (restore_state); every read is bounds-checked.
-class Reader {
- public:
-  Reader(const char* data, std::size_t bytes) : data_(data), size_(bytes) {}
-  template <Raw T>
-  void operator()(T& v) {
-    take(&v, sizeof v);
-  }
-  void operator()(bool& v) {
-    std::uint8_t b = 0;
-    take(&b, 1);
-    if (b > 1) refuse_malformed("holds a flag of value " + std::to_string(b) + " (not 0 or 1)");
-    v = b != 0;
-  }
-  void operator()(Eigen::Vector3d& v) { take(v.data(), 3 * sizeof(double)); }
-  template <Raw T>
-  void array(std::vector<T>& v, std::size_t n) {
-    if (v.size() < n) throw std::logic_error("checkpoint reader: an array is shorter than its count");
-    take(v.data(), n * sizeof(T));
-  }
-  void count(std::size_t& n, std::size_t min_bytes) {
-    std::uint64_t c = 0;
-    take(&c, sizeof c);
-    if (c > (size_ - at_) / min_bytes)
-      refuse_malformed("announces a list of " + std::to_string(c) + " entries that its remaining " +
-                       std::to_string(size_ - at_) + " bytes cannot hold");
-    n = std::size_t(c);
-  }
-  template <class V>
-  void resize(V& v, std::size_t n) {
-    v.resize(n);
-  }
-  template <Raw T>
-  void list(std::vector<T>& v) {
-    std::size_t n = 0;
-    count(n, sizeof(T));
-    v.resize(n);
-    array(v, n);
-  }
-  template <class F>
-  void restored(F&& apply) {
-    apply();
-  }
-  void finish() const {
-    if (at_ != size_) refuse_malformed("payload has " + std::to_string(size_ - at_) + " bytes beyond its last field");
-  }
-
- private:
-  void take(void* out, std::size_t bytes) {
-    if (bytes > size_ - at_) refuse_malformed("payload ends inside a field");
-    if (bytes > 0) std::memcpy(out, data_ + at_, bytes);
-    at_ += bytes;
-  }
-  const char* data_;
-  std::size_t size_, at_ = 0;
-};
-
 /// Reads until `bytes` holds `total` bytes or the stream ends (in chunks, so a
 /// damaged length never allocates more than the stream holds). False at the end.
 bool fill(std::istream& in, std::string& bytes, std::size_t total) {
@@ -182,6 +89,21 @@ std::string quoted(std::string_view tag) {
   }
   if (tag.size() > 64) s += "...";
   return s + "\"";
+}
+
+/// Refuses a checkpoint of other inputs: when both tags are run identities (run_identity.hpp),
+/// by the first row that differs; otherwise by the tags themselves.
+[[noreturn]] void refuse_other_tag(std::string_view saved, std::string_view own) {
+  std::string difference;
+  try {
+    const RunIdentity then = RunIdentity::parse(saved), now = RunIdentity::parse(own);
+    if (!then.rows().empty() && !now.rows().empty())
+      difference = then.first_difference(now, "in the checkpoint", "now");
+  } catch (const std::invalid_argument&) {  // opaque tags: named as they are
+  }
+  if (!difference.empty()) throw InputError("it was written for other inputs (" + difference + ").");
+  throw InputError("the checkpoint's scene tag is " + quoted(saved) + " but this scene's is " + quoted(own) +
+                   ": it was written for other inputs.");
 }
 
 std::string plural(std::uint64_t n, const char* one, const char* many) {
@@ -385,7 +307,7 @@ struct SimulationCheckpoint {
     ar(st.seconds.integrate);
   }
 
-  static std::string serialize(const Simulation& s, std::string_view tag) {
+  static std::string serialize(const Simulation& s, std::string_view tag, std::string_view scene_state) {
     if (tag.size() > kMaxTagBytes)
       throw InputError("the scene tag is " + std::to_string(tag.size()) + " bytes long: it must be at most " +
                        std::to_string(kMaxTagBytes) + ".");
@@ -401,10 +323,12 @@ struct SimulationCheckpoint {
     put(out, std::uint64_t(s.pairs_.size()));
     put(out, std::uint64_t(s.boundaries_.size()));
     const std::size_t payload_at = out.size();
-    Writer w(out);
+    CheckpointWriter w(out);
     visit_state(w, s);
     const auto payload_bytes = std::uint64_t(out.size() - payload_at);
     std::memcpy(out.data() + kPayloadBytesAt, &payload_bytes, sizeof payload_bytes);
+    put(out, std::uint64_t(scene_state.size()));
+    out.append(scene_state);
     put(out, fnv1a(out.data(), out.size()));
     return out;
   }
@@ -507,7 +431,7 @@ struct SimulationCheckpoint {
     }
   }
 
-  static void restore(Simulation& s, std::istream& in, std::string_view tag) {
+  static std::string restore(Simulation& s, std::istream& in, std::string_view tag) {
     // 1. The header and the checksum, before anything of `s` changes.
     std::string bytes;
     if (!fill(in, bytes, sizeof kMagic) || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
@@ -534,14 +458,27 @@ struct SimulationCheckpoint {
     if (payload_bytes > std::numeric_limits<std::size_t>::max() / 2)
       throw InputError("the checkpoint announces a payload of " + std::to_string(payload_bytes) +
                        " bytes: the file is damaged.");
-    const std::size_t total = payload_at + std::size_t(payload_bytes) + 8;
+    const std::size_t scene_at = payload_at + std::size_t(payload_bytes) + 8;
+    if (!fill(in, bytes, scene_at))
+      throw InputError("the checkpoint is truncated: it holds " + std::to_string(bytes.size()) + " of the " +
+                       std::to_string(scene_at) + " bytes its header announces.");
+    const auto scene_bytes = get<std::uint64_t>(bytes, scene_at - 8);
+    if (scene_bytes > std::numeric_limits<std::size_t>::max() / 4)
+      throw InputError("the checkpoint announces a scene state of " + std::to_string(scene_bytes) +
+                       " bytes: the file is damaged.");
+    const std::size_t total = scene_at + std::size_t(scene_bytes) + 8;
     if (!fill(in, bytes, total))
       throw InputError("the checkpoint is truncated: it holds " + std::to_string(bytes.size()) + " of the " +
                        std::to_string(total) + " bytes its header announces.");
     if (get<std::uint64_t>(bytes, total - 8) != fnv1a(bytes.data(), total - 8))
       throw InputError("the checkpoint's checksum does not match its contents: the file is damaged.");
+    if (in.peek() != std::char_traits<char>::eof())
+      throw InputError("the checkpoint goes on beyond the " + std::to_string(total) +
+                       " bytes its header announces and its checksum covers: the file is damaged.");
 
-    // 2. Is it this scene's?
+    // 2. Is it this scene's? Its inputs first (the most telling refusal), then its counts.
+    const std::string_view saved_tag(bytes.data() + kTagAt, tag_bytes);
+    if (saved_tag != tag) refuse_other_tag(saved_tag, tag);
     const auto spheres = get<std::uint64_t>(bytes, counts_at);
     const auto pairs = get<std::uint64_t>(bytes, counts_at + 8);
     const auto boundaries = get<std::uint64_t>(bytes, counts_at + 16);
@@ -552,18 +489,14 @@ struct SimulationCheckpoint {
       throw InputError("the checkpoint holds " + plural(boundaries, "boundary", "boundaries") +
                        " but the simulation has " + std::to_string(s.boundaries_.size()) +
                        ": it belongs to another scene.");
-    const std::string_view saved_tag(bytes.data() + kTagAt, tag_bytes);
-    if (saved_tag != tag)
-      throw InputError("the checkpoint's scene tag is " + quoted(saved_tag) + " but this scene's is " + quoted(tag) +
-                       ": it was written for other inputs.");
 
     // 3. The payload, straight into `s`; any refusal puts `s` back as it was.
     const Identity before = identity(s);
     std::string backup;
-    Writer w(backup);
+    CheckpointWriter w(backup);
     visit_state(w, std::as_const(s));
     try {
-      Reader r(bytes.data() + payload_at, std::size_t(payload_bytes));
+      CheckpointReader r(bytes.data() + payload_at, std::size_t(payload_bytes));
       visit_state(r, s);
       r.finish();
       check_structure(s, pairs);
@@ -571,33 +504,35 @@ struct SimulationCheckpoint {
       check_identity(s, before);
       derive(s);
     } catch (...) {
-      Reader r(backup.data(), backup.size());
+      CheckpointReader r(backup.data(), backup.size());
       visit_state(r, s);
       derive(s);
       throw;
     }
+    return bytes.substr(scene_at, std::size_t(scene_bytes));
   }
 };
 
-void Simulation::save_state(std::ostream& out, std::string_view scene_tag) const {
-  const std::string bytes = SimulationCheckpoint::serialize(*this, scene_tag);
+void Simulation::save_state(std::ostream& out, std::string_view scene_tag, std::string_view scene_state) const {
+  const std::string bytes = SimulationCheckpoint::serialize(*this, scene_tag, scene_state);
   out.write(bytes.data(), std::streamsize(bytes.size()));
   if (!out) throw InputError("the checkpoint could not be written completely to its stream (disk full?).");
 }
 
-void Simulation::restore_state(std::istream& in, std::string_view scene_tag) {
-  SimulationCheckpoint::restore(*this, in, scene_tag);
+std::string Simulation::restore_state(std::istream& in, std::string_view scene_tag) {
+  return SimulationCheckpoint::restore(*this, in, scene_tag);
 }
 
-void write_checkpoint(const Simulation& simulation, const std::filesystem::path& path, std::string_view scene_tag) {
-  write_file_atomically(path, SimulationCheckpoint::serialize(simulation, scene_tag));
+void write_checkpoint(const Simulation& simulation, const std::filesystem::path& path, std::string_view scene_tag,
+                      std::string_view scene_state) {
+  write_file_atomically(path, SimulationCheckpoint::serialize(simulation, scene_tag, scene_state));
 }
 
-void read_checkpoint(Simulation& simulation, const std::filesystem::path& path, std::string_view scene_tag) {
+std::string read_checkpoint(Simulation& simulation, const std::filesystem::path& path, std::string_view scene_tag) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("the checkpoint " + path.string() + " cannot be opened: it must exist and be readable.");
   try {
-    simulation.restore_state(in, scene_tag);
+    return simulation.restore_state(in, scene_tag);
   } catch (const InputError& e) {
     throw InputError(path.string() + ": " + e.what());
   }

@@ -11,4 +11,11 @@ void CoulombContact::validate(const std::string& prefix) const {
   law_rows::rolling_friction().check(prefix, rolling_friction);
 }
 
+void CoulombContact::describe(RunIdentity& id) const {
+  id.add("contact_youngs_modulus_Pa", youngs_modulus);
+  id.add("contact_stiffness_ratio", stiffness_ratio);
+  id.add("friction", friction);
+  id.add("rolling_friction", rolling_friction);
+}
+
 }  // namespace tbmdem::dem

@@ -5,10 +5,9 @@
 
 namespace tbmdem::dem {
 
+void ElasticBrittleBond::validate(const std::string& prefix) const { law_rows::check_bond_fields(*this, prefix); }
 
-void ElasticBrittleBond::validate(const std::string& prefix) const {
-  law_rows::check_bond_fields(*this, prefix);
-}
+void ElasticBrittleBond::describe(RunIdentity& id) const { law_rows::describe_bond_fields(*this, id); }
 
 ContactLawPtr make_elastic_brittle_law(const ElasticBrittleBond& bond, const CoulombContact& contact,
                                        const NormalViscousDamping& damping) {

@@ -5,7 +5,6 @@
 
 namespace tbmdem::dem {
 
-
 namespace {
 /// tan φ_b: required, and fitted by a calibration.
 LawParameterSpec fitted_bond_friction() {
@@ -18,6 +17,11 @@ LawParameterSpec fitted_bond_friction() {
 void MohrCoulombBond::validate(const std::string& prefix) const {
   law_rows::check_bond_fields(*this, prefix);
   law_rows::bond_friction_coefficient(std::nullopt).check(prefix, friction_coefficient);
+}
+
+void MohrCoulombBond::describe(RunIdentity& id) const {
+  law_rows::describe_bond_fields(*this, id);
+  id.add("bond_friction_coefficient", friction_coefficient);
 }
 
 const LawDescriptor& mohr_coulomb_law() {

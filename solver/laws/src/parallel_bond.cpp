@@ -5,7 +5,6 @@
 
 namespace tbmdem::dem {
 
-
 namespace {
 /// tan φ_b: 0 unless given; a calibration keeps its start, which must lie in [0.05, 5].
 LawParameterSpec bond_friction_row() {
@@ -32,6 +31,13 @@ void ParallelBond::validate(const std::string& prefix) const {
   bond_friction_row().check(prefix, friction_coefficient);
   radius_factor_row().check(prefix, radius_factor);
   moment_factor_row().check(prefix, moment_factor);
+}
+
+void ParallelBond::describe(RunIdentity& id) const {
+  law_rows::describe_bond_fields(*this, id);
+  id.add("bond_friction_coefficient", friction_coefficient);
+  id.add("bond_radius_factor", radius_factor);
+  id.add("bond_moment_factor", moment_factor);
 }
 
 const LawDescriptor& parallel_bond_law() {

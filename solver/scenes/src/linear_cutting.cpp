@@ -10,10 +10,13 @@
 #include <sstream>
 #include <type_traits>
 
+#include "tbmdem/engine/checkpoint.hpp"
+#include "tbmdem/engine/checkpoint_fields.hpp"
 #include "tbmdem/engine/cpu_time.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/validation.hpp"
+#include "tbmdem/scenes/linear_cutting_identity.hpp"
 #include "tbmdem/tools/disc_cutter_tool.hpp"
 
 namespace tbmdem::dem {
@@ -51,46 +54,10 @@ struct CuttingState {
   std::vector<ForceSample> history;
 };
 
-constexpr char kCutCheckpointMagic[8] = {'T', 'B', 'M', 'C', 'U', 'T', 'C', 'K'};
-constexpr std::uint32_t kCutCheckpointVersion = 4;  // 2: ForceSample::spin_torque, PassResult::rolling_equivalent; 3:
-                                                    // CPU time; 4: free disc, damage outside the band
-
-template <class T>
-void put(std::string& out, const T& v) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(const std::string& in, std::size_t& at, T& v, const std::string& file) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  if (at + sizeof v > in.size()) throw InputError("cut checkpoint " + file + " is truncated: it cannot be resumed.");
-  std::memcpy(&v, in.data() + at, sizeof v);
-  at += sizeof v;
-}
-
-/// The cut's identity: every input that changes its result.
-std::string scene_tag(const LabMaterial& m, const models::DiscCutter& c, const LinearCuttingOptions& o) {
-  std::ostringstream t;
-  t.precision(17);
-  const PairStiffness k = m.law->stiffness(1.0, 1.0, true);
-  t << m.law->name() << ' ' << k.normal << ' ' << k.tangential << ' ' << m.law->damping_ratio() << ' '
-    << m.assembly.radii.mean << ' ' << m.assembly.radii.relative_spread << ' ' << m.assembly.porosity << ' '
-    << m.assembly.bond_range << ' ' << m.assembly.density << ' ' << m.local_damping << " | " << c.diameter << ' '
-    << c.tip_width << ' ' << c.tip_fillet_radius << ' ' << c.flank_half_angle << " | " << o.spacing << ' '
-    << o.penetration << ' ' << o.speed << ' ' << o.paper_block << ' ' << o.margins.steady_length << ' '
-    << o.margins.exit << ' ' << o.margins.side << ' ' << o.margins.below << ' ' << o.cutter_youngs_modulus << ' '
-    << o.cutter_friction << ' ' << o.gravity << ' ' << o.local_damping << ' ' << o.sleeping << ' ' << o.second_pass
-    << ' ' << o.sample_every << ' ' << o.seed << ' ' << o.safety_factor << " | revision " << kCuttingSceneRevision;
-  if (o.graded.enabled)
-    t << " | graded " << o.graded.fine_radius << ' ' << o.graded.penetration_diameters << ' ' << o.graded.coarse_radius
-      << ' ' << o.graded.band_depth << ' ' << o.graded.band_side << ' ' << o.graded.gradient;
-  if (o.spin == DiscSpin::Free) t << " | free spin " << o.spin_inertia << ' ' << c.bearing_rolling_resistance;
-  return t.str();
-}
-
-/// The cut state's fixed-size fields, in file order (one list for writing and reading).
+/// The cut state's fields, in file order (one list for writing and reading): the
+/// scene state a cut's checkpoint carries beside the engine's, under its checksum.
 template <class State, class Visit>
-void for_each_scalar_field(State& st, Visit&& visit) {
+void visit_cutting_state(State& st, Visit& visit) {
   visit(st.pass);
   visit(st.pass_started);
   visit(st.step0);
@@ -107,60 +74,35 @@ void for_each_scalar_field(State& st, Visit&& visit) {
   visit(st.outside0);
   visit(st.debris_cleared);
   visit(st.pass1);
+  visit.list(st.history);
 }
 
-void write_cutting_checkpoint(const std::filesystem::path& file, const std::string& tag, const Simulation& sim,
+void write_cutting_checkpoint(const std::filesystem::path& file, const RunIdentity& identity, const Simulation& sim,
                               const CuttingState& st) {
-  std::ostringstream engine(std::ios::binary);
-  sim.save_state(engine, tag);
-  const std::string e = engine.str();
-  std::string out(kCutCheckpointMagic, sizeof kCutCheckpointMagic);
-  put(out, kCutCheckpointVersion);
-  put(out, std::uint64_t(e.size()));
-  out += e;
-  for_each_scalar_field(st, [&](const auto& v) { put(out, v); });
-  put(out, std::uint64_t(st.history.size()));
-  for (const auto& h : st.history) put(out, h);
-  write_file_atomically(file, out);
+  std::string scene_state;
+  CheckpointWriter writer(scene_state);
+  visit_cutting_state(st, writer);
+  write_checkpoint(sim, file, identity.text(), scene_state);
 }
 
-void read_cutting_checkpoint(const std::filesystem::path& file, const std::string& tag, Simulation& sim,
+void read_cutting_checkpoint(const std::filesystem::path& file, const RunIdentity& identity, Simulation& sim,
                              CuttingState& st) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cut checkpoint " + file.string() + " cannot be read.");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string name = file.string();
-  if (bytes.size() < sizeof kCutCheckpointMagic || bytes.compare(0, 8, kCutCheckpointMagic, 8) != 0)
-    throw InputError("the file " + name + " is not a cut checkpoint: it cannot be resumed.");
-  std::size_t at = 8;
-  std::uint32_t version = 0;
-  get(bytes, at, version, name);
-  if (version != kCutCheckpointVersion)
-    throw InputError("cut checkpoint " + name + " has format version " + std::to_string(version) +
-                     ": this program reads version " + std::to_string(kCutCheckpointVersion) +
-                     ", so it cannot be resumed; delete it to start the cut again.");
-  std::uint64_t engine_size = 0;
-  get(bytes, at, engine_size, name);
-  if (at + engine_size > bytes.size())
-    throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
-  std::istringstream engine(bytes.substr(at, engine_size), std::ios::binary);
-  at += engine_size;
-  CuttingState s;
-  for_each_scalar_field(s, [&](auto& v) { get(bytes, at, v, name); });
-  std::uint64_t samples = 0;
-  get(bytes, at, samples, name);
-  if (samples > (bytes.size() - at) / sizeof(ForceSample))
-    throw InputError("cut checkpoint " + name + " is truncated: it cannot be resumed.");
-  s.history.resize(samples);
-  for (auto& h : s.history) get(bytes, at, h, name);
-  if (s.pass < 1 || s.pass > 2 || s.first_sample > s.history.size())
-    throw InputError("cut checkpoint " + name + " is damaged: it cannot be resumed.");
   try {
-    sim.restore_state(engine, tag);  // refuses another scene (tag, spheres) with a sentence
+    // Length and checksum over every byte, the identity and the engine's state first;
+    // then the cut's own state, which the checksum covered.
+    const std::string scene_state = read_checkpoint(sim, file, identity.text());
+    CuttingState s;
+    CheckpointReader reader(scene_state.data(), scene_state.size());
+    visit_cutting_state(s, reader);
+    reader.finish();
+    if (s.pass < 1 || s.pass > 2 || s.first_sample > s.history.size())
+      refuse_malformed("holds pass " + std::to_string(s.pass) + " from sample " + std::to_string(s.first_sample) +
+                       " of " + std::to_string(s.history.size()));
+    st = std::move(s);
   } catch (const InputError& e) {
-    throw InputError("cut checkpoint " + name + " cannot be resumed: " + e.what());
+    throw InputError("cut checkpoint " + name + " cannot be resumed (delete it to start the cut again): " + e.what());
   }
-  st = std::move(s);
 }
 }  // namespace
 
@@ -361,7 +303,7 @@ class CutRun {
         travel_(cutting_pass_travel(cutter, o, block)),
         sim_(block.spheres, material.law, cutting_simulation_options(material, cutter, o, block.geometry)),
         result_(result),
-        tag_(scene_tag(material, cutter, o)) {
+        identity_(linear_cutting_identity(material, cutter, o)) {
     result_.bonds = material.law->can_bond() ? sim_.bond_pairs_within(material.assembly.bond_range) : 0;  // sand
     result_.particles = sim_.size();
     detachment_ = std::make_unique<DetachmentCounter>(sim_);
@@ -373,7 +315,7 @@ class CutRun {
   /// Restores where a killed run stood; returns the wall and CPU time it had spent, s.
   void resume_if_asked(double& resumed_wall, double& resumed_cpu) {
     if (checkpointing() && o_.checkpoint.resume && std::filesystem::exists(o_.checkpoint.file)) {
-      read_cutting_checkpoint(o_.checkpoint.file, tag_, sim_, state_);
+      read_cutting_checkpoint(o_.checkpoint.file, identity_, sim_, state_);
       result_.resumed = true;
       resumed_wall = state_.wall;
       resumed_cpu = state_.cpu;
@@ -503,7 +445,7 @@ class CutRun {
     saved.pass_wall += seconds_since(pass_clock);
     saved.wall += seconds_since(t0);
     saved.cpu += process_cpu_seconds() - cpu0;
-    write_cutting_checkpoint(o_.checkpoint.file, tag_, sim_, saved);
+    write_cutting_checkpoint(o_.checkpoint.file, identity_, sim_, saved);
     ++result_.checkpoints_written;
   }
 
@@ -555,7 +497,7 @@ class CutRun {
   const PassTravel travel_;
   Simulation sim_;
   LinearCuttingResult& result_;
-  const std::string tag_;
+  const RunIdentity identity_;
   std::unique_ptr<DetachmentCounter> detachment_;
   DiscCutterTool* tool_ = nullptr;
   std::size_t cutter_index_ = 0;

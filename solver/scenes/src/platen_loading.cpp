@@ -18,6 +18,18 @@ void LabMaterial::validate() const {
   require_in_range("local damping", local_damping, 0.0, 1.0, true, false);
 }
 
+RunIdentity LabMaterial::identity() const {
+  validate();
+  RunIdentity id = law->identity();
+  id.add("radius_mean_m", assembly.radii.mean);
+  id.add("radius_spread", assembly.radii.relative_spread);
+  id.add("porosity", assembly.porosity);
+  id.add("bond_range", assembly.bond_range);
+  id.add("density_kg_m3", assembly.density);
+  id.add("local_damping", local_damping);
+  return id;
+}
+
 ContactLawPtr make_platen_law(const LabMaterial& material, double friction, double stiffness_multiple) {
   const PairStiffness bond = material.law->stiffness(1.0, 1.0, true);  // E_c·π for r = L = 1
   const double platen_modulus = stiffness_multiple * bond.normal / kPi;

@@ -2,7 +2,7 @@
 # CFM (fast, every build) and, in design_dem_tests, the cache and the batch layer on
 # tiny DEM cuts (seconds each, Release only).
 tbmdem_add_test_executable(design_tests
-  SOURCES design_search_test.cpp cutting_scene_json_test.cpp
+  SOURCES design_search_test.cpp
   LIBS tbmdem::design nlohmann_json::nlohmann_json)
 # The commands end to end (they run the `tbm` program): Release tree only.
 tbmdem_add_test_executable(design_command_tests

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace tbmdem::models {
@@ -24,6 +25,15 @@ inline std::uint64_t fnv1a_64(const void* data, std::size_t bytes, std::uint64_t
 
 inline std::uint64_t fnv1a_64(std::string_view text, std::uint64_t h = kFnv1aOffsetBasis) {
   return fnv1a_64(text.data(), text.size(), h);
+}
+
+/// FNV-1a of `text` as 16 lower-case hex digits: the keys and checksums files hold.
+inline std::string fnv1a_hex(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::uint64_t h = fnv1a_64(text);
+  std::string out(16, '0');
+  for (int k = 15; k >= 0; --k, h >>= 4) out[std::size_t(k)] = kHex[h & 15u];
+  return out;
 }
 
 }  // namespace tbmdem::models

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tbmdem/engine/pair_kinematics.hpp"
+#include "tbmdem/engine/run_identity.hpp"
 
 namespace tbmdem::dem {
 
@@ -30,6 +31,13 @@ struct PassSums {
   std::uint32_t breaks = 0;       ///< bonds that reached their strength this step
   std::uint32_t interacting = 0;  ///< pairs bonded or touching
 
+  /// Adds a block's sums (its counts summed in doubles, one vector width for every reduction).
+  void add(double damping, double slip, double block_breaks, double block_interacting) {
+    damping_energy += damping;
+    slip_energy += slip;
+    breaks += std::uint32_t(block_breaks);
+    interacting += std::uint32_t(block_interacting);
+  }
   PassSums& operator+=(const PassSums& o) {
     damping_energy += o.damping_energy;
     slip_energy += o.slip_energy;
@@ -48,6 +56,9 @@ class ContactLaw {
   virtual std::string name() const = 0;
   /// Throws InputError naming `prefix`.field for a parameter out of range.
   virtual void validate(const std::string& prefix) const = 0;
+  /// Every parameter that changes its forces ("law = name", then a row per parameter
+  /// under the law table's key): the law's share of a run's identity.
+  virtual RunIdentity identity() const = 0;
   /// Whether pairs under this law can carry a bond.
   virtual bool can_bond() const = 0;
   /// Whether its bonds resist relative rotation (the pairs then keep a rotation

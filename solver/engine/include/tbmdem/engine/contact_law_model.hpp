@@ -28,6 +28,12 @@ class ContactLawModel final : public ContactLaw {
 
   std::string name() const override { return name_; }
   void validate(const std::string& prefix) const override { kernel_.validate(prefix); }
+  RunIdentity identity() const override {
+    RunIdentity id;
+    id.add("law", name_);
+    kernel_.describe(id);
+    return id;
+  }
   bool can_bond() const override { return Kernel::kCanBond; }
   bool carries_moments() const override { return Kernel::kCarriesMoment; }
   PairStiffness stiffness(double r, double length, bool bonded) const override {
@@ -84,12 +90,63 @@ class ContactLawModel final : public ContactLaw {
     }
   }
 
+  /// Per-thread scratch for one block of pairs' geometry (96 KiB, stays in L2).
+  struct GeometryScratch {
+    alignas(64) double nx[kPairBlock], ny[kPairBlock], nz[kPairBlock];
+    alignas(64) double distance[kPairBlock], radius_sum[kPairBlock], contact_radius[kPairBlock];
+    alignas(64) double rvx[kPairBlock], rvy[kPairBlock], rvz[kPairBlock];
+    alignas(64) double rwx[kPairBlock], rwy[kPairBlock], rwz[kPairBlock];  // laws with moments only
+
+    /// Gathers the geometry of the n pairs (I[q], J[q]) into the scratch (indexed loads).
+    [[gnu::always_inline]] void gather(const ParticleView& pv, const std::uint32_t* __restrict I,
+                                       const std::uint32_t* __restrict J, std::size_t n) {
+#pragma omp simd
+      for (std::size_t q = 0; q < n; ++q) {
+        const PairInput in = sphere_pair_input(pv, I[q], J[q]);
+        nx[q] = in.nx;
+        ny[q] = in.ny;
+        nz[q] = in.nz;
+        distance[q] = in.distance;
+        radius_sum[q] = in.radius_sum;
+        contact_radius[q] = in.contact_radius;
+        rvx[q] = in.rvx;
+        rvy[q] = in.rvy;
+        rvz[q] = in.rvz;
+        if constexpr (Kernel::kCarriesMoment) {
+          rwx[q] = in.rwx;
+          rwy[q] = in.rwy;
+          rwz[q] = in.rwz;
+        }
+      }
+    }
+    /// Pair q's geometry as the kernel reads it (its effective mass only the constants use).
+    [[gnu::always_inline]] PairInput input(std::size_t q) const {
+      PairInput in;
+      in.nx = nx[q];
+      in.ny = ny[q];
+      in.nz = nz[q];
+      in.distance = distance[q];
+      in.radius_sum = radius_sum[q];
+      in.contact_radius = contact_radius[q];
+      in.rvx = rvx[q];
+      in.rvy = rvy[q];
+      in.rvz = rvz[q];
+      in.mass_eff = 0.0;
+      in.rwx = Kernel::kCarriesMoment ? rwx[q] : 0.0;
+      in.rwy = Kernel::kCarriesMoment ? rwy[q] : 0.0;
+      in.rwz = Kernel::kCarriesMoment ? rwz[q] : 0.0;
+      return in;
+    }
+  };
+
  private:
+  /// The force pass over pairs [begin, end), block by block. Two loops per block: the
+  /// first gathers each pair's geometry into contiguous scratch (indexed loads), the
+  /// second runs the law on contiguous data only. Splitting keeps each loop's working set
+  /// in registers, so both vectorize well.
   [[gnu::flatten]] PassSums pass(const ParticleArrays& particles, PairList& pairs, std::size_t begin, std::size_t end,
                                  double dt) const {
     const ParticleView pv(particles);
-    const std::uint32_t* __restrict I = pairs.i.data();
-    const std::uint32_t* __restrict J = pairs.j.data();
     const std::uint8_t* __restrict bonded = pairs.bonded.data();
     std::uint8_t* __restrict fresh = pairs.fresh.data();
     const double* __restrict rest = pairs.rest_length.data();
@@ -116,60 +173,20 @@ class ContactLawModel final : public ContactLaw {
     std::uint8_t* __restrict broke = pairs.broke.data();
     const Kernel kernel = kernel_;
     PassSums sums;
-
-    // Two loops per block: the first gathers each pair's geometry into contiguous
-    // scratch (indexed loads), the second runs the law on contiguous data only.
-    // Splitting keeps each loop's working set in registers, so both vectorize well.
     thread_local GeometryScratch g;
     const std::size_t count = end - begin;
     for (std::size_t base = 0; base < count; base += kPairBlock) {
       const std::size_t n = std::min(kPairBlock, count - base);
       const std::size_t first = begin + base;
-#pragma omp simd
-      for (std::size_t q = 0; q < n; ++q) {
-        const PairInput in = sphere_pair_input(pv, I[first + q], J[first + q]);
-        g.nx[q] = in.nx;
-        g.ny[q] = in.ny;
-        g.nz[q] = in.nz;
-        g.distance[q] = in.distance;
-        g.radius_sum[q] = in.radius_sum;
-        g.contact_radius[q] = in.contact_radius;
-        g.rvx[q] = in.rvx;
-        g.rvy[q] = in.rvy;
-        g.rvz[q] = in.rvz;
-        if constexpr (kMoments) {
-          g.rwx[q] = in.rwx;
-          g.rwy[q] = in.rwy;
-          g.rwz[q] = in.rwz;
-        }
-      }
-      double damping = 0.0, slip = 0.0;
-      double breaks = 0.0, interacting = 0.0;  // counted in doubles: one vector width for every reduction
+      g.gather(pv, pairs.i.data() + first, pairs.j.data() + first, n);
+      double damping = 0.0, slip = 0.0, breaks = 0.0, interacting = 0.0;  // counts in doubles: see PassSums::add
 #pragma omp simd reduction(+ : damping, slip, breaks, interacting)
       for (std::size_t q = 0; q < n; ++q) {
         const std::size_t p = first + q;
-        PairInput in;
-        in.nx = g.nx[q];
-        in.ny = g.ny[q];
-        in.nz = g.nz[q];
-        in.distance = g.distance[q];
-        in.radius_sum = g.radius_sum[q];
-        in.contact_radius = g.contact_radius[q];
-        in.rvx = g.rvx[q];
-        in.rvy = g.rvy[q];
-        in.rvz = g.rvz[q];
-        in.mass_eff = 0.0;  // only the per-pair constants use it
-        in.rwx = kMoments ? g.rwx[q] : 0.0;
-        in.rwy = kMoments ? g.rwy[q] : 0.0;
-        in.rwz = kMoments ? g.rwz[q] : 0.0;
+        const PairInput in = g.input(q);
         double u0 = ux[p], u1 = uy[p], u2 = uz[p];
-        double t0 = 0.0, b0 = 0.0, b1 = 0.0, b2 = 0.0;
-        if constexpr (kMoments) {
-          t0 = twist[p];
-          b0 = bx[p];
-          b1 = by[p];
-          b2 = bz[p];
-        }
+        double t0 = kMoments ? twist[p] : 0.0, b0 = kMoments ? bx[p] : 0.0;
+        double b1 = kMoments ? by[p] : 0.0, b2 = kMoments ? bz[p] : 0.0;
         PairResponse r;
         const PairConstants k{stiffness[p], damping_coefficient[p]};
         // A bond created at these positions has no tangential increment yet.
@@ -202,21 +219,10 @@ class ContactLawModel final : public ContactLaw {
         breaks += r.broke != 0 ? 1.0 : 0.0;
         interacting += (bonded[p] != 0 || in.distance < in.radius_sum) ? 1.0 : 0.0;
       }
-      sums.damping_energy += damping;
-      sums.slip_energy += slip;
-      sums.breaks += std::uint32_t(breaks);
-      sums.interacting += std::uint32_t(interacting);
+      sums.add(damping, slip, breaks, interacting);
     }
     return sums;
   }
-
-  /// Per-thread scratch for one block of pairs' geometry (96 KiB, stays in L2).
-  struct GeometryScratch {
-    alignas(64) double nx[kPairBlock], ny[kPairBlock], nz[kPairBlock];
-    alignas(64) double distance[kPairBlock], radius_sum[kPairBlock], contact_radius[kPairBlock];
-    alignas(64) double rvx[kPairBlock], rvy[kPairBlock], rvz[kPairBlock];
-    alignas(64) double rwx[kPairBlock], rwy[kPairBlock], rwz[kPairBlock];  // laws with moments only
-  };
 
   std::string name_;
   Kernel kernel_;

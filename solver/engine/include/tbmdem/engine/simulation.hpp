@@ -198,10 +198,13 @@ class Simulation {
   /// field that evolves in a run; restore_state reads them into a Simulation built from
   /// the same spheres, law, options and boundaries, which then continues bitwise as the
   /// saved one would. `scene_tag` is the caller's opaque check that both belong to the
-  /// same inputs. restore_state refuses (InputError, the Simulation unchanged) a stream
-  /// that is no checkpoint, damaged, truncated, or of another scene or tag.
-  void save_state(std::ostream& out, std::string_view scene_tag = {}) const;
-  void restore_state(std::istream& in, std::string_view scene_tag = {});
+  /// same inputs (a RunIdentity's text, whose first differing row a refusal names).
+  /// `scene_state`: the scene's own bytes (written with checkpoint_fields.hpp), kept
+  /// under the same checksum and returned by restore_state. restore_state refuses
+  /// (InputError, the Simulation unchanged) a stream that is no checkpoint, damaged,
+  /// truncated, longer than the checkpoint, or of another scene or tag.
+  void save_state(std::ostream& out, std::string_view scene_tag = {}, std::string_view scene_state = {}) const;
+  std::string restore_state(std::istream& in, std::string_view scene_tag = {});
 
   // Engine internals, read-only (slot order, not user order).
   const ParticleArrays& particles() const { return particles_; }

@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "tbmdem/engine/pair_kinematics.hpp"
+#include "tbmdem/engine/run_identity.hpp"
 #include "tbmdem/laws/coulomb_contact.hpp"
 #include "tbmdem/laws/viscous_damping.hpp"
 
@@ -25,6 +26,7 @@ struct NoBond {
   double youngs_modulus = 1.0;
   double stiffness_ratio = 0.0;
   void validate(const std::string&) const {}
+  void describe(RunIdentity&) const {}
   std::uint8_t failure(double, double, double) const { return 0; }  // never bonded
 };
 
@@ -77,6 +79,13 @@ struct ContactKernel {
     contact.validate(prefix + "contact.");
     damping.validate(prefix + "damping.");
   }
+  /// The parameters of its pieces, under the law tables' keys (ContactLaw::identity).
+  void describe(RunIdentity& id) const {
+    bond.describe(id);
+    if constexpr (kCarriesMoment) id.add("rolling_resistance", kRollingResistance);
+    contact.describe(id);
+    damping.describe(id);
+  }
 
   /// Radius of the area A = π R² a pair's springs and strengths act on, m: r_min,
   /// or λ·r_min for a bond with a radius factor.
@@ -105,6 +114,56 @@ struct ContactKernel {
                           double mass_eff) const {
     const double kn = stiffness(contact_radius, kCanBond && bonded ? rest_length : radius_sum, bonded).normal;
     return {kn, damping.ratio * 2.0 * std::sqrt(mass_eff * kn)};
+  }
+
+  /// The bending and twisting moments of a pair, N·m (all zero for a law without moments).
+  struct BondMoments {
+    double bx = 0.0, by = 0.0, bz = 0.0, twist = 0.0;
+  };
+
+  /// Advances a moment-carrying pair's rotation state (bending θ_b in bx, by, bz, twist θ_t
+  /// in `twist`) and returns its moments; a law without moments returns zeros.
+  [[gnu::always_inline]] inline BondMoments moments(const PairInput& in, bool bonded, [[maybe_unused]] bool touching,
+                                                    double kn, [[maybe_unused]] double kt,
+                                                    [[maybe_unused]] double bond_radius,
+                                                    [[maybe_unused]] double f_elastic, [[maybe_unused]] double dt,
+                                                    double& twist, double& bx, double& by, double& bz) const {
+    // A moment-carrying bond: bending θ_b follows the pair like u_t, twist θ_t is
+    // about n; M on i = k_b·θ_b + k_tw·θ_t·n.
+    // An unbonded contact of such a law with rolling friction keeps θ_b as its rolling
+    // rotation θ_r: M_r = k_r θ_r, capped at μ_r R_r |F_n| (the cap rescales θ_r, as slip
+    // rescales u_t).
+    double mbx = 0.0, mby = 0.0, mbz = 0.0, mt = 0.0, kb = 0.0, ktw = 0.0;
+    if constexpr (kCarriesMoment && !kRollingResistance) {
+      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded, dt, bx, by, bz);
+      twist = bonded ? twist + w_n * dt : 0.0;
+      kb = Bond::bending_stiffness(kn, bond_radius);
+      ktw = Bond::twisting_stiffness(kt, bond_radius);
+      mbx = kb * bx;
+      mby = kb * by;
+      mbz = kb * bz;
+      mt = ktw * twist;
+    }
+    if constexpr (kRollingResistance) {
+      const bool rolling = !bonded && touching && contact.rolling_friction > 0.0;
+      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded || rolling, dt, bx, by, bz);
+      twist = bonded ? twist + w_n * dt : 0.0;
+      const double r_r = CoulombContact::rolling_radius(in.contact_radius, in.radius_sum);
+      kb = bonded ? Bond::bending_stiffness(kn, bond_radius) : contact.rolling_stiffness(kn, r_r);
+      ktw = Bond::twisting_stiffness(kt, bond_radius);
+      const double m2 = kb * kb * (bx * bx + by * by + bz * bz);
+      const double m_limit = contact.rolling_friction * r_r * std::max(-f_elastic, 0.0);
+      const bool capped = rolling && m2 > m_limit * m_limit;
+      const double keep = capped ? m_limit / std::max(std::sqrt(m2), kTinyForce) : 1.0;
+      bx *= keep;
+      by *= keep;
+      bz *= keep;
+      mbx = kb * bx;
+      mby = kb * by;
+      mbz = kb * bz;
+      mt = bonded ? ktw * twist : 0.0;
+    }
+    return {mbx, mby, mbz, mt};
   }
 
   /// Force on i for one pair at step n; advances the tangential spring (ux, uy, uz)
@@ -152,41 +211,8 @@ struct ContactKernel {
     ftz *= scale;
     out.slip_energy = slipping ? kt * u2_trial * scale * (1.0 - scale) : 0.0;
 
-    // A moment-carrying bond: bending θ_b follows the pair like u_t, twist θ_t is
-    // about n; M on i = k_b·θ_b + k_tw·θ_t·n.
-    // An unbonded contact of such a law with rolling friction keeps θ_b as its rolling
-    // rotation θ_r: M_r = k_r θ_r, capped at μ_r R_r |F_n| (the cap rescales θ_r, as slip
-    // rescales u_t).
-    double mbx = 0.0, mby = 0.0, mbz = 0.0, mt = 0.0, kb = 0.0, ktw = 0.0;
-    if constexpr (kCarriesMoment && !kRollingResistance) {
-      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded, dt, bx, by, bz);
-      twist = bonded ? twist + w_n * dt : 0.0;
-      kb = Bond::bending_stiffness(kn, bond_radius);
-      ktw = Bond::twisting_stiffness(kt, bond_radius);
-      mbx = kb * bx;
-      mby = kb * by;
-      mbz = kb * bz;
-      mt = ktw * twist;
-    }
-    if constexpr (kRollingResistance) {
-      const bool rolling = !bonded && touching && contact.rolling_friction > 0.0;
-      const double w_n = advance_tangential(in, in.rwx, in.rwy, in.rwz, bonded || rolling, dt, bx, by, bz);
-      twist = bonded ? twist + w_n * dt : 0.0;
-      const double r_r = CoulombContact::rolling_radius(in.contact_radius, in.radius_sum);
-      kb = bonded ? Bond::bending_stiffness(kn, bond_radius) : contact.rolling_stiffness(kn, r_r);
-      ktw = Bond::twisting_stiffness(kt, bond_radius);
-      const double m2 = kb * kb * (bx * bx + by * by + bz * bz);
-      const double m_limit = contact.rolling_friction * r_r * std::max(-f_elastic, 0.0);
-      const bool capped = rolling && m2 > m_limit * m_limit;
-      const double keep = capped ? m_limit / std::max(std::sqrt(m2), kTinyForce) : 1.0;
-      bx *= keep;
-      by *= keep;
-      bz *= keep;
-      mbx = kb * bx;
-      mby = kb * by;
-      mbz = kb * bz;
-      mt = bonded ? ktw * twist : 0.0;
-    }
+    const BondMoments m = moments(in, bonded, touching, kn, kt, bond_radius, f_elastic, dt, twist, bx, by, bz);
+    const double mbx = m.bx, mby = m.by, mbz = m.bz, mt = m.twist;
     out.mx = mbx + mt * in.nx;
     out.my = mby + mt * in.ny;
     out.mz = mbz + mt * in.nz;

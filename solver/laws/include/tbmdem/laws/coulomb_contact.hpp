@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "tbmdem/engine/run_identity.hpp"
+
 namespace tbmdem::dem {
 
 struct CoulombContact {
@@ -21,6 +23,8 @@ struct CoulombContact {
   double rolling_friction = 0.0;
 
   void validate(const std::string& prefix) const;
+  /// Its parameters under the law tables' keys (ContactLaw::identity).
+  void describe(RunIdentity& id) const;
   /// R_r from r_min and r_i + r_j, m.
   static double rolling_radius(double contact_radius, double radius_sum) {
     return contact_radius * (radius_sum - contact_radius) / radius_sum;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tbmdem/engine/pair_list.hpp"
+#include "tbmdem/engine/run_identity.hpp"
 #include "tbmdem/laws/contact_kernel.hpp"
 #include "tbmdem/laws/law_registry.hpp"
 
@@ -20,6 +21,8 @@ struct ElasticBrittleBond {
 
   /// Throws InputError naming `prefix`.field when a parameter is out of range.
   void validate(const std::string& prefix) const;
+  /// Its parameters under the law tables' keys (ContactLaw::identity).
+  void describe(RunIdentity& id) const;
 
   /// Failure test of eqs. 14–15: tension first (σ ≥ R_n), then shear (|τ| ≥ R_t).
   /// normal_force is tension-positive, N; tangential_force_squared |F_t|², N²; area m².

@@ -27,14 +27,14 @@ struct CalibrationRange {
 
 /// One parameter of a law: the row of its table.
 struct LawParameterSpec {
-  std::string key;      ///< e.g. "bond_radius_factor"
-  std::string unit;     ///< SI unit, "1" for a number
-  std::string meaning;  ///< what it is, with its symbol
-  std::string label;    ///< the field's name in a refusal, e.g. "bond.radius_factor (bond radius / r_min)"
+  std::string key;                  ///< e.g. "bond_radius_factor"
+  std::string unit;                 ///< SI unit, "1" for a number
+  std::string meaning;              ///< what it is, with its symbol
+  std::string label;                ///< the field's name in a refusal, e.g. "bond.radius_factor (bond radius / r_min)"
   double lower = 0.0, upper = 0.0;  ///< allowed range [lower, upper] (upper may be +∞)
   bool positive = false;            ///< the range is (0, ∞) instead
-  std::optional<double> default_value;  ///< absent (and no default_from): the parameter is required
-  std::string default_from;             ///< or: defaults to this other parameter's value
+  std::optional<double> default_value;          ///< absent (and no default_from): the parameter is required
+  std::string default_from;                     ///< or: defaults to this other parameter's value
   std::optional<CalibrationRange> calibration;  ///< the calibration's range (bonded laws), if it takes it
 
   /// Throws InputError naming prefix + label when `value` is outside the range.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tbmdem/engine/pair_list.hpp"
+#include "tbmdem/engine/run_identity.hpp"
 #include "tbmdem/laws/contact_kernel.hpp"
 #include "tbmdem/laws/law_registry.hpp"
 
@@ -24,6 +25,8 @@ struct MohrCoulombBond {
   double friction_coefficient = 0.0;  ///< tan φ_b, ≥ 0
 
   void validate(const std::string& prefix) const;
+  /// Its parameters under the law tables' keys (ContactLaw::identity).
+  void describe(RunIdentity& id) const;
 
   /// normal_force tension-positive, N; tangential_force_squared N²; area m².
   std::uint8_t failure(double normal_force, double tangential_force_squared, double area) const {

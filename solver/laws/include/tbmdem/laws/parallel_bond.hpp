@@ -22,6 +22,7 @@
 
 #include "tbmdem/engine/pair_kinematics.hpp"
 #include "tbmdem/engine/pair_list.hpp"
+#include "tbmdem/engine/run_identity.hpp"
 #include "tbmdem/laws/contact_kernel.hpp"
 #include "tbmdem/laws/law_registry.hpp"
 
@@ -39,6 +40,8 @@ struct ParallelBond {
   double moment_factor = 1.0;         ///< β: share of the moments' stresses in the strength test, in [0, 1]
 
   void validate(const std::string& prefix) const;
+  /// Its parameters under the law tables' keys (ContactLaw::identity).
+  void describe(RunIdentity& id) const;
 
   /// Bending stiffness k_b = k_n·R²/4 (= E_c·I/L0), N·m/rad, from the bond's k_n (N/m)
   /// and radius R (m).

@@ -5,12 +5,16 @@
 
 #include <string>
 
+#include "tbmdem/engine/run_identity.hpp"
+
 namespace tbmdem::dem {
 
 struct NormalViscousDamping {
   double ratio = 0.0;  ///< c_n, fraction of critical, in [0, 1]
 
   void validate(const std::string& prefix) const;
+  /// Its parameters under the law tables' keys (ContactLaw::identity).
+  void describe(RunIdentity& id) const;
 };
 
 }  // namespace tbmdem::dem

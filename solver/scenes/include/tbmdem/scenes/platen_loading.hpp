@@ -23,6 +23,9 @@ struct LabMaterial {
   SphereAssembly assembly;
   double local_damping = 0.7;  ///< Cundall α for quasi-static tests (PFC's usual 0.7), in [0, 1)
   void validate() const;
+  /// Every micro-parameter: the law's rows (ContactLaw::identity), the assembly's
+  /// (radius_mean_m, radius_spread, porosity, bond_range, density_kg_m3) and local_damping.
+  RunIdentity identity() const;
 };
 
 /// The law of a rigid loading wall (platen, jaw, cell wall): frictional contact with μ =
