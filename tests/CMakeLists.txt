@@ -52,7 +52,7 @@ function(tbmdem_add_test_executable name)
 endfunction()
 
 add_subdirectory(solver)
-foreach(folder models lab stability golden optimizer apps)
+foreach(folder models lab stability golden optimizer apps robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

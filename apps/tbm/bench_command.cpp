@@ -208,6 +208,7 @@ int run_bench(const std::vector<std::string>& args) {
   if (!parse_flags(args, options, vm)) return kExitOk;
   require_in_range("--threads", f.threads, 1, 256);
   require_in_range("--steps", double(f.steps), 1, 1e9);
+  require_in_range("--warmup", double(f.warmup), 0, 1e9);
   require_in_range("--skin-radii", f.skin_radii, 0.0, 2.0, false, true);
 
   tbb::task_arena arena(f.threads);

@@ -229,6 +229,10 @@ models::DemMaterial start_material(CalibrateFlags& f, const CalibrationInputs& i
   const models::Rock& rock = in.rock;
   const dem::CuttingPreset& preset = *in.preset;
   models::DemMaterial base = models::load_dem_material(in.start_file);
+  const auto names = dem::contact_law_names();  // the start's own law must be one (--law says which is fitted)
+  if (std::find(names.begin(), names.end(), base.law) == names.end())
+    throw InputError("--start " + in.start_file.string() + ": law = \"" + base.law +
+                     "\" is not a contact law: it must be " + dem::joined_with_or(names) + ".");
   base.name = f.name.empty() ? rock.name + "-" + preset.name : f.name;
   base.law = f.law;
   base.provenance.clear();
@@ -294,6 +298,11 @@ void require_out_folder(const CalibrateFlags& f) {
   const auto dir = std::filesystem::absolute(f.out).parent_path();
   if (!std::filesystem::is_directory(dir))
     throw InputError("--out '" + f.out + "' is not allowed: its folder " + dir.string() + " does not exist.");
+  try {
+    refuse_unless_writable(f.out);  // before the calibration, not after it
+  } catch (const InputError& e) {
+    throw InputError("--out '" + f.out + "' is not allowed: " + e.what());
+  }
 }
 
 /// The fit, a line on stderr per iteration.

@@ -6,7 +6,9 @@
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -22,6 +24,7 @@
 #include "tbmdem/io/vtk_output.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/csm_model.hpp"
+#include "tbmdem/models/cutting_geometry.hpp"
 #include "tbmdem/models/data_files.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/specific_energy.hpp"
@@ -266,20 +269,11 @@ void apply_graded_flags(const po::variables_map& vm, const CutFlags& f, LinearCu
         "graded block: give --graded with them.");
   if (!f.graded) return;
   o.graded.enabled = true;
-  if (vm.count("fine-radius-mm")) {
-    require_positive("--fine-radius-mm", f.fine_radius_mm);
-    o.graded.fine_radius = models::units::from_mm(f.fine_radius_mm);
-  }
+  set_positive_mm(vm, "fine-radius-mm", f.fine_radius_mm, o.graded.fine_radius);
   require_in_range("--fine-diameters-per-p", f.fine_diameters, 0.5, 10.0);
   o.graded.penetration_diameters = f.fine_diameters;
-  if (vm.count("coarse-radius-mm")) {
-    require_positive("--coarse-radius-mm", f.coarse_radius_mm);
-    o.graded.coarse_radius = models::units::from_mm(f.coarse_radius_mm);
-  }
-  if (vm.count("band-depth-mm")) {
-    require_positive("--band-depth-mm", f.band_depth_mm);
-    o.graded.band_depth = models::units::from_mm(f.band_depth_mm);
-  }
+  set_positive_mm(vm, "coarse-radius-mm", f.coarse_radius_mm, o.graded.coarse_radius);
+  set_positive_mm(vm, "band-depth-mm", f.band_depth_mm, o.graded.band_depth);
 }
 
 /// The scene: the preset's, then each flag given.
@@ -291,8 +285,8 @@ LinearCuttingOptions cut_scene_options(const po::variables_map& vm, const CutFla
   if (vm.count("speed-m-s")) o.speed = f.speed;
   o.paper_block = f.block == "paper";
   if (vm.count("steady-mm")) o.margins.steady_length = models::units::from_mm(f.steady_mm);
-  if (vm.count("side-margin-mm")) o.margins.side = models::units::from_mm(f.side_mm);
-  if (vm.count("depth-margin-mm")) o.margins.below = models::units::from_mm(f.below_mm);
+  set_positive_mm(vm, "side-margin-mm", f.side_mm, o.margins.side);
+  set_positive_mm(vm, "depth-margin-mm", f.below_mm, o.margins.below);
   o.sleeping = !f.no_sleep;
   if (vm.count("local-damping")) {
     require_in_range("--local-damping", f.local_damping, 0.0, 1.0, true, false);
@@ -310,14 +304,40 @@ LinearCuttingOptions cut_scene_options(const po::variables_map& vm, const CutFla
   return o;
 }
 
+/// S and p against the disc, named by their flags and in mm (the scene's own check speaks SI).
+void check_cut_geometry(const CutFlags& f, const models::DiscCutter& cutter) {
+  models::CuttingGeometry asked;
+  asked.spacing = models::units::from_mm(f.spacing_mm);
+  asked.penetration = models::units::from_mm(f.penetration_mm);
+  asked.validate(cutter, "--spacing-mm", "--penetration-mm");
+  // The cut's block is sized for p up to a tenth of the disc radius.
+  require_in_range("--penetration-mm (penetration, at most a tenth of the disc radius)", f.penetration_mm, 0.1,
+                   models::units::to_mm(0.1 * cutter.radius()));
+}
+
+/// Most VTK frames one cut may write (each a few MB at the paper's resolution).
+constexpr double kMaxVtkFrames = 2000.0;
+
 /// --vtk-every-mm: the scene writes a frame into `frames` (made at the first) as the cutter moves.
-void add_vtk_frames(const po::variables_map& vm, const CutFlags& f, LinearCuttingOptions& o,
+void add_vtk_frames(const po::variables_map& vm, const CutFlags& f, double cutter_diameter, LinearCuttingOptions& o,
                     std::unique_ptr<VtkFrameSeries>& frames) {
   if (!vm.count("vtk-every-mm")) return;
   require_non_negative("--vtk-every-mm", f.vtk_every_mm);
   if (f.out_dir.empty()) throw InputError("--vtk-every-mm was given without --out: the frames need a folder.");
   o.frame_every = models::units::from_mm(f.vtk_every_mm);
   const std::filesystem::path vtk_dir = std::filesystem::path(f.out_dir) / "vtk";
+  if (o.frame_every > 0.0) {
+    // A pass travels its steady part and at most a disc diameter on either side.
+    const double travel = (o.second_pass ? 2.0 : 1.0) * (o.margins.steady_length + 2.0 * cutter_diameter);
+    const double count = travel / o.frame_every + 3.0;  // and one at the start and at each pass's end
+    const double least_mm = std::ceil(100.0 * models::units::to_mm(travel / (kMaxVtkFrames - 3.0))) / 100.0;
+    if (count > kMaxVtkFrames)
+      throw InputError("--vtk-every-mm = " + format_number(f.vtk_every_mm) + " would write about " +
+                       format_number(std::round(count)) + " frames: it must be at least " + format_number(least_mm) +
+                       " mm for this cut (at most " + format_number(kMaxVtkFrames) + " frames).");
+    std::fprintf(stderr, "tbm cut: writing up to %.0f VTK frames into %s (one every %g mm of travel)\n", count,
+                 vtk_dir.c_str(), f.vtk_every_mm);
+  }
   o.frame = [&frames, vtk_dir](const Simulation& sim, const DiscCutterTool& tool, int pass) {
     if (pass == 0) frames = std::make_unique<VtkFrameSeries>(vtk_dir, capture_particle_reference(sim));
     // The cutter's turn: the distance rolled from x = 0 over R (rolling without slip).
@@ -326,10 +346,12 @@ void add_vtk_frames(const po::variables_map& vm, const CutFlags& f, LinearCuttin
 }
 
 /// DIR/cut.checkpoint with --out (unless --checkpoint-minutes 0 without --resume); empty: none.
-std::filesystem::path add_checkpoint(const CutFlags& f, LinearCuttingOptions& o) {
+std::filesystem::path add_checkpoint(const po::variables_map& vm, const CutFlags& f, LinearCuttingOptions& o) {
   require_in_range("--checkpoint-minutes", f.checkpoint_minutes, 0.0, 1e4);
   if (f.resume && f.out_dir.empty())
     throw InputError("--resume was given without --out: the checkpoint is DIR/cut.checkpoint.");
+  if (!vm["checkpoint-minutes"].defaulted() && f.out_dir.empty())
+    throw InputError("--checkpoint-minutes was given without --out: the checkpoint is DIR/cut.checkpoint.");
   const std::filesystem::path checkpoint_file = f.out_dir.empty() || (f.checkpoint_minutes == 0.0 && !f.resume)
                                                     ? std::filesystem::path()
                                                     : std::filesystem::path(f.out_dir) / "cut.checkpoint";
@@ -340,6 +362,9 @@ std::filesystem::path add_checkpoint(const CutFlags& f, LinearCuttingOptions& o)
     o.checkpoint.resume = f.resume;
     if (f.resume && !std::filesystem::exists(checkpoint_file))
       std::fprintf(stderr, "tbm cut: no checkpoint %s yet: starting from the beginning\n", checkpoint_file.c_str());
+    if (!f.resume && std::filesystem::exists(std::filesystem::symlink_status(checkpoint_file)))
+      throw InputError("the checkpoint " + checkpoint_file.string() +
+                       " holds a cut under way: --resume continues it; delete it to start the cut again.");
   }
   return checkpoint_file;
 }
@@ -356,6 +381,19 @@ double checked_speed_number(double disc_speed, const models::DemMaterial& dem) {
         "quasi-static forces.\n",
         disc_speed, speed_number, bond_strength_wave_speed(dem), dem.name.c_str(), kQuasiStaticSpeedNumber);
   return speed_number;
+}
+
+/// A warning when the fixed base lies close enough under the cut to carry part of its
+/// load: below max(5 p, 45 mm) F_N reads high (+14 % at 30 mm, S 80 / p 6), and at a
+/// few p it reads many times the CSM's.
+void warn_if_the_base_props_the_cut(const LinearCuttingOptions& o, const models::DiscCutter& cutter) {
+  const BlockMargins m = effective_margins(o, cutter);
+  const double fair = std::max(5.0 * o.penetration, 0.045);
+  if (o.paper_block || m.below >= fair) return;
+  std::fprintf(stderr,
+               "tbm cut: warning: the fixed base is %.3g mm below the cut, less than max(5 p, 45 mm) = %.3g mm: "
+               "it props the cut and carries part of its load, so F_N and F_R read high (docs/cut.md).\n",
+               models::units::to_mm(m.below), models::units::to_mm(fair));
 }
 
 /// The cut's local damping: the flag's, or the material's (that of its lab tests).
@@ -593,10 +631,12 @@ int run_cut(const std::vector<std::string>& args) {
   const CutInputs in = load_cut_inputs(vm, f);
   LinearCuttingOptions o = cut_scene_options(vm, f, in);
   std::unique_ptr<VtkFrameSeries> frames;  // made by the scene at its first frame
-  add_vtk_frames(vm, f, o, frames);
-  const std::filesystem::path checkpoint_file = add_checkpoint(f, o);
+  add_vtk_frames(vm, f, in.cutter.value.diameter, o, frames);
+  const std::filesystem::path checkpoint_file = add_checkpoint(vm, f, o);
+  check_cut_geometry(f, in.cutter.value);
   o.validate(in.cutter.value);
   const double speed_number = checked_speed_number(f.indent ? f.indent_speed : o.speed, in.dem);
+  warn_if_the_base_props_the_cut(o, in.cutter.value);
   if (f.at_rest) return run_at_rest(in, f, o);
 
   const CsmCheck csm = csm_check(o, in);

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "command_line.hpp"
 #include "job_ranks.hpp"
 #include "sizing_json.hpp"
 #include "tbmdem/design/distributed_runner.hpp"
@@ -99,15 +100,10 @@ DesignSetup load_design_setup(const po::variables_map& vm, const DesignFlags& fl
     s.inputs.material = models::load_dem_material(s.material_file);
   }
   DemScene& scene = s.inputs.scene;
-  auto positive_mm = [&](const char* flag, double value, double& target) {
-    if (!vm.count(flag)) return;
-    require_positive(std::string("--") + flag, value);
-    target = units::from_mm(value);
-  };
-  positive_mm("radius-mm", flags.radius_mm, scene.radius);
-  positive_mm("steady-mm", flags.steady_mm, scene.steady_length);
-  positive_mm("side-margin-mm", flags.side_mm, scene.side_margin);
-  positive_mm("depth-margin-mm", flags.below_mm, scene.below_margin);
+  set_positive_mm(vm, "radius-mm", flags.radius_mm, scene.radius);
+  set_positive_mm(vm, "steady-mm", flags.steady_mm, scene.steady_length);
+  set_positive_mm(vm, "side-margin-mm", flags.side_mm, scene.side_margin);
+  set_positive_mm(vm, "depth-margin-mm", flags.below_mm, scene.below_margin);
   if (vm.count("speed-m-s")) {
     require_in_range("--speed-m-s (cutter speed)", flags.speed_m_s, 0.01, 100.0);
     scene.speed = flags.speed_m_s;

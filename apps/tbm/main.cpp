@@ -1,7 +1,12 @@
 // tbm: the tbmdem command line. `tbm --help` lists the subcommands; each has --help.
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <boost/program_options/errors.hpp>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <iomanip>
@@ -40,6 +45,17 @@ void print_help(std::ostream& out) {
     out << "  " << std::left << std::setw(12) << c.name << c.summary << "\n";
 }
 
+/// `status`, or kExitFailure with a sentence when what the command printed could not all
+/// be written (a full disk, a closed or broken standard output): output lost is a failure.
+int with_output_checked(const std::string& name, int status) {
+  std::cout.flush();
+  const bool lost = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!lost) return status;
+  std::cerr << "tbm " << name << ": its output could not be written to standard output (" << std::strerror(errno)
+            << "): it is lost; write it to a file or a terminal that accepts it.\n";
+  return status == tbmdem::app::kExitOk ? tbmdem::app::kExitFailure : status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,6 +65,11 @@ int main(int argc, char** argv) {
     return argc < 2 ? kExitBadInput : kExitOk;
   }
   const std::string name = argv[1];
+  if (::fcntl(STDOUT_FILENO, F_GETFD) == -1) {  // closed: a file opened next would take its place
+    std::cerr << "tbm " << name << ": standard output is closed: tbm prints its results there; "
+              << "redirect it to a file or /dev/null instead.\n";
+    return kExitFailure;
+  }
   start_job_ranks();  // MPI when started by mpirun; then only rank 0 prints
   for (const auto& c : commands()) {
     if (name != c.name) continue;
@@ -62,7 +83,7 @@ int main(int argc, char** argv) {
       return kExitBadInput;
     }
     try {
-      return c.run(args);
+      return with_output_checked(name, c.run(args));
     } catch (const tbmdem::InputError& e) {
       std::cerr << "tbm " << name << ": " << e.what() << "\n";
       return kExitBadInput;

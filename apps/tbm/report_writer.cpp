@@ -13,6 +13,7 @@
 #include "model_inputs.hpp"
 #include "report_document.hpp"
 #include "sizing_json.hpp"
+#include "study_file_check.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -497,6 +498,9 @@ ReportSection sweep_section(const Json& sweep, const Json& dem_points, Figures& 
   return sw;
 }
 
+Json write_checked_report(const fs::path& dir, const char* command, const Json& sweep, const Json& optimum,
+                          bool has_sweep, bool has_optimum);
+
 /// results.json: the report's files and plots, every table, and the study's own files.
 Json results_json(const ReportDocument& doc, const Json& plots, const Json& sweep, const Json& optimum, bool has_sweep,
                   bool has_optimum) {
@@ -522,6 +526,21 @@ Json write_design_report(const fs::path& dir, const char* command) {
                      kOptimumFile + " (run tbm design, tbm sweep or tbm optimize with --out there first).");
   const Json sweep = has_sweep ? read_json(sweep_file) : Json();
   const Json optimum = has_optimum ? read_json(optimum_file) : Json();
+  // What the report trusts is checked before it writes anything.
+  if (has_sweep) check_study_file(sweep, sweep_file);
+  if (has_optimum) check_study_file(optimum, optimum_file);
+  try {
+    return write_checked_report(dir, command, sweep, optimum, has_sweep, has_optimum);
+  } catch (const nlohmann::json::exception& e) {  // a shape the checks above do not cover
+    throw InputError("--in = " + dir.string() + " is not allowed: its study files do not have the shape tbm writes (" +
+                     e.what() + ").");
+  }
+}
+
+namespace {
+
+Json write_checked_report(const fs::path& dir, const char* command, const Json& sweep, const Json& optimum,
+                          bool has_sweep, bool has_optimum) {
   const Json& inputs = has_optimum ? optimum.at("inputs") : sweep.at("inputs");
   Figures figures{Plotter(dir)};
   ReportDocument doc;
@@ -545,5 +564,7 @@ Json write_design_report(const fs::path& dir, const char* command) {
                (dir / "report.html").string().c_str(), figures.list.size());
   return results;
 }
+
+}  // namespace
 
 }  // namespace tbmdem::app

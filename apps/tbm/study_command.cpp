@@ -47,27 +47,6 @@ namespace {
 
 constexpr double kSameRadius = 0.02;  // a calibrated material serves a resolution within 2 % of its radius
 
-/// "a,b,c" → numbers; "" → none. `flag` names the flag in the refusal.
-std::vector<double> number_list(const std::string& text, const std::string& flag) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size())
-      throw InputError(flag + " = " + text + " is not allowed: it must be numbers separated by commas.");
-    out.push_back(v);
-  }
-  return out;
-}
-
 std::vector<std::string> word_list(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream in(text);
@@ -221,14 +200,21 @@ struct SavedRuns {
     const auto path = file(k);
     if (!std::filesystem::exists(path)) return std::nullopt;
     std::ifstream in(path);
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
     if (j.is_discarded() || j.value("key", std::string()) != key || j.value("index", count) != k || !j.contains("run"))
       return std::nullopt;
+    if (j.value("checksum", std::string()) != checksum(k, j.at("run"))) return std::nullopt;  // damaged
     try {  // a field missing (e.g. cpu_seconds, from an older program) or of the wrong type: not this run
-      return measured_run(j.at("run"));
+      return measured_run(nlohmann::json(j.at("run")));
     } catch (const nlohmann::json::exception&) {
       return std::nullopt;
     }
+  }
+
+  /// FNV-1a over the key, the index and the run as compact JSON: a run is read back only
+  /// when it is still what was written.
+  std::string checksum(std::size_t k, const nlohmann::ordered_json& run) const {
+    return models::fnv1a_hex(key + "\n" + std::to_string(k) + "\n" + run.dump());
   }
 
   std::filesystem::path file(std::size_t k) const { return dir / (name + "-" + std::to_string(k) + ".json"); }
@@ -251,6 +237,7 @@ struct SavedRuns {
     nlohmann::ordered_json m = measured_json(r);
     m["note"] = r.note;
     j["run"] = m;
+    j["checksum"] = checksum(k, j["run"]);
     std::filesystem::create_directories(dir);
     write_file_atomically(path, j.dump(2) + "\n");
     report_run(r, k, count);
@@ -620,8 +607,8 @@ CuttingFidelityOptions cutting_study_options(const po::variables_map& vm, const 
   ref.penetration = models::units::from_mm(sp[1]);
   apply_cutting_preset(preset, base, ref);
   if (vm.count("reference-steady-mm")) ref.margins.steady_length = models::units::from_mm(f.steady_mm);
-  if (vm.count("reference-side-margin-mm")) ref.margins.side = models::units::from_mm(f.side_mm);
-  if (vm.count("reference-depth-margin-mm")) ref.margins.below = models::units::from_mm(f.below_mm);
+  set_positive_mm(vm, "reference-side-margin-mm", f.side_mm, ref.margins.side);
+  set_positive_mm(vm, "reference-depth-margin-mm", f.below_mm, ref.margins.below);
   ref.second_pass = !f.single_pass;
   o.reference_radius = preset.radius > 0.0 ? preset.radius : base.radius_mean;
   o.seeds = f.seeds;

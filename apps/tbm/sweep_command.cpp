@@ -19,24 +19,12 @@ namespace units = models::units;
 
 namespace {
 
-/// "30,40,50" -> metres; InputError naming the flag for a word that is not a number.
+/// "30,40,50" -> metres (number_list's rules); an empty list is refused too.
 std::vector<double> parse_list_mm(const std::string& text, const char* flag) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || item.find_first_not_of(" ", used) != std::string::npos)
-      throw InputError(std::string(flag) + " = " + text +
-                       " is not allowed: it must be numbers in mm separated by commas.");
-    v.push_back(units::from_mm(x));
-  }
+  std::vector<double> v = number_list(text, flag);
+  if (v.empty())
+    throw InputError(std::string(flag) + " = '' is not allowed: it must be numbers in mm separated by commas.");
+  for (double& x : v) x = units::from_mm(x);
   return v;
 }
 

@@ -89,6 +89,11 @@ fs::path resolve_preset_file(std::string_view request, PresetKind kind) {
   };
   const fs::path given(request);
   if (attempt(given)) return given;
+  std::error_code ec;
+  if (fs::exists(given, ec) && !fs::is_regular_file(given, ec))
+    throw InputError(std::string(kind_name(kind)) + " file '" + std::string(request) + "' is " +
+                     (fs::is_directory(given, ec) ? "a folder" : "not a regular file (a device or a pipe)") +
+                     ": it must name a TOML file or a preset.");
 
   fs::path relative = given;
   if (!given.is_absolute()) {

@@ -149,8 +149,10 @@ std::string read_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  if (!in || !text) throw InputError(file.string() + ": the file cannot be read.");
-  return text.str();
+  if (!in) throw InputError(file.string() + ": the file cannot be opened for reading (permissions?).");
+  const std::string content = text.str();
+  if (content.empty()) throw InputError(file.string() + ": the file is empty: a TOML file with its keys was expected.");
+  return content;
 }
 
 }  // namespace

@@ -56,6 +56,8 @@ TEST(CutCommand, ReportsBothPassesTheCsmForcesAndWritesItsFiles) {
   EXPECT_NEAR(j["cutting_speed_number"].get<double>(), 10.0 / v_star, 1e-9);
   EXPECT_FALSE(j["quasi_static"].get<bool>());
   EXPECT_NE(run.err.find("warning: the cutter speed 10 m/s is 4.21 v*"), std::string::npos) << run.err;
+  // A base 30 mm under the cut (below max(5 p, 45 mm)) props it: stderr says so.
+  EXPECT_NE(run.err.find("warning: the fixed base is 30 mm below the cut"), std::string::npos) << run.err;
   // Δt: the coarse preset's 0.5 Δt_crit without --time-step-safety.
   EXPECT_EQ(j["time_step_safety"].get<double>(), 0.5);
   const nlohmann::json summary = nlohmann::json::parse(slurp(scene.dir / "run" / "summary.json"));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "tbmdem/models/atomic_write.hpp"
+#include "tbmdem/models/fnv1a.hpp"
 
 namespace tbmdem::design {
 
@@ -66,6 +67,12 @@ std::string force_history_csv(const std::vector<dem::ForceSample>& history) {
   return out.str();
 }
 
+/// FNV-1a over an entry's input and its result as compact JSON: the result is used only
+/// when its checksum still matches what was written.
+static std::string entry_checksum(const std::string& input, const nlohmann::ordered_json& result) {
+  return models::fnv1a_hex(input + "\n" + result.dump());
+}
+
 EvaluationCache::EvaluationCache(fs::path directory) : directory_(std::move(directory)) {}
 
 fs::path EvaluationCache::entry_file(const std::string& key) const { return directory_ / (key + ".json"); }
@@ -75,9 +82,11 @@ std::optional<Evaluation> EvaluationCache::find(const CanonicalCase& c) const {
   std::ifstream in(entry_file(c.key));
   if (!in) return std::nullopt;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
     if (j.at("input").get<std::string>() != c.input_json) return std::nullopt;
-    Evaluation e = from_json(j.at("result"));
+    // A damaged entry (its checksum does not match) is simulated again, never used.
+    if (j.at("checksum").get<std::string>() != entry_checksum(c.input_json, j.at("result"))) return std::nullopt;
+    Evaluation e = from_json(nlohmann::json(j.at("result")));
     e.key = c.key;
     e.from_cache = true;
     return e;
@@ -95,6 +104,7 @@ void EvaluationCache::store(const CanonicalCase& c, const Evaluation& e,
   j["key"] = c.key;
   j["input"] = c.input_json;
   j["result"] = to_json(e);
+  j["checksum"] = entry_checksum(c.input_json, j["result"]);
   write_file_atomically(entry_file(c.key), j.dump(1) + "\n");
 }
 

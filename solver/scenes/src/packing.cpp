@@ -15,6 +15,7 @@
 #include "random.hpp"
 #include "tbmdem/engine/neighbour_search.hpp"
 #include "tbmdem/engine/pair_kinematics.hpp"
+#include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
@@ -420,26 +421,24 @@ Packing read_packing(const std::string& path) {
   for (double r : packing.radii) solid += 4.0 / 3.0 * kPi * r * r * r;
   packing.container_volume = (hi - lo).prod();
   packing.porosity = 1.0 - solid / packing.container_volume;  // of the bounding box
+  if (!(packing.porosity > 0.0))
+    throw InputError("packing file " + path + ": its spheres' volume is " + format_number(solid) +
+                     " m^3, more than their bounding box's " + format_number(packing.container_volume) +
+                     " m^3: they overlap (or coincide), which no packing does.");
   packing.target_porosity = packing.porosity;
   packing.container = "bounding box of " + path;
   return packing;
 }
 
 void write_packing(const Packing& packing, const std::string& path) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary);
-    if (!out) throw InputError("packing file " + path + " cannot be written.");
-    out << "# tbmdem packing: " << packing.size() << " spheres, " << packing.container << ", porosity "
-        << packing.porosity << "\n# x y z r (m)\n";
-    out << std::setprecision(17);
-    for (std::size_t i = 0; i < packing.size(); ++i)
-      out << packing.centres[i].x() << ' ' << packing.centres[i].y() << ' ' << packing.centres[i].z() << ' '
-          << packing.radii[i] << '\n';
-    if (!out) throw InputError("packing file " + path + " could not be written completely.");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    throw InputError("packing file " + path + " could not be moved into place.");
+  std::ostringstream out;
+  out << "# tbmdem packing: " << packing.size() << " spheres, " << packing.container << ", porosity "
+      << packing.porosity << "\n# x y z r (m)\n";
+  out << std::setprecision(17);
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    out << packing.centres[i].x() << ' ' << packing.centres[i].y() << ' ' << packing.centres[i].z() << ' '
+        << packing.radii[i] << '\n';
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace tbmdem::dem

@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
+#include "common/tbm_program.hpp"
 #include "tbmdem/design/evaluation_batch.hpp"
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
@@ -84,6 +86,25 @@ TEST(EvaluationCache, ARerunReturnsTheSameResultWithoutSimulating) {
   DesignInputs other = tiny_scene();
   other.scene.seed = 2;
   EXPECT_NE(Objective(other, Fidelity::dem("coarse")).canonical(at).key, first.key);
+  // Every micro-parameter of the rock is part of it too: the bond strength or the friction alone.
+  DesignInputs weaker = tiny_scene();
+  weaker.material.bond_tensile_strength *= 0.9;
+  EXPECT_NE(Objective(weaker, Fidelity::dem("coarse")).canonical(at).key, first.key);
+  DesignInputs smoother = tiny_scene();
+  smoother.material.friction *= 0.9;
+  EXPECT_NE(Objective(smoother, Fidelity::dem("coarse")).canonical(at).key, first.key);
+  // A damaged entry (one digit of its result changed) is simulated again, not used.
+  {
+    const fs::path entry = cache.entry_file(first.key);
+    std::string text = tbmdem::test::slurp(entry);
+    const std::size_t at_normal = text.find("\"normal_N\": ") + 12;
+    text[at_normal] = text[at_normal] == '1' ? '2' : '1';
+    std::ofstream(entry, std::ios::trunc) << text;
+    const Objective fresh(tiny_scene(), Fidelity::dem("coarse"));
+    const auto redone = evaluate_cases(fresh, cases, &cache, local_runner(2));
+    EXPECT_EQ(fresh.simulations(), 1u) << "a damaged entry was used";
+    expect_same(redone[0], first);
+  }
   // No temporary files left beside the entries (atomic writes renamed them).
   for (const auto& f : fs::directory_iterator(dir.path)) {
     const std::string name = f.path().filename().string();
