@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <set>
@@ -89,6 +90,10 @@ int main(int argc, char** argv) {
       return kExitBadInput;
     } catch (const boost::program_options::error& e) {
       std::cerr << "tbm " << name << ": " << e.what() << " (see tbm " << name << " --help).\n";
+      return kExitBadInput;
+    } catch (const std::filesystem::filesystem_error& e) {  // a path the user gave that cannot be used
+      std::cerr << "tbm " << name << ": " << e.path1().string() << " cannot be used: " << e.code().message()
+                << " (check the paths given to tbm " << name << ").\n";
       return kExitBadInput;
     } catch (const tbmdem::SimulationError& e) {
       std::cerr << "tbm " << name << ": " << e.what() << "\n";

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -9,6 +11,10 @@
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem {
+
+namespace {
+constexpr std::size_t kLongestName = 255;  // NAME_MAX of Linux file systems, bytes per path component
+}  // namespace
 
 void refuse_unless_replaceable(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
@@ -27,6 +33,11 @@ void refuse_unless_replaceable(const std::filesystem::path& path) {
 void refuse_unless_writable(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   refuse_unless_replaceable(path);
+  for (const auto& part : path)
+    if (part.native().size() > kLongestName)
+      throw InputError("the file " + path.string() + " cannot be written: the name " + part.string().substr(0, 40) +
+                       "... is " + std::to_string(part.native().size()) + " characters long, above the " +
+                       std::to_string(kLongestName) + " a file system allows.");
   std::error_code ec;
   fs::path folder = fs::absolute(path, ec).parent_path();
   while (!folder.empty() && !fs::exists(folder, ec) && folder != folder.parent_path()) folder = folder.parent_path();
@@ -45,9 +56,12 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   // Unique per process, so two runs writing the same file do not mix their text.
   const fs::path temporary = path.string() + ".partial." + std::to_string(::getpid());
   {
+    errno = 0;
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out)
-      throw InputError("the file " + path.string() + " cannot be written: its folder must exist and be writable.");
+      throw InputError("the file " + path.string() + " cannot be written (" +
+                       (errno != 0 ? std::string(std::strerror(errno)) : std::string("unknown reason")) +
+                       "): its folder must exist and be writable, and its name fit the file system.");
     out.write(content.data(), std::streamsize(content.size()));
     out.flush();
     if (!out) {

@@ -114,6 +114,19 @@ void check(const HostileCase& c) {
 
 const std::string kCut = "cut --preset coarse --spacing-mm 40 --penetration-mm 3 --steady-mm 10";
 
+void make_file(const Workspace& ws) { std::ofstream(ws.dir() / "file") << "not a folder"; }
+void make_bad_law_material(const Workspace& ws) {
+  std::string text = slurp(fs::path(TBMDEM_SOURCE_DIR) / "data/materials/granite-initial.toml");
+  const std::size_t at = text.find("law = \"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "law = \"quantum-foam\"");
+  std::ofstream(ws.dir() / "bad-law.toml") << text;
+}
+void make_huge_packing(const Workspace& ws) { std::ofstream(ws.dir() / "huge.txt") << "0 0 0 1e300\n1 1 1 1e300\n"; }
+void make_coincident_packing(const Workspace& ws) {
+  std::ofstream out(ws.dir() / "same.txt");
+  for (int k = 0; k < 200; ++k) out << "0 0 0 0.002\n";
+}
 void make_folder(const Workspace& ws) { fs::create_directories(ws.dir() / "packing.txt"); }
 void make_link_to_stdout(const Workspace& ws) { fs::create_symlink("/proc/self/fd/1", ws.dir() / "link"); }
 void make_checkpoint(const Workspace& ws) {
@@ -203,6 +216,32 @@ const std::vector<HostileCase>& catalogue() {
        {"{ws}/run/cut.checkpoint holds a cut under way: --resume continues it"},
        "",
        make_checkpoint},
+      {"sweep into a folder named ''", "sweep --out ''", 2, {"--out = '' is not allowed: it must name where to write"}},
+      {"two outputs on one file",
+       "lab ucs --curve {ws}/f.csv --cracks {ws}/f.csv",
+       2,
+       {"--cracks and --curve both name {ws}/f.csv: each output needs a file of its own"}},
+      {"curve written onto /dev/full", "lab ucs --curve /dev/full", 2, {"/dev/full is a device"}},
+      {"calibration written under a file",
+       "calibrate --out {ws}/file/material.toml",
+       2,
+       {"--out '{ws}/file/material.toml' is not allowed: its folder {ws}/file does not exist"},
+       "",
+       make_file},
+      {"calibration written onto a folder", "calibrate --out {ws}", 2, {"is a folder"}},
+      {"calibration started from an unknown law",
+       "calibrate --start {ws}/bad-law.toml",
+       2,
+       {"--start {ws}/bad-law.toml: law = \"quantum-foam\" is not a contact law"},
+       "",
+       make_bad_law_material},
+      // One reading of comma lists for every flag.
+      {"list with an empty item", "study lab --resolutions 6,,8", 2, {"--resolutions = 6,,8 is not allowed"}},
+      {"list with a trailing comma", "sweep --spacings-mm 80,", 2, {"--spacings-mm = 80, is not allowed"}},
+      {"list with nan",
+       "sweep --spacings-mm 80,nan",
+       2,
+       {"--spacings-mm = 80,nan is not allowed: every number must be finite"}},
       // Messages that name the flag and speak its unit.
       {"spacing below the tip width",
        "cut --spacing-mm 10 --penetration-mm 6",
@@ -210,6 +249,35 @@ const std::vector<HostileCase>& catalogue() {
        {"--spacing-mm (spacing) = 10 is not allowed: it must be in [19, 432]"}},
       {"material that is a device", "lab ucs --material /dev/null", 2, {"'/dev/null' is not a regular file"}},
       {"material that is a folder", "lab ucs --material data", 2, {"'data' is a folder"}},
+      {"material of an unknown law",
+       "lab ucs --material {ws}/bad-law.toml",
+       2,
+       {"law = \"quantum-foam\" is not a contact law: it must be"},
+       "",
+       make_bad_law_material},
+      {"packing of spheres a light-year wide",
+       "bench --packing {ws}/huge.txt",
+       2,
+       {"huge.txt line 1 radius (m) = 1e+300 is not allowed: it must be in [1e-06, 1]"},
+       "",
+       make_huge_packing},
+      {"packing of coincident spheres",
+       "bench --packing {ws}/same.txt",
+       2,
+       {"they overlap (or coincide)"},
+       "",
+       make_coincident_packing},
+      {"packing that is a folder", "bench --packing {ws}", 2, {"is not a regular file"}},
+      {"output folder under a file",
+       kCut + " --out {ws}/file/run",
+       2,
+       {"{ws}/file/run cannot be used: Not a directory"},
+       "",
+       make_file},
+      {"file name of 300 characters",
+       "lab ucs --curve {ws}/" + std::string(300, 'c') + ".csv",
+       2,
+       {"characters long, above the 255 a file system allows"}},
       // A study folder is checked with the inputs' own tables before a report is written.
       {"report of a negative spacing",
        "report --in {ws}/study",

@@ -1,5 +1,7 @@
 #include "tbmdem/scenes/material.hpp"
 
+#include <algorithm>
+
 #include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -35,6 +37,10 @@ constexpr MaterialLawField kMaterialLawFields[] = {
 ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   m.validate(m.name.empty() ? "material" : m.name);
   const std::string name = m.name.empty() ? std::string("material") : m.name;
+  const auto names = contact_law_names();
+  if (std::find(names.begin(), names.end(), m.law) == names.end())
+    throw InputError(name + ": law = \"" + m.law + "\" is not a contact law: it must be " + joined_with_or(names) +
+                     ".");
   const LawDescriptor& law = contact_law(m.law);
   LawParameters parameters;
   for (const auto& f : kMaterialLawFields) {
@@ -43,8 +49,8 @@ ContactLawPtr make_contact_law(const models::DemMaterial& m) {
       parameters[f.key] = value;
     else if (f.refused_when_unused && value != f.neutral)
       throw InputError(name + ": " + f.key + " = " + format_number(value) + " is not allowed with law " + m.law +
-                       ": it must be " + format_number(f.neutral) + " unless the law is " +
-                       laws_with_parameter(f.key) + ".");
+                       ": it must be " + format_number(f.neutral) + " unless the law is " + laws_with_parameter(f.key) +
+                       ".");
   }
   return tbmdem::dem::make_contact_law(m.law, parameters);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -389,6 +390,10 @@ std::vector<SphereSpec> make_spheres(const Packing& packing, double density) {
 }
 
 Packing read_packing(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError("packing file " + path + " is not a regular file (a folder, a device or a pipe): it must be a " +
+                     "text file of 'x y z r' lines.");
   std::ifstream in(path);
   if (!in) throw InputError("packing file " + path + " cannot be opened: it must exist and be readable.");
   Packing packing;
@@ -408,9 +413,10 @@ Packing read_packing(const std::string& path) {
     if (got != 4 || (fields >> extra))
       throw InputError("packing file " + path + " line " + std::to_string(number) +
                        " is not 'x y z r' (four numbers in metres).");
+    // A rock specimen or block: centres within a kilometre, spheres of a micrometre to a metre.
     for (int k = 0; k < 3; ++k)
-      require_finite("packing file " + path + " line " + std::to_string(number) + " coordinate", v[k]);
-    require_positive("packing file " + path + " line " + std::to_string(number) + " radius (m)", v[3]);
+      require_in_range("packing file " + path + " line " + std::to_string(number) + " coordinate (m)", v[k], -1e3, 1e3);
+    require_in_range("packing file " + path + " line " + std::to_string(number) + " radius (m)", v[3], 1e-6, 1.0);
     packing.centres.emplace_back(v[0], v[1], v[2]);
     packing.radii.push_back(v[3]);
     lo = lo.cwiseMin(packing.centres.back() - Eigen::Vector3d::Constant(v[3]));
