@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "report_document.hpp"
 #include "sizing_json.hpp"
 #include "study_file_check.hpp"
+#include "tbmdem/design/evaluation_cache.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -291,12 +293,24 @@ ReportSection machine_section(const Json& inputs, const Json& optimum, Figures& 
   return mach;
 }
 
-/// Fig. 16: the force history of the cut at the optimum, when the study kept it.
-void add_force_history(const fs::path& dir, const Json& optimum, ReportSection& dp, Figures& figures) {
-  if (!optimum.contains("optimum_force_history") ||
-      !fs::exists(dir / optimum.at("optimum_force_history").get<std::string>()))
-    return;
-  std::ifstream csv(dir / optimum.at("optimum_force_history").get<std::string>());
+/// The force history of the cut at the optimum as its CSV text, when the study kept it,
+/// read through its cache entry, which holds its checksum: a damaged one is refused
+/// (before the report writes anything).
+std::optional<std::string> optimum_force_history(const fs::path& dir, const Json& optimum) {
+  if (!optimum.contains("optimum_force_history") || !optimum.contains("dem_at_optimum")) return std::nullopt;
+  const fs::path file = dir / optimum.at("optimum_force_history").get<std::string>();
+  if (!fs::exists(file)) return std::nullopt;
+  const std::string key = optimum.at("dem_at_optimum").at("key").get<std::string>();
+  std::optional<std::string> text = design::EvaluationCache(file.parent_path()).history(key);
+  if (!text)
+    throw InputError(file.string() + " does not match the checksum its cache entry holds (it is damaged, or an " +
+                     "earlier tbm wrote it without one): run the design again to cut it anew.");
+  return text;
+}
+
+/// Fig. 16: the force history of the cut at the optimum (optimum_force_history's text).
+void add_force_history(const std::string& history, ReportSection& dp, Figures& figures) {
+  std::istringstream csv(history);
   std::string line;
   std::getline(csv, line);  // header
   std::ostringstream pass1, pass2;
@@ -320,7 +334,7 @@ void add_force_history(const fs::path& dir, const Json& optimum, ReportSection& 
 }
 
 /// The DEM cuts around the optimum against the CFM at each, and the force history.
-ReportSection dem_points_section(const fs::path& dir, const Json& optimum, Figures& figures) {
+ReportSection dem_points_section(const std::optional<std::string>& history, const Json& optimum, Figures& figures) {
   ReportSection dp{"DEM cuts around the optimum", {}, "", {}, {}};
   ReportTable t2{"DEM (relieved pass) against the CFM at each DEM point",
                  {"S mm", "p mm", "S/p", "DEM F_N kN", "DEM F_R kN", "DEM SE kWh/m³", "CFM SE kWh/m³", "ΔSE %",
@@ -342,7 +356,7 @@ ReportSection dem_points_section(const fs::path& dir, const Json& optimum, Figur
       num(sum.at("specific_energy").at("mean_absolute"), 3) + " %, from " +
       num(sum.at("specific_energy").at("min"), 3) + " to " + num(sum.at("specific_energy").at("max"), 3) + " %); F_N " +
       num(sum.at("normal").at("mean"), 3) + " %; F_R " + num(sum.at("rolling").at("mean"), 3) + " %.");
-  add_force_history(dir, optimum, dp, figures);
+  if (history) add_force_history(*history, dp, figures);
   return dp;
 }
 
@@ -499,7 +513,7 @@ ReportSection sweep_section(const Json& sweep, const Json& dem_points, Figures& 
 }
 
 Json write_checked_report(const fs::path& dir, const char* command, const Json& sweep, const Json& optimum,
-                          bool has_sweep, bool has_optimum);
+                          bool has_sweep, bool has_optimum, const std::optional<std::string>& history);
 
 /// results.json: the report's files and plots, every table, and the study's own files.
 Json results_json(const ReportDocument& doc, const Json& plots, const Json& sweep, const Json& optimum, bool has_sweep,
@@ -530,7 +544,8 @@ Json write_design_report(const fs::path& dir, const char* command) {
   if (has_sweep) check_study_file(sweep, sweep_file);
   if (has_optimum) check_study_file(optimum, optimum_file);
   try {
-    return write_checked_report(dir, command, sweep, optimum, has_sweep, has_optimum);
+    const std::optional<std::string> history = has_optimum ? optimum_force_history(dir, optimum) : std::nullopt;
+    return write_checked_report(dir, command, sweep, optimum, has_sweep, has_optimum, history);
   } catch (const nlohmann::json::exception& e) {  // a shape the checks above do not cover
     throw InputError("--in = " + dir.string() + " is not allowed: its study files do not have the shape tbm writes (" +
                      e.what() + ").");
@@ -540,7 +555,7 @@ Json write_design_report(const fs::path& dir, const char* command) {
 namespace {
 
 Json write_checked_report(const fs::path& dir, const char* command, const Json& sweep, const Json& optimum,
-                          bool has_sweep, bool has_optimum) {
+                          bool has_sweep, bool has_optimum, const std::optional<std::string>& history) {
   const Json& inputs = has_optimum ? optimum.at("inputs") : sweep.at("inputs");
   Figures figures{Plotter(dir)};
   ReportDocument doc;
@@ -552,7 +567,7 @@ Json write_checked_report(const fs::path& dir, const char* command, const Json& 
   if (has_optimum) {
     doc.sections.push_back(optimum_section(optimum));
     doc.sections.push_back(machine_section(inputs, optimum, figures));
-    if (!optimum.at("dem_points").empty()) doc.sections.push_back(dem_points_section(dir, optimum, figures));
+    if (!optimum.at("dem_points").empty()) doc.sections.push_back(dem_points_section(history, optimum, figures));
   }
   if (has_sweep) doc.sections.push_back(sweep_section(sweep, dem_points, figures));
 

@@ -110,8 +110,11 @@ void check_study_file(const Json& study, const std::filesystem::path& file) {
   if (study.contains("optimum")) {  // a design or an optimization
     f.point(study.at("optimum"), "optimum", cutter);
     const Json& dem_points = f.array(study, "", "dem_points", false);
-    for (std::size_t k = 0; k < dem_points.size(); ++k)
-      f.point(dem_points[k], "dem_points[" + std::to_string(k) + "]", cutter);
+    for (std::size_t k = 0; k < dem_points.size(); ++k) {  // each a DEM cut and the CFM at its S and p
+      const std::string where = "dem_points[" + std::to_string(k) + "]";
+      f.point(f.member(dem_points[k], where, "dem"), where + ".dem", cutter);
+      f.point(f.member(dem_points[k], where, "cfm"), where + ".cfm", cutter);
+    }
   }
 }
 

@@ -95,16 +95,32 @@ std::optional<Evaluation> EvaluationCache::find(const CanonicalCase& c) const {
   }
 }
 
+std::optional<std::string> EvaluationCache::history(const std::string& key) const {
+  std::ifstream entry(entry_file(key)), csv(history_file(key), std::ios::binary);
+  if (!entry || !csv) return std::nullopt;
+  try {
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(entry);
+    std::ostringstream text;
+    text << csv.rdbuf();
+    if (j.value("history_checksum", std::string()) != models::fnv1a_hex(text.str())) return std::nullopt;
+    return text.str();
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
 void EvaluationCache::store(const CanonicalCase& c, const Evaluation& e,
                             const std::vector<dem::ForceSample>* history) const {
   fs::create_directories(directory_);
   // The history first: an entry that exists always has its history beside it.
-  if (history) write_file_atomically(history_file(c.key), force_history_csv(*history));
+  const std::string csv = history ? force_history_csv(*history) : std::string();
+  if (history) write_file_atomically(history_file(c.key), csv);
   nlohmann::ordered_json j;
   j["key"] = c.key;
   j["input"] = c.input_json;
   j["result"] = to_json(e);
   j["checksum"] = entry_checksum(c.input_json, j["result"]);
+  if (history) j["history_checksum"] = models::fnv1a_hex(csv);
   write_file_atomically(entry_file(c.key), j.dump(1) + "\n");
 }
 

@@ -18,7 +18,7 @@ namespace {
 
 /// Bumped whenever a change to the cutting test or to this file could change a
 /// result that the version number does not already separate.
-constexpr const char* kEvaluationSchema = "lct-2";
+constexpr const char* kEvaluationSchema = "lct-3";
 
 std::string hash_key(const std::string& text) { return models::fnv1a_hex(text); }
 

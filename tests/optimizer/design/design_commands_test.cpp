@@ -3,6 +3,7 @@
 // HTML references only files that exist, and refusals of bad input.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 #include <set>
 
@@ -84,6 +85,33 @@ TEST(ReportCommand, TheReportFolderHoldsThePlotsAndLinksOnlyToFilesThatExist) {
   const auto results = nlohmann::json::parse(slurp(dir.path / "results.json"));
   expect_finite_numbers(results);
   EXPECT_EQ(results.at("report").at("plots").size(), targets.size());
+}
+
+// A DEM design (4 coarse cuts of 6 mm spheres, about 15 s): the report reads its own
+// design.json through the checks every study file passes, with the force history at the
+// optimum; that history damaged, the report is refused before it writes anything.
+TEST(ReportCommand, DemDesignReportPassesItsChecksAndRefusesADamagedForceHistory) {
+  StudyDir dir;
+  const auto design =
+      tbm("design --fidelity dem-coarse --radius-mm 6 --speed-m-s 10 --steady-mm 20 --local-evals 0 "
+          "--threads 2 --out '" +
+          dir.path.string() + "'");
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  const auto results = nlohmann::json::parse(slurp(dir.path / "results.json"));
+  bool has_history = false;
+  for (const auto& p : results.at("report").at("plots"))
+    has_history |= p.at("file").get<std::string>() == "plots/force_history.svg";
+  EXPECT_TRUE(has_history) << results.at("report").at("plots").dump();
+  const auto optimum = nlohmann::json::parse(slurp(dir.path / "optimum.json"));
+  const fs::path history = dir.path / optimum.at("optimum_force_history").get<std::string>();
+  std::string csv = slurp(history);
+  csv[csv.size() / 2] = csv[csv.size() / 2] == '1' ? '2' : '1';
+  std::ofstream(history, std::ios::trunc | std::ios::binary) << csv;
+  const std::string html = slurp(dir.path / "report.html");
+  const auto refused = tbm("report --in '" + dir.path.string() + "'");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("does not match the checksum its cache entry holds"), std::string::npos) << refused.err;
+  EXPECT_EQ(slurp(dir.path / "report.html"), html) << "a refused report rewrote report.html";
 }
 
 TEST(DesignCommands, BadInputIsRefusedWithOneSentence) {

@@ -93,6 +93,16 @@ TEST(EvaluationCache, ARerunReturnsTheSameResultWithoutSimulating) {
   DesignInputs smoother = tiny_scene();
   smoother.material.friction *= 0.9;
   EXPECT_NE(Objective(smoother, Fidelity::dem("coarse")).canonical(at).key, first.key);
+  // The force history is read only while it matches the checksum its entry holds.
+  {
+    const auto history = cache.history(first.key);
+    ASSERT_TRUE(history.has_value());
+    EXPECT_EQ(*history, tbmdem::test::slurp(cache.history_file(first.key)));
+    std::string damaged = *history;
+    damaged[damaged.size() / 2] = damaged[damaged.size() / 2] == '1' ? '2' : '1';
+    std::ofstream(cache.history_file(first.key), std::ios::trunc | std::ios::binary) << damaged;
+    EXPECT_FALSE(cache.history(first.key).has_value()) << "a damaged history was read";
+  }
   // A damaged entry (one digit of its result changed) is simulated again, not used.
   {
     const fs::path entry = cache.entry_file(first.key);

@@ -27,6 +27,9 @@ class EvaluationCache {
   /// Where a key's entry and force history live (they may not exist).
   std::filesystem::path entry_file(const std::string& key) const;
   std::filesystem::path history_file(const std::string& key) const;
+  /// A key's force history as its CSV text, when its entry is there and the text still
+  /// matches the checksum the entry holds of it; nothing otherwise (absent or damaged).
+  std::optional<std::string> history(const std::string& key) const;
 
  private:
   std::filesystem::path directory_;
