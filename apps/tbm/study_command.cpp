@@ -25,7 +25,6 @@
 #include "job_ranks.hpp"
 #include "model_inputs.hpp"
 #include "tbmdem/design/objective.hpp"
-#include "tbmdem/design/run_identity_json.hpp"
 #include "tbmdem/distributed/case_distribution.hpp"
 #include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/data_files.hpp"
@@ -33,10 +32,10 @@
 #include "tbmdem/models/preset_files.hpp"
 #include "tbmdem/models/units.hpp"
 #include "tbmdem/scenes/cutting_presets.hpp"
-#include "tbmdem/scenes/linear_cutting_identity.hpp"
 #include "tbmdem/scenes/material.hpp"
 #include "tbmdem/studies/cutting_fidelity_study.hpp"
 #include "tbmdem/studies/lab_fidelity_study.hpp"
+#include "tbmdem/studies/study_runs.hpp"
 
 namespace tbmdem::app {
 
@@ -56,35 +55,6 @@ std::vector<std::string> word_list(const std::string& text) {
   return out;
 }
 
-/// What one study run measured (the fields a run has before the table is finished).
-nlohmann::ordered_json measured_json(const FidelityRun& r) {
-  nlohmann::ordered_json j;
-  j["knob"] = r.knob;
-  j["setting"] = r.setting;
-  j["seed"] = r.seed;
-  j["particles"] = r.particles;
-  j["steps"] = r.steps;
-  j["wall_seconds"] = r.wall_seconds;
-  j["cpu_seconds"] = r.cpu_seconds;
-  j["values"] = r.values;
-  return j;
-}
-
-/// The inverse of measured_json (+ note): a run received from another rank.
-FidelityRun measured_run(const nlohmann::json& j) {
-  FidelityRun r;
-  r.knob = j.at("knob").get<std::string>();
-  r.setting = j.at("setting").get<std::string>();
-  r.seed = j.at("seed").get<std::uint64_t>();
-  r.particles = j.at("particles").get<std::size_t>();
-  r.steps = j.at("steps").get<std::size_t>();
-  r.wall_seconds = j.at("wall_seconds").get<double>();
-  r.cpu_seconds = j.at("cpu_seconds").get<double>();
-  r.values = j.at("values").get<std::vector<double>>();
-  r.note = j.at("note").get<std::string>();
-  return r;
-}
-
 nlohmann::ordered_json table_json(const FidelityTable& t) {
   nlohmann::ordered_json j;
   j["metrics"] = t.metrics();
@@ -96,7 +66,7 @@ nlohmann::ordered_json table_json(const FidelityTable& t) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < t.runs().size(); ++i) {
     const auto& r = t.runs()[i];
-    nlohmann::ordered_json row = measured_json(r);
+    nlohmann::ordered_json row = fidelity_run_json(r);
     row["errors"] = r.errors;
     row["within_scatter"] = r.within_scatter;
     row["max_error"] = r.max_error;
@@ -165,12 +135,12 @@ FidelityRunMapper rank_mapper() {
   return [](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
     const auto texts = distributed::evaluate_cases(job_ranks(), count, [&](std::size_t k) {
       const FidelityRun r = run(k);
-      nlohmann::ordered_json j = measured_json(r);
+      nlohmann::ordered_json j = fidelity_run_json(r);
       j["note"] = r.note;
       return j.dump();
     });
     std::vector<FidelityRun> runs;
-    for (const auto& t : texts) runs.push_back(measured_run(nlohmann::json::parse(t)));
+    for (const auto& t : texts) runs.push_back(fidelity_run_from_json(nlohmann::json::parse(t)));
     return runs;
   };
 }
@@ -185,65 +155,16 @@ void print_run(const FidelityRun& r, std::size_t k, std::size_t n, const char* h
 void report_run(const FidelityRun& r, std::size_t k, std::size_t n) { print_run(r, k, n, ""); }
 using RunProgress = std::function<void(const FidelityRun&, std::size_t, std::size_t)>;
 
-/// A study's finished runs, one file each in DIR/runs/NAME-K.json, with the key of the
-/// inputs that made them: a study killed part-way and started again with --resume
-/// reads the runs it finished instead of running them again (a run made with other
-/// inputs is run again and its file replaced).
-struct SavedRuns {
-  std::filesystem::path dir;  ///< DIR/runs
-  std::string name;           ///< "fidelity" or "lab"
-  std::string key;            ///< the inputs, as text
-  bool resume = false;
-
-  /// Run k as its file holds it, when the file was made with these inputs.
-  std::optional<FidelityRun> read(std::size_t k, std::size_t count) const {
-    const auto path = file(k);
-    if (!std::filesystem::exists(path)) return std::nullopt;
-    std::ifstream in(path);
-    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
-    if (j.is_discarded() || j.value("key", std::string()) != key || j.value("index", count) != k || !j.contains("run"))
-      return std::nullopt;
-    if (j.value("checksum", std::string()) != checksum(k, j.at("run"))) return std::nullopt;  // damaged
-    try {  // a field missing (e.g. cpu_seconds, from an older program) or of the wrong type: not this run
-      return measured_run(nlohmann::json(j.at("run")));
-    } catch (const nlohmann::json::exception&) {
-      return std::nullopt;
-    }
-  }
-
-  /// FNV-1a over the key, the index and the run as compact JSON: a run is read back only
-  /// when it is still what was written.
-  std::string checksum(std::size_t k, const nlohmann::ordered_json& run) const {
-    return models::fnv1a_hex(key + "\n" + std::to_string(k) + "\n" + run.dump());
-  }
-
-  std::filesystem::path file(std::size_t k) const { return dir / (name + "-" + std::to_string(k) + ".json"); }
-
-  /// Run k: read from its file when resuming and the file holds it, else run and saved.
-  FidelityRun get(std::size_t k, std::size_t count, const std::function<FidelityRun(std::size_t)>& run) const {
-    const auto path = file(k);
-    if (resume && std::filesystem::exists(path)) {
-      if (const auto r = read(k, count)) {
-        print_run(*r, k, count, " (done before: read from its file)");
-        return *r;
-      }
-      std::fprintf(stderr, "tbm study: %s was made with other inputs or is damaged: run %zu is run again.\n",
-                   path.string().c_str(), k + 1);
-    }
-    const FidelityRun r = run(k);
-    nlohmann::ordered_json j;
-    j["key"] = key;
-    j["index"] = k;
-    nlohmann::ordered_json m = measured_json(r);
-    m["note"] = r.note;
-    j["run"] = m;
-    j["checksum"] = checksum(k, j["run"]);
-    std::filesystem::create_directories(dir);
-    write_file_atomically(path, j.dump(2) + "\n");
-    report_run(r, k, count);
-    return r;
-  }
-};
+/// A saved run's progress line, and the sentence when its file is run again.
+StudyRunNotices saved_run_notices() {
+  StudyRunNotices n;
+  n.run = print_run;
+  n.rerun = [](const std::filesystem::path& file, std::size_t k) {
+    std::fprintf(stderr, "tbm study: %s was made with other inputs or is damaged: run %zu is run again.\n",
+                 file.string().c_str(), k + 1);
+  };
+  return n;
+}
 
 void require_out_for_saved_runs(bool resume, const po::variables_map& vm, const std::string& runs,
                                 const std::string& out_dir) {
@@ -259,98 +180,11 @@ constexpr const char* kRunsHelp =
     "run; the others are read from DIR/runs, and the table is written once every run is there. none: make "
     "nothing, put the table together from DIR/runs or say which runs are missing";
 
-/// A study made in part (--runs): the runs it made are kept in DIR/runs, the table waits
-/// for the others.
-struct StudyIncomplete : std::exception {
-  std::vector<std::size_t> missing;       ///< 0-based: no file of these inputs yet
-  std::vector<std::size_t> other_inputs;  ///< 0-based, of `missing`: a file is there, made with other inputs
-  std::size_t count = 0;
-  std::filesystem::path dir;
-  const char* what() const noexcept override { return "the study is not complete"; }
-};
-
-/// The runs --runs names, 0-based: "1-3,5" → {0, 1, 2, 4} (the numbers the progress
-/// lines give, 1-based); "none" → none (make nothing: put the table together from the
-/// files, or say what is missing). Checked against the study's `count` runs.
-std::vector<std::size_t> run_numbers(const std::string& text, std::size_t count) {
-  const auto refuse = [&] {
-    throw InputError("--runs = " + text + " is not allowed: it must be none or run numbers from 1 to " +
-                     std::to_string(count) + " (this study has " + std::to_string(count) +
-                     " runs), comma-separated, ranges low-high as 3-5.");
-  };
-  if (text == "none") return {};
-  std::set<std::size_t> out;
-  for (const auto& item : word_list(text)) {
-    const auto dash = item.find('-');
-    const std::string first = item.substr(0, dash), last = dash == std::string::npos ? first : item.substr(dash + 1);
-    const auto number = [&](const std::string& t) {
-      if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 9) refuse();
-      const std::size_t v = std::stoul(t);
-      if (v < 1 || v > count) refuse();
-      return v;
-    };
-    const std::size_t a = number(first), b = number(last);
-    if (b < a) refuse();
-    for (std::size_t k = a; k <= b; ++k) out.insert(k - 1);
-  }
-  if (out.empty()) refuse();
-  return {out.begin(), out.end()};
-}
-
-/// "1,3-5,9" from 0-based run indices: a value --runs takes back.
-std::string run_ranges(const std::vector<std::size_t>& runs) {
-  std::ostringstream s;
-  for (std::size_t i = 0; i < runs.size();) {
-    std::size_t j = i;
-    while (j + 1 < runs.size() && runs[j + 1] == runs[j] + 1) ++j;
-    s << (i ? "," : "") << runs[i] + 1;
-    if (j > i) s << "-" << runs[j] + 1;
-    i = j + 1;
-  }
-  return s.str();
-}
-
 /// --runs, checked against the study's run count before anything runs; nullopt: not given (all).
 std::optional<std::vector<std::size_t>> selected_runs(const po::variables_map& vm, const std::string& text,
                                                       std::size_t count) {
   if (!vm.count("runs")) return std::nullopt;
   return run_numbers(text, count);
-}
-
-/// The runs go through `saved` (when set) and then, under mpirun, round the ranks.
-/// With --runs (`only`), only those are made (round the ranks); the others are read
-/// from their files, and when some are not there yet the study stops with
-/// StudyIncomplete instead of a table. Progress: after each run.
-FidelityRunMapper study_mapper(const std::optional<SavedRuns>& saved,
-                               const std::optional<std::vector<std::size_t>>& only = std::nullopt) {
-  if (!saved) return rank_mapper();
-  const FidelityRunMapper ranks = rank_mapper();
-  return [saved, ranks, only](std::size_t count, const std::function<FidelityRun(std::size_t)>& run) {
-    std::vector<std::size_t> make(count);
-    std::iota(make.begin(), make.end(), std::size_t{0});
-    if (only) make = *only;
-    const auto one = [&](std::size_t i) { return saved->get(make[i], count, run); };
-    std::vector<FidelityRun> made;
-    if (ranks && !make.empty())
-      made = ranks(make.size(), one);
-    else
-      for (std::size_t i = 0; i < make.size(); ++i) made.push_back(one(i));
-    if (make.size() == count) return made;
-    std::vector<std::optional<FidelityRun>> all(count);
-    for (std::size_t i = 0; i < make.size(); ++i) all[make[i]] = made[i];
-    StudyIncomplete incomplete;
-    incomplete.count = count;
-    incomplete.dir = saved->dir;
-    for (std::size_t k = 0; k < count; ++k) {
-      if (all[k] || (all[k] = saved->read(k, count))) continue;
-      incomplete.missing.push_back(k);
-      if (std::filesystem::exists(saved->file(k))) incomplete.other_inputs.push_back(k);
-    }
-    if (!incomplete.missing.empty()) throw incomplete;
-    std::vector<FidelityRun> runs;
-    for (auto& r : all) runs.push_back(std::move(*r));
-    return runs;
-  };
 }
 
 /// A study's table from `make`, or (--runs left some runs to make) a sentence on what is
@@ -386,64 +220,6 @@ std::optional<FidelityTable> table_or_progress(const std::function<FidelityTable
     }
     return std::nullopt;
   }
-}
-
-/// What a cutting study's runs are made with, as its flags and preset resolve them.
-nlohmann::ordered_json cutting_study_settings(const CuttingFidelityOptions& o) {
-  nlohmann::ordered_json j;
-  j["spacing_m"] = o.reference.spacing;
-  j["penetration_m"] = o.reference.penetration;
-  j["reference"] = design::run_identity_json(dem::linear_cutting_options_identity(o.reference));
-  j["reference_radius_m"] = o.reference_radius;
-  j["radii_m"] = o.radii;
-  j["safety_factors"] = o.safety_factors;
-  j["speeds_m_s"] = o.speeds;
-  j["dampings"] = o.dampings;
-  j["margin_factors"] = o.margin_factors;
-  j["vary_sleeping"] = o.vary_sleeping;
-  j["steady_lengths_m"] = o.steady_lengths;
-  j["seeds"] = o.seeds;
-  return j;
-}
-
-/// What a lab study's runs are made with.
-nlohmann::ordered_json lab_study_settings(const LabFidelityOptions& o) {
-  nlohmann::ordered_json j;
-  j["particles_across"] = o.particles_across;
-  j["strain_rate"] = o.strain_rate;
-  j["seed"] = o.seed;
-  j["resolutions"] = o.resolutions;
-  j["strain_rates"] = o.strain_rates;
-  j["seeds"] = o.seeds;
-  return j;
-}
-
-/// The key of a study's inputs: the code version, the study, its flags (those that do
-/// not change a result left out), the settings they resolve to (`settings`: a preset's
-/// or a default's values, which a later program may change under the same flags) and
-/// the contents of the files it reads (materials, cutter).
-std::string study_key(const std::string& study, const std::vector<std::string>& args,
-                      const nlohmann::ordered_json& settings, const std::vector<std::filesystem::path>& files) {
-  static const std::set<std::string> ignored = {"--threads", "--json", "--out", "--resume", "--runs"};
-  std::ostringstream key;
-  key << design::code_version() << "\nstudy " << study << "\n";
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string flag = args[k].substr(0, args[k].find('='));
-    if (ignored.count(flag)) {
-      const bool takes_value = flag != "--json" && flag != "--resume" && args[k].find('=') == std::string::npos;
-      if (takes_value) ++k;  // and its value
-      continue;
-    }
-    key << args[k] << "\n";
-  }
-  key << "settings " << settings.dump() << "\n";
-  for (const auto& f : files) {
-    std::ifstream in(f, std::ios::binary);
-    std::ostringstream content;
-    content << in.rdbuf();
-    key << "file " << f.filename().string() << " " << models::fnv1a_64(content.str()) << "\n";
-  }
-  return key.str();
 }
 
 struct FidelityFlags {
@@ -623,14 +399,11 @@ std::optional<SavedRuns> fidelity_saved_runs(const std::vector<std::string>& arg
                                              const Loaded<models::DiscCutter>& cutter, CuttingFidelityOptions& o) {
   if (f.out_dir.empty()) return std::nullopt;
   if (!cutter.file.empty()) read_files.push_back(cutter.file);
-  SavedRuns saved{std::filesystem::path(f.out_dir) / "runs", "fidelity",
-                  study_key("fidelity", args, cutting_study_settings(o), read_files), f.resume};
+  const std::string key = study_key(design::code_version(), "fidelity", args, cutting_study_settings(o), read_files);
+  SavedRuns saved{std::filesystem::path(f.out_dir) / "runs", "fidelity", key, f.resume, saved_run_notices()};
   // Checkpoints in a folder of their inputs' own: a study started with other flags never
   // meets (and refuses) a cut checkpoint of these.
-  char folder[40];
-  std::snprintf(folder, sizeof folder, "checkpoints-%016llx",
-                static_cast<unsigned long long>(models::fnv1a_64(saved.key)));
-  o.checkpoint_dir = saved.dir / folder;
+  o.checkpoint_dir = saved.dir() / ("checkpoints-" + models::fnv1a_hex(key));
   o.resume_checkpoints = f.resume;
   return saved;
 }
@@ -682,7 +455,8 @@ int run_fidelity(const std::vector<std::string>& args) {
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(
       [&] {
-        return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress, study_mapper(saved, only));
+        return run_cutting_fidelity_study(material_for, cutter.value, o, &arena, progress,
+                                          saved_runs_mapper(saved, rank_mapper(), only));
       },
       f.json);
   if (!o.checkpoint_dir.empty()) {
@@ -742,11 +516,15 @@ int run_lab_study(const std::vector<std::string>& args) {
   std::optional<SavedRuns> saved;
   if (!out_dir.empty())
     saved = SavedRuns{std::filesystem::path(out_dir) / "runs", "lab",
-                      study_key("lab", args, lab_study_settings(o), {path}), resume};
+                      study_key(design::code_version(), "lab", args, lab_study_settings(o), {path}), resume,
+                      saved_run_notices()};
   tbb::task_arena arena(threads_per_rank(threads));
   const RunProgress progress = saved ? RunProgress{} : RunProgress(report_run);  // saved runs report themselves
   const auto made = table_or_progress(
-      [&] { return run_lab_fidelity_study(make_lab_material(dem), o, &arena, progress, study_mapper(saved, only)); },
+      [&] {
+        return run_lab_fidelity_study(make_lab_material(dem), o, &arena, progress,
+                                      saved_runs_mapper(saved, rank_mapper(), only));
+      },
       json);
   if (!made) return kExitOk;
   const FidelityTable& table = *made;
