@@ -61,9 +61,9 @@ po::options_description bench_options(BenchFlags& f) {
       ("packing", po::value(&f.packing_file), "read spheres from FILE ('x y z r' per line, metres, # comments)")
       ("write-packing", po::value(&f.write_packing_file), "write the generated packing to FILE")
       ("bond-range", po::value(&f.bond_range)->default_value(f.bond_range), "bond every pair closer than F·(r_i + r_j)")
-      ("platen-speed-m-s", po::value(&f.platen_speed)->default_value(f.platen_speed),
+      ("platen-speed-m-s", number_flag(&f.platen_speed),
        "downward speed of the top layer, m/s")
-      ("skin-radii", po::value(&f.skin_radii)->default_value(f.skin_radii), "Verlet skin in mean radii")
+      ("skin-radii", number_flag(&f.skin_radii), "Verlet skin in mean radii")
       ("safety", po::value(&f.safety)->default_value(f.safety), "time step as a fraction of the critical step")
       ("json", po::bool_switch(&f.json), "print one JSON object on stdout");
   // clang-format on

@@ -176,7 +176,7 @@ po::options_description calibrate_options(CalibrateFlags& f) {
        "stop once UCS, BTS and E are within this relative error ...")
       ("tolerance-nu", po::value(&f.tolerance_nu)->default_value(f.tolerance_nu), "... and ν within this (absolute)")
       ("max-iterations", po::value(&f.max_iterations)->default_value(f.max_iterations), "Ceres iterations")
-      ("difference-step", po::value(&f.difference_step)->default_value(f.difference_step),
+      ("difference-step", number_flag(&f.difference_step),
        "finite-difference step in ln(unknown)")
       ("jacobian", po::value(&f.jacobian)->default_value(f.jacobian),
        "E_c and σ_b columns: dimensional (from E ∝ E_c, strengths ∝ σ_b) or differences")

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -33,6 +34,12 @@ void validate(boost::any& value, const std::vector<std::string>& tokens, unsigne
 }  // namespace boost
 
 namespace tbmdem::app {
+
+boost::program_options::typed_value<double>* number_flag(double* target) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", *target);  // a unit conversion's last-digit round-off is not shown
+  return boost::program_options::value(target)->default_value(*target, text);
+}
 
 std::vector<double> number_list(const std::string& text, const std::string& flag) {
   std::vector<double> out;

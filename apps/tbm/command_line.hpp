@@ -22,6 +22,10 @@ namespace tbmdem::app {
 bool parse_flags(const std::vector<std::string>& args, const boost::program_options::options_description& options,
                  boost::program_options::variables_map& vm);
 
+/// A number flag whose default --help shows as typed ("0.4", not Boost's
+/// "0.40000000000000002"): po::value(target) with *target as its default.
+boost::program_options::typed_value<double>* number_flag(double* target);
+
 /// "a,b,c" → numbers, "" → none. Refuses (naming `flag` and the text as typed) an empty
 /// item ("6,,8", "80,"), a word that is not a number and a number that is not finite.
 std::vector<double> number_list(const std::string& text, const std::string& flag);

@@ -200,7 +200,7 @@ po::options_description cut_options(CutFlags& f) {
       ("indent", po::bool_switch(&f.indent),
        "no cut: press the disc, not turning, straight down into the block (first groove's line, mid-length) to "
        "p; report the force at p, the mean pressure over the nominal footprint and the damage")
-      ("indent-speed-m-s", po::value(&f.indent_speed)->default_value(f.indent_speed),
+      ("indent-speed-m-s", number_flag(&f.indent_speed),
        "--indent: the disc's downward speed, m/s")
       ("graded", po::bool_switch(&f.graded),
        "a graded block: fine spheres only in the cutting band (both grooves and the ridge, p beyond them, down "

@@ -82,9 +82,9 @@ po::options_description size_options(SizeFlags& f) {
       ("centre-cutters", po::value(&f.centre_cutters)->default_value(f.centre_cutters),
        "innermost tracks cut by the centre block")
       ("gauge-cutters", po::value(&f.gauge_cutters), "gauge cutters (default: one per metre of diameter, 4 to 12)")
-      ("gauge-spacing-ratio", po::value(&f.gauge_ratio)->default_value(f.gauge_ratio),
+      ("gauge-spacing-ratio", number_flag(&f.gauge_ratio),
        "ratio of successive gauge spacings, in [0.5, 1]")
-      ("max-gauge-tilt-deg", po::value(&f.max_tilt_deg)->default_value(f.max_tilt_deg),
+      ("max-gauge-tilt-deg", number_flag(&f.max_tilt_deg),
        "tilt of the outermost gauge cutter, deg")
       ("show-layout", po::bool_switch(&f.show_layout), "also print every cutter's position");
   // clang-format on

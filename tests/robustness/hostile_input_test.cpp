@@ -315,6 +315,23 @@ const std::vector<HostileCase>& catalogue() {
 
 }  // namespace
 
+// Every command's --help shows its defaults as a person would type them: no
+// 17-digit round-off of a double ("0.40000000000000002").
+TEST(Help, DefaultsReadAsTyped) {
+  for (const char* command : {"cut", "lab ucs", "bench", "calibrate", "sweep", "optimize", "design", "study fidelity",
+                              "study lab", "size", "cfm", "report"}) {
+    const auto r = shell_tbm(std::string(command) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    for (std::size_t at = r.out.find("(="); at != std::string::npos; at = r.out.find("(=", at + 2)) {
+      const std::string value = r.out.substr(at + 2, r.out.find(')', at) - at - 2);
+      const bool number = value.find_first_not_of("0123456789.-+e") == std::string::npos;
+      if (number) {
+        EXPECT_LE(value.size(), 12u) << command << ": default " << value;
+      }
+    }
+  }
+}
+
 class HostileInput : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(HostileInput, IsRefusedWithASentenceAndChangesNothing) { check(catalogue()[GetParam()]); }
