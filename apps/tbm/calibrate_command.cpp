@@ -229,10 +229,11 @@ models::DemMaterial start_material(CalibrateFlags& f, const CalibrationInputs& i
   const models::Rock& rock = in.rock;
   const dem::CuttingPreset& preset = *in.preset;
   models::DemMaterial base = models::load_dem_material(in.start_file);
-  const auto names = dem::contact_law_names();  // the start's own law must be one (--law says which is fitted)
-  if (std::find(names.begin(), names.end(), base.law) == names.end())
-    throw InputError("--start " + in.start_file.string() + ": law = \"" + base.law +
-                     "\" is not a contact law: it must be " + dem::joined_with_or(names) + ".");
+  try {  // the start's own law must be one (--law says which is fitted)
+    dem::contact_law(base.law);
+  } catch (const InputError& e) {
+    models::rethrow_with_context("--start " + in.start_file.string(), e);
+  }
   base.name = f.name.empty() ? rock.name + "-" + preset.name : f.name;
   base.law = f.law;
   base.provenance.clear();

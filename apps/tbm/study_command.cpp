@@ -46,15 +46,6 @@ namespace {
 
 constexpr double kSameRadius = 0.02;  // a calibrated material serves a resolution within 2 % of its radius
 
-std::vector<std::string> word_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 nlohmann::ordered_json table_json(const FidelityTable& t) {
   nlohmann::ordered_json j;
   j["metrics"] = t.metrics();
@@ -300,7 +291,7 @@ StudyMaterials load_study_materials(const FidelityFlags& f) {
   m.base_path = models::resolve_preset_file(f.material_file, models::PresetKind::Material);
   m.base = models::load_dem_material(m.base_path);
   m.read_files = {m.base_path};
-  for (const auto& name : word_list(f.calibrated)) {
+  for (const auto& name : comma_words(f.calibrated)) {
     try {
       const auto file = models::resolve_preset_file(name, models::PresetKind::Material);
       m.calibrated.push_back(models::load_dem_material(file));
@@ -329,7 +320,7 @@ MaterialForRadius material_for_radius(const StudyMaterials& materials) {
 
 /// --knobs: all, or the knobs named (checked).
 std::vector<std::string> study_knobs(const std::string& knobs_text) {
-  std::vector<std::string> knobs = word_list(knobs_text);
+  std::vector<std::string> knobs = comma_words(knobs_text);
   const std::vector<std::string> all = {"radius", "safety", "speed", "damping", "margins", "sleeping", "steady"};
   if (knobs == std::vector<std::string>{"all"}) knobs = all;
   for (const auto& k : knobs)

@@ -65,10 +65,9 @@ class StudyFile {
     }
   }
 
-  /// One evaluated point: S and p on the disc, forces and SE finite and bounded.
-  void point(const Json& e, const std::string& where, const Json& cutter) const {
-    const double diameter = number(cutter, "inputs.cutter", "diameter_mm");
-    const double tip = number(cutter, "inputs.cutter", "tip_width_mm");
+  /// One evaluated point: S and p on the disc (`diameter`, `tip` in mm, as checked by
+  /// the cutter's table), forces and SE finite and bounded.
+  void point(const Json& e, const std::string& where, double diameter, double tip) const {
     in_range(e, where, "spacing_mm", tip, diameter, "spacing S, mm: from the tip width to the disc diameter");
     in_range(e, where, "penetration_mm", 1e-3, diameter / 8.0, "penetration p, mm: up to a quarter of the radius");
     in_range(e, where, "normal_kN", 0.0, kMaxForce_kN, "normal force F_N, kN");
@@ -98,22 +97,23 @@ void check_study_file(const Json& study, const std::filesystem::path& file) {
   f.table(f.member(inputs, "inputs", "rock"), "inputs.rock", models::rock_fields());
   const Json& cutter = f.member(inputs, "inputs", "cutter");
   f.table(cutter, "inputs.cutter", models::disc_cutter_fields());
+  const double diameter = cutter.at("diameter_mm").get<double>(), tip = cutter.at("tip_width_mm").get<double>();
   f.table(f.member(inputs, "inputs", "machine"), "inputs.machine", models::machine_fields());
   if (study.contains("points")) {  // a sweep
     const Json& points = f.array(study, "", "points", true);
     for (std::size_t k = 0; k < points.size(); ++k) {
       const std::string where = "points[" + std::to_string(k) + "]";
-      f.point(f.member(points[k], where, "cfm"), where + ".cfm", cutter);
-      if (points[k].contains("dem")) f.point(points[k].at("dem"), where + ".dem", cutter);
+      f.point(f.member(points[k], where, "cfm"), where + ".cfm", diameter, tip);
+      if (points[k].contains("dem")) f.point(points[k].at("dem"), where + ".dem", diameter, tip);
     }
   }
   if (study.contains("optimum")) {  // a design or an optimization
-    f.point(study.at("optimum"), "optimum", cutter);
+    f.point(study.at("optimum"), "optimum", diameter, tip);
     const Json& dem_points = f.array(study, "", "dem_points", false);
     for (std::size_t k = 0; k < dem_points.size(); ++k) {  // each a DEM cut and the CFM at its S and p
       const std::string where = "dem_points[" + std::to_string(k) + "]";
-      f.point(f.member(dem_points[k], where, "dem"), where + ".dem", cutter);
-      f.point(f.member(dem_points[k], where, "cfm"), where + ".cfm", cutter);
+      f.point(f.member(dem_points[k], where, "dem"), where + ".dem", diameter, tip);
+      f.point(f.member(dem_points[k], where, "cfm"), where + ".cfm", diameter, tip);
     }
   }
 }

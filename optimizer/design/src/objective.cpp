@@ -20,8 +20,6 @@ namespace {
 /// result that the version number does not already separate.
 constexpr const char* kEvaluationSchema = "lct-3";
 
-std::string hash_key(const std::string& text) { return models::fnv1a_hex(text); }
-
 template <class T, class Fields>
 nlohmann::ordered_json fields_json(const T& object, const Fields& fields) {
   nlohmann::ordered_json j;
@@ -103,7 +101,7 @@ CanonicalCase Objective::canonical(const DesignCase& at) const {
   CanonicalCase c;
   c.at = at;
   c.input_json = j.dump();
-  c.key = hash_key(c.input_json);
+  c.key = models::fnv1a_hex(c.input_json);
   return c;
 }
 

@@ -12,7 +12,6 @@
 
 namespace tbmdem::dem {
 
-namespace {
 std::vector<std::string> comma_words(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream in(text);
@@ -21,7 +20,6 @@ std::vector<std::string> comma_words(const std::string& text) {
     if (!item.empty()) out.push_back(item);
   return out;
 }
-}  // namespace
 
 nlohmann::ordered_json fidelity_run_json(const FidelityRun& r) {
   nlohmann::ordered_json j;

@@ -79,9 +79,8 @@ std::vector<std::string> contact_law_names() {
 const LawDescriptor& contact_law(const std::string& name) {
   for (const auto* law : contact_laws())
     if (law->name == name) return *law;
-  std::string known;
-  for (const auto& n : contact_law_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("contact law " + name + " is unknown: it must be one of " + known + ".");
+  throw InputError("law = \"" + name + "\" is not a contact law: it must be " + joined_with_or(contact_law_names()) +
+                   ".");
 }
 
 std::string laws_with_parameter(const std::string& key) {

@@ -1,7 +1,5 @@
 #include "tbmdem/scenes/material.hpp"
 
-#include <algorithm>
-
 #include "tbmdem/laws/contact_laws.hpp"
 #include "tbmdem/models/validation.hpp"
 
@@ -37,11 +35,13 @@ constexpr MaterialLawField kMaterialLawFields[] = {
 ContactLawPtr make_contact_law(const models::DemMaterial& m) {
   m.validate(m.name.empty() ? "material" : m.name);
   const std::string name = m.name.empty() ? std::string("material") : m.name;
-  const auto names = contact_law_names();
-  if (std::find(names.begin(), names.end(), m.law) == names.end())
-    throw InputError(name + ": law = \"" + m.law + "\" is not a contact law: it must be " + joined_with_or(names) +
-                     ".");
-  const LawDescriptor& law = contact_law(m.law);
+  const LawDescriptor* found = nullptr;
+  try {
+    found = &contact_law(m.law);
+  } catch (const InputError& e) {
+    models::rethrow_with_context(name, e);
+  }
+  const LawDescriptor& law = *found;
   LawParameters parameters;
   for (const auto& f : kMaterialLawFields) {
     const double value = m.*f.member;

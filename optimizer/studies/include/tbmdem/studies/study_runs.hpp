@@ -61,6 +61,9 @@ struct StudyIncomplete : std::exception {
   const char* what() const noexcept override { return "the study is not complete"; }
 };
 
+/// The words of a comma list, empty ones left out: "a,,b" → {"a", "b"}.
+std::vector<std::string> comma_words(const std::string& text);
+
 /// The runs "1-3,5" names, 0-based ({0, 1, 2, 4}); "none": none. Checked against the
 /// study's `count` runs; InputError naming --runs otherwise.
 std::vector<std::size_t> run_numbers(const std::string& text, std::size_t count);

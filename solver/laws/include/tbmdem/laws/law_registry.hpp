@@ -59,7 +59,8 @@ struct LawDescriptor {
 
 /// Every law: the built-in ones, then those registered, in that order.
 std::vector<const LawDescriptor*> contact_laws();
-/// The law called `name`; throws InputError listing the known names otherwise.
+/// The law called `name`; otherwise throws InputError 'law = "name" is not a contact law:
+/// it must be a, b or c.' (callers prefix the file or flag it came from).
 const LawDescriptor& contact_law(const std::string& name);
 /// Adds a law; throws InputError when its name is taken or its table is inconsistent.
 void register_contact_law(LawDescriptor law);
