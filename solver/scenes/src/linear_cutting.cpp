@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <numeric>
-#include <sstream>
-#include <type_traits>
 
 #include "tbmdem/engine/checkpoint.hpp"
 #include "tbmdem/engine/checkpoint_fields.hpp"
 #include "tbmdem/engine/cpu_time.hpp"
 #include "tbmdem/laws/contact_laws.hpp"
-#include "tbmdem/models/atomic_write.hpp"
 #include "tbmdem/models/validation.hpp"
 #include "tbmdem/scenes/linear_cutting_identity.hpp"
 #include "tbmdem/tools/disc_cutter_tool.hpp"
