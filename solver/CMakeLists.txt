@@ -33,6 +33,7 @@ endfunction()
 tbmdem_solver_library(tbmdem_engine engine ROOMS engine
   SOURCES
     engine/src/particles.cpp
+    engine/src/contact_law.cpp
     engine/src/pair_list.cpp
     engine/src/boundary.cpp
     engine/src/neighbour_search.cpp
@@ -52,6 +53,8 @@ tbmdem_solver_library(tbmdem_laws laws ROOMS laws
     laws/src/elastic_brittle_bond.cpp
     laws/src/mohr_coulomb_bond.cpp
     laws/src/parallel_bond.cpp
+    laws/src/flat_joint_interface.cpp
+    laws/src/flat_joint.cpp
     laws/src/frictional_contact.cpp
   LINKS tbmdem::engine)
 

@@ -11,7 +11,7 @@ constexpr double from_GPa(double GPa) { return GPa * 1e9; }
 constexpr double to_GPa(double Pa) { return Pa / 1e9; }
 
 // Ranges: wide enough for any rock model, narrow enough to catch a wrong unit.
-const std::array<QuantityField<DemMaterial>, 16> kFields{{
+const std::array<QuantityField<DemMaterial>, 19> kFields{{
     {"bond_youngs_modulus_GPa", "bond modulus E_c", &DemMaterial::bond_youngs_modulus, from_GPa, to_GPa, 0.01, 2000.0,
      true, true},
     {"stiffness_ratio", "bond stiffness ratio k_t/k_n", &DemMaterial::stiffness_ratio, units::identity, units::identity,
@@ -26,6 +26,12 @@ const std::array<QuantityField<DemMaterial>, 16> kFields{{
      &DemMaterial::bond_radius_factor, units::identity, units::identity, 0.1, 2.0, true, true, true, 1.0},
     {"bond_moment_factor", "share of the bond moments in the bond strength β (parallel-bond law)",
      &DemMaterial::bond_moment_factor, units::identity, units::identity, 0.0, 1.0, true, true, true, 1.0},
+    {"joint_elements_radial", "rings of elements of a flat joint N_r (flat-joint law)",
+     &DemMaterial::joint_elements_radial, units::identity, units::identity, 1.0, 3.0, true, true, true, 1.0},
+    {"joint_elements_around", "elements around each ring of a flat joint N_α (flat-joint law)",
+     &DemMaterial::joint_elements_around, units::identity, units::identity, 3.0, 8.0, true, true, true, 4.0},
+    {"bonded_fraction", "share of the flat joints installed bonded φ_B (flat-joint law)",
+     &DemMaterial::bonded_fraction, units::identity, units::identity, 0.0, 1.0, true, true, true, 1.0},
     {"friction", "contact friction coefficient μ", &DemMaterial::friction, units::identity, units::identity, 0.0, 10.0,
      true, true},
     {"rolling_friction", "rolling-resistance coefficient μ_r of unbonded contacts (parallel-bond law)",

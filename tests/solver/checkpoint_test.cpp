@@ -131,6 +131,10 @@ void expect_identical(const Simulation& a, const Simulation& b, const std::strin
   TBMDEM_SAME(r, t, bendx);
   TBMDEM_SAME(r, t, bendy);
   TBMDEM_SAME(r, t, bendz);
+  EXPECT_EQ(r.law_doubles, t.law_doubles);
+  EXPECT_EQ(r.law_bytes, t.law_bytes);
+  TBMDEM_SAME(r, t, law_state);
+  TBMDEM_SAME(r, t, law_flags);
   TBMDEM_SAME(r, t, mx);
   TBMDEM_SAME(r, t, my);
   TBMDEM_SAME(r, t, mz);
@@ -427,6 +431,37 @@ TEST(Checkpoint, ParallelBondSceneResumedAtStep1000EqualsTheStraightRun) {
   auto paper = breaking_scene();
   expect_refused(*paper, bytes_of(*r.straight, kBreakingTag), kBreakingTag,
                  "the checkpoint's pairs carry bond moments but the simulation's law elastic-brittle has none");
+}
+
+// Flat joints: the elements' state (bonded, broken, slipping, their shears and the
+// interface frame) is in the checkpoint; the run resumed at step 1000 equals the
+// straight one, with joints breaking element by element after the checkpoint.
+TEST(Checkpoint, FlatJointSceneResumedAtStep1000EqualsTheStraightRun) {
+  auto scene = [] {
+    BenchmarkSceneOptions o;
+    o.packing_file = benchmark_packing_file();
+    o.platen_speed = 1.0;
+    o.simulation.resort_every = 3;
+    o.law = benchmark_flat_joint_law(0.8);
+    return std::move(build_benchmark_scene(o).simulation);
+  };
+  ResumeResult r = straight_and_resumed(scene, kBreakingTag, 1000, 2000);
+  auto broken_elements = [](const Simulation& sim) {
+    std::uint64_t n = 0;
+    for (const DamageCount& c : sim.law_damage_counts())
+      if (c.name.find("broken") != std::string::npos) n += c.count;
+    return n;
+  };
+  const std::uint64_t after = broken_elements(*r.straight);
+  EXPECT_GT(after, 0u);
+  EXPECT_GT(r.straight->statistics().resorts, r.statistics_at_checkpoint.resorts);
+  expect_identical(*r.straight, *r.resumed, "resumed at 1000");
+  EXPECT_EQ(broken_elements(*r.resumed), after);
+
+  auto pb = parallel_bond_breaking_scene();
+  expect_refused(*pb, bytes_of(*r.straight, kBreakingTag), kBreakingTag,
+                 "the checkpoint's pairs keep 20 numbers and 8 flags of law state each, but the simulation's law "
+                 "parallel-bond keeps 0 and 0");
 }
 
 // (2) Moving boundaries: the floor–press–cutter scene resumed at step 700 of 1,400

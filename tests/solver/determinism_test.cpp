@@ -86,6 +86,21 @@ TEST(Determinism, ParallelBondSceneStateHashIsIdenticalOnOneAndTwoThreads) {
               one.bonds.broken_tension, one.bonds.broken_shear, static_cast<unsigned long long>(one.hash));
 }
 
+// The same with flat joints (their elements' state, partial damage, held joints), a
+// fifth of them installed unbonded: bitwise the same on 1 and 2 threads.
+TEST(Determinism, FlatJointSceneStateHashIsIdenticalOnOneAndTwoThreads) {
+  const BreakingRun one = run_breaking_scene(1, benchmark_flat_joint_law(0.8));
+  ASSERT_GT(one.bonds.broken(), 0u);
+  EXPECT_GT(one.rebuilds, 5u);
+  const BreakingRun two = run_breaking_scene(2, benchmark_flat_joint_law(0.8));
+  EXPECT_EQ(two.hash, one.hash);
+  EXPECT_EQ(two.bonds.broken_tension, one.bonds.broken_tension);
+  EXPECT_EQ(two.bonds.broken_shear, one.bonds.broken_shear);
+  std::printf("flat-joint breaking scene: %zu joints lost their bond (%zu tension, %zu shear), hash %016llx\n",
+              one.bonds.broken(), one.bonds.broken_tension, one.bonds.broken_shear,
+              static_cast<unsigned long long>(one.hash));
+}
+
 namespace {
 constexpr double kMeanRadius = 0.5e-3;  // m
 constexpr double kEc = 1e8;             // Pa: soft, so that the cluster travels far in few steps
@@ -169,6 +184,19 @@ void expect_skin_independent(const ContactLawPtr& law) {
 
 TEST(Determinism, VerletSkinDoesNotChangeTheTrajectoryOfAnElasticScene) {
   expect_skin_independent(unbreakable_bond_law(kEc, 0.3, 0.5, 0.05));
+}
+
+// Flat joints: their elements' state survives every rebuild and re-sort (where the
+// pair's sides swap and the elements mirror) too.
+TEST(Determinism, VerletSkinDoesNotChangeTheTrajectoryOfAFlatJointScene) {
+  expect_skin_independent(make_contact_law("flat-joint", {{"youngs_modulus_Pa", kEc},
+                                                          {"stiffness_ratio", 0.3},
+                                                          {"tensile_strength_Pa", kUnbreakable},
+                                                          {"shear_strength_Pa", kUnbreakable},
+                                                          {"joint_elements_radial", 2},
+                                                          {"joint_elements_around", 3},
+                                                          {"friction", 0.5},
+                                                          {"damping_ratio", 0.05}}));
 }
 
 // The same with moment-carrying bonds: their rotation state (twist, bending) survives

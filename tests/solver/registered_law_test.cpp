@@ -180,7 +180,7 @@ TEST(RegisteredLaw, AMaterialFileNamesIt) {
   m.bond_radius_factor = 1.5;
   EXPECT_EQ(refusal([&] { make_contact_law(m); }),
             "test-rock: bond_radius_factor = 1.5 is not allowed with law tension-cutoff: it must be 1 unless the law "
-            "is parallel-bond.");
+            "is parallel-bond or flat-joint.");
 }
 
 }  // namespace registered_law_test

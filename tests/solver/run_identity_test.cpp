@@ -43,6 +43,7 @@ tbmdem::models::DiscCutter disc() {
 /// A value inside a parameter's range: `which` 0 or 1 gives two different ones.
 double inside(const LawParameterSpec& spec, int which) {
   if (spec.positive) return which == 0 ? 2e7 : 3e7;
+  if (spec.whole) return spec.lower + which;
   const double upper = std::isfinite(spec.upper) ? spec.upper : spec.lower + 10.0;
   return spec.lower + (which == 0 ? 0.3 : 0.6) * (upper - spec.lower);
 }

@@ -67,6 +67,21 @@ inline ContactLawPtr benchmark_parallel_bond_law() {
                                             {"damping_ratio", 0.05}});
 }
 
+/// Flat joints (2 × 4 elements, λ_F = 1, every joint bonded) with the benchmark's strengths
+/// (E_c 60 GPa, k_s/k_n 0.3, σ_b 40 MPa, c 80 MPa, tan φ_b 0.5, μ 0.879, damping 0.05).
+inline ContactLawPtr benchmark_flat_joint_law(double bonded_fraction = 1.0) {
+  return make_contact_law("flat-joint", {{"youngs_modulus_Pa", 60e9},
+                                         {"stiffness_ratio", 0.3},
+                                         {"tensile_strength_Pa", 40e6},
+                                         {"shear_strength_Pa", 80e6},
+                                         {"bond_friction_coefficient", 0.5},
+                                         {"joint_elements_radial", 2},
+                                         {"joint_elements_around", 4},
+                                         {"bonded_fraction", bonded_fraction},
+                                         {"friction", 0.879},
+                                         {"damping_ratio", 0.05}});
+}
+
 /// A dense random packing of about `count` spheres (mean radius r, ±10 %) in a cube
 /// at porosity 0.4, reproducible for a seed.
 inline Packing cube_packing(std::size_t count, double mean_radius, std::uint64_t seed = 7) {

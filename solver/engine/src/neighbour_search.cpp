@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "tbmdem/engine/contact_law.hpp"
 #include "tbmdem/models/validation.hpp"
 
 namespace tbmdem::dem {
@@ -134,7 +135,7 @@ void merge_with_old_pairs(const ParticleArrays& p, const PairList& pairs, std::u
   std::size_t a = 0;
   while (a < cand.size() || b < b_end) {
     if (b < b_end && (a == cand.size() || pairs.j[b] < cand[a])) {
-      // Old bonded pairs stay however far apart, unless a sphere was removed.
+      // Old bonded (and held) pairs stay however far apart, unless a sphere was removed.
       if (pairs.bonded[b] && p.motion[i] != removed && p.motion[pairs.j[b]] != removed)
         emit(pairs.j[b], std::int64_t(b));
       ++b;
@@ -181,7 +182,7 @@ std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pa
 
   std::size_t bonds_dropped = 0;  // bonds of removed spheres leave with them
   for (std::size_t q = 0; q < pairs.size(); ++q)
-    bonds_dropped += pairs.bonded[q] && (p.motion[pairs.i[q]] == removed || p.motion[pairs.j[q]] == removed);
+    bonds_dropped += pairs.bonded[q] == kBonded && (p.motion[pairs.i[q]] == removed || p.motion[pairs.j[q]] == removed);
   std::vector<std::uint32_t> count(n, 0);
   for_blocks(n, kParticleBlock, [&](std::size_t b, std::size_t e) {
     std::vector<std::uint32_t> cand;
@@ -198,7 +199,7 @@ std::size_t NeighbourSearch::rebuild_pairs(const ParticleArrays& p, PairList& pa
                           " pairs, more than the engine's 2^31 limit.");
 
   PairList rebuilt;
-  rebuilt.rotational = pairs.rotational;
+  rebuilt.copy_layout(pairs);
   rebuilt.resize_state(total);
   for_blocks(n, kParticleBlock, [&](std::size_t b, std::size_t e) {
     std::vector<std::uint32_t> cand;
@@ -251,7 +252,8 @@ void build_gather_slots(std::size_t n, PairList& pairs) {
     pairs.group_slots[k / kGatherGroup] = std::max(pairs.group_slots[k / kGatherGroup], fill[k]);
 }
 
-void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairList& bp, double skin) {
+void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairList& bp, double skin,
+                             const ContactLaw& law) {
   const std::size_t n = p.size();
   const double r_max = n ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   grid_.build(p, 2.0 * r_max + skin);
@@ -275,6 +277,7 @@ void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairLis
         pairs.bendy[q] = -pairs.bendy[q];
         pairs.bendz[q] = -pairs.bendz[q];
       }
+      law.swap_sides(pairs, q);
     }
     pairs.i[q] = a;
     pairs.j[q] = b;
@@ -294,6 +297,14 @@ void NeighbourSearch::resort(ParticleArrays& p, PairList& pairs, BoundaryPairLis
   reorder(pairs.bonded);
   reorder(pairs.fresh);
   for (auto* v : pairs.state_arrays()) reorder(*v);
+  auto reorder_strided = [&](auto& v, std::size_t stride) {
+    std::remove_reference_t<decltype(v)> out(v.size());
+    for (std::size_t q = 0; q < np; ++q)
+      std::copy_n(v.begin() + by_key[q] * stride, stride, out.begin() + q * stride);
+    v.swap(out);
+  };
+  reorder_strided(pairs.law_state, pairs.law_doubles);
+  reorder_strided(pairs.law_flags, pairs.law_bytes);
 
   // Boundary pairs: remap and keep them sorted by (particle, boundary).
   const std::size_t nb = bp.size();

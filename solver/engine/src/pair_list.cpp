@@ -20,6 +20,8 @@ void PairList::resize_state(std::size_t n) {
   utz.resize(n);
   const std::size_t nr = rotational ? n : 0;
   for (auto* v : {&twist, &bendx, &bendy, &bendz}) v->resize(nr);
+  law_state.resize(n * law_doubles);
+  law_flags.resize(n * law_bytes);
 }
 
 void PairList::resize_results(std::size_t n) {
@@ -60,6 +62,10 @@ void PairList::copy_state(std::size_t to, const PairList& source, std::int64_t f
     bendy[to] = kept ? source.bendy[f] : 0.0;
     bendz[to] = kept ? source.bendz[f] : 0.0;
   }
+  for (std::uint32_t k = 0; k < law_doubles; ++k)
+    law_state[to * law_doubles + k] = kept ? source.law_state[f * law_doubles + k] : 0.0;
+  for (std::uint32_t k = 0; k < law_bytes; ++k)
+    law_flags[to * law_bytes + k] = kept ? source.law_flags[f * law_bytes + k] : 0;
 }
 
 std::vector<std::vector<double>*> PairList::state_arrays() {
@@ -70,7 +76,8 @@ std::vector<std::vector<double>*> PairList::state_arrays() {
 
 std::size_t PairList::bytes() const {
   std::size_t b = (i.capacity() + j.capacity() + slot.capacity() + group_slots.capacity()) * sizeof(std::uint32_t) +
-                  bonded.capacity() + fresh.capacity() + broke.capacity();
+                  bonded.capacity() + fresh.capacity() + broke.capacity() + law_flags.capacity() +
+                  law_state.capacity() * sizeof(double);
   for (auto* v : {&rest_length, &utx, &uty, &utz, &twist, &bendx, &bendy, &bendz, &stiffness, &damping, &fx, &fy, &fz,
                   &sx, &sy, &sz, &mx, &my, &mz})
     b += v->capacity() * sizeof(double);

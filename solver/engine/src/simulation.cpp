@@ -103,6 +103,8 @@ Simulation::Simulation(const std::vector<SphereSpec>& spheres, ContactLawPtr law
   if (!law_) throw InputError("the particle contact law is missing: a Simulation needs one.");
   law_->validate(law_->name() + ".");
   pairs_.rotational = law_->carries_moments();
+  pairs_.law_doubles = law_->pair_state_layout().doubles;
+  pairs_.law_bytes = law_->pair_state_layout().bytes;
   if (spheres.empty()) throw InputError("the sphere list is empty: a Simulation needs at least one sphere.");
   if (spheres.size() >= (std::size_t(1) << 31))
     throw InputError("the sphere count " + std::to_string(spheres.size()) + " is above the engine's limit of 2^31.");
@@ -181,7 +183,10 @@ std::size_t Simulation::bond_pairs_filtered(double range_factor,
       pairs_.rest_length[q] = d;
       pairs_.utx[q] = pairs_.uty[q] = pairs_.utz[q] = 0.0;
       if (pairs_.rotational) pairs_.twist[q] = pairs_.bendx[q] = pairs_.bendy[q] = pairs_.bendz[q] = 0.0;
-      ++created;
+      if (law_->install_bond(particles_, pairs_, q))
+        ++created;
+      else
+        pairs_.bonded[q] = pairs_.law_bytes > 0 ? kHeld : kUnbonded;  // a joint without a bond
     }
   }
   bonds_.intact += created;
@@ -200,7 +205,7 @@ void Simulation::rebuild_lists(bool allow_resort) {
   const bool resort = allow_resort && (stats_.rebuilds == 0 ||
                                        (options_.resort_every > 0 && rebuilds_since_resort_ >= options_.resort_every));
   if (resort) {
-    search_.resort(particles_, pairs_, boundary_pairs_, skin_);
+    search_.resort(particles_, pairs_, boundary_pairs_, skin_, *law_);
     for (std::size_t k = 0; k < particles_.size(); ++k) slot_of_sphere_[particles_.id[k]] = std::uint32_t(k);
     rebuilds_since_resort_ = 0;
     ++stats_.resorts;
@@ -299,6 +304,7 @@ void Simulation::step_once(bool measure_energy) {
 
   energy_.damping_dissipated += pair_sums.damping_energy + boundary_sums.damping_energy;
   energy_.friction_dissipated += pair_sums.slip_energy + boundary_sums.slip_energy;
+  energy_.bond_breakage += pair_sums.breakage_energy;
   energy_.boundary_work += boundary_power * dt_;
   if (measure_energy) energy_.elastic = pair_sums.elastic_energy + boundary_sums.elastic_energy;
   stats_.interacting_pair_steps += pair_sums.interacting + boundary_sums.interacting;
@@ -544,23 +550,8 @@ void Simulation::breakage(const StepContext& context) {
     for (std::size_t q = b * kPairBlock; q < end; ++q) {
       if (pr.broke[q] == 0) continue;
       const std::uint32_t i = pr.i[q], j = pr.j[q];
+      energy_.bond_breakage += law_->release_bond(p, pr, q);
       const PairInput in = sphere_pair_input(view, i, j);
-      // Energy released: the bond's stored energy less what the new contact keeps.
-      double ut_bond[3] = {pr.utx[q], pr.uty[q], pr.utz[q]};
-      double ut_contact[3] = {pr.utx[q], pr.uty[q], pr.utz[q]};
-      double rotation[4] = {0.0, 0.0, 0.0, 0.0};
-      if (pr.rotational)
-        rotation[0] = pr.twist[q], rotation[1] = pr.bendx[q], rotation[2] = pr.bendy[q], rotation[3] = pr.bendz[q];
-      double no_rotation[4] = {0.0, 0.0, 0.0, 0.0};
-      const double e_bond = law_->respond(in, true, pr.rest_length[q], ut_bond, rotation, 0.0).elastic_energy;
-      const double e_contact = law_->respond(in, false, 0.0, ut_contact, no_rotation, 0.0).elastic_energy;
-      energy_.bond_breakage += e_bond - e_contact;
-      pr.utx[q] = ut_contact[0];
-      pr.uty[q] = ut_contact[1];
-      pr.utz[q] = ut_contact[2];
-      if (pr.rotational) pr.twist[q] = pr.bendx[q] = pr.bendy[q] = pr.bendz[q] = 0.0;  // a contact carries no moment
-      pr.bonded[q] = 0;
-      law_->update_constants(p, pr, q, q + 1);
       const double ai = in.distance * p.radius[i] / in.radius_sum;
       const Eigen::Vector3d at(p.x[i] + ai * in.nx, p.y[i] + ai * in.ny, p.z[i] + ai * in.nz);
       const auto mode = BreakMode(pr.broke[q]);
@@ -944,11 +935,13 @@ std::size_t Simulation::remove_spheres(const std::vector<std::size_t>& spheres) 
 
 BondCounts Simulation::bond_counts() const { return bonds_; }
 
+std::vector<DamageCount> Simulation::law_damage_counts() const { return law_->damage_counts(pairs_); }
+
 std::vector<std::uint32_t> Simulation::intact_bonds_per_sphere() const {
   std::vector<std::uint32_t> bonds(particles_.size(), 0);
   const auto& id = particles_.id;
   for (std::size_t q = 0; q < pairs_.size(); ++q)
-    if (pairs_.bonded[q]) ++bonds[id[pairs_.i[q]]], ++bonds[id[pairs_.j[q]]];
+    if (pairs_.bonded[q] == kBonded) ++bonds[id[pairs_.i[q]]], ++bonds[id[pairs_.j[q]]];
   return bonds;
 }
 

@@ -211,6 +211,17 @@ struct SimulationCheckpoint {
       ar.array(pr.my, pairs);
       ar.array(pr.mz, pairs);
     }
+    // A law's own per-pair state (version 6): its layout, then its doubles and bytes.
+    std::uint32_t law_doubles = pr.law_doubles, law_bytes = pr.law_bytes;
+    ar(law_doubles);
+    ar(law_bytes);
+    if (law_doubles != pr.law_doubles || law_bytes != pr.law_bytes)
+      throw InputError("the checkpoint's pairs keep " + std::to_string(law_doubles) + " numbers and " +
+                       std::to_string(law_bytes) + " flags of law state each, but the simulation's law " +
+                       s.law_->name() + " keeps " + std::to_string(pr.law_doubles) + " and " +
+                       std::to_string(pr.law_bytes) + ": it belongs to another scene.");
+    ar.array(pr.law_state, pairs * law_doubles);
+    ar.array(pr.law_flags, pairs * law_bytes);
 
     // Sphere–boundary pairs: u_t, then the last step's results.
     auto& bp = s.boundary_pairs_;
@@ -362,8 +373,8 @@ struct SimulationCheckpoint {
         refuse_malformed("lists pair " + std::to_string(q) + " as slots (" + std::to_string(pr.i[q]) + ", " +
                          std::to_string(pr.j[q]) + "), not an ordered pair of the sorted list below " +
                          std::to_string(n));
-      if (pr.bonded[q] > 1 || pr.fresh[q] > 1)
-        refuse_malformed("gives pair " + std::to_string(q) + " a flag that is neither 0 nor 1");
+      if (pr.bonded[q] > (pr.law_bytes > 0 ? kHeld : kBonded) || pr.fresh[q] > 1)
+        refuse_malformed("gives pair " + std::to_string(q) + " a flag out of range");
     }
     const auto& bp = s.boundary_pairs_;
     const std::size_t nb = s.boundaries_.size();

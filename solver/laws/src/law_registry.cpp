@@ -1,10 +1,12 @@
 #include "tbmdem/laws/law_registry.hpp"
 
+#include <cmath>
 #include <deque>
 #include <mutex>
 #include <stdexcept>
 
 #include "tbmdem/laws/elastic_brittle_bond.hpp"
+#include "tbmdem/laws/flat_joint.hpp"
 #include "tbmdem/laws/frictional_contact.hpp"
 #include "tbmdem/laws/mohr_coulomb_bond.hpp"
 #include "tbmdem/laws/parallel_bond.hpp"
@@ -20,6 +22,7 @@ const std::vector<const LawDescriptor*>& built_in_laws() {
       &elastic_brittle_law(),
       &mohr_coulomb_law(),
       &parallel_bond_law(),
+      &flat_joint_law(),
       &frictional_law(),
   };
   return laws;
@@ -49,6 +52,8 @@ void LawParameterSpec::check(const std::string& prefix, double value) const {
     require_positive(prefix + label, value);
   else
     require_in_range(prefix + label, value, lower, upper);
+  if (whole && value != std::floor(value))
+    throw InputError(prefix + label + " = " + format_number(value) + " is not allowed: it must be a whole number.");
 }
 
 const LawParameterSpec* LawDescriptor::parameter(const std::string& key) const {

@@ -235,7 +235,7 @@ std::vector<std::size_t> debris_spheres(const Simulation& sim) {
   const std::size_t n = sim.size();
   std::vector<std::vector<std::uint32_t>> bonded(n);
   for (std::size_t q = 0; q < pr.size(); ++q)
-    if (pr.bonded[q]) bonded[pr.i[q]].push_back(pr.j[q]), bonded[pr.j[q]].push_back(pr.i[q]);
+    if (pr.bonded[q] == kBonded) bonded[pr.i[q]].push_back(pr.j[q]), bonded[pr.j[q]].push_back(pr.i[q]);
   // A walk over the bond graph from the fixed base: what it reaches is rock.
   std::vector<std::uint8_t> tied(n, 0);
   std::vector<std::uint32_t> front;

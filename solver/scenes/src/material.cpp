@@ -28,6 +28,9 @@ constexpr MaterialLawField kMaterialLawFields[] = {
     {"bond_radius_factor", &models::DemMaterial::bond_radius_factor, true, 1.0},
     {"bond_moment_factor", &models::DemMaterial::bond_moment_factor, true, 1.0},
     {"rolling_friction", &models::DemMaterial::rolling_friction, true, 0.0},
+    {"joint_elements_radial", &models::DemMaterial::joint_elements_radial, true, 1.0},
+    {"joint_elements_around", &models::DemMaterial::joint_elements_around, true, 4.0},
+    {"bonded_fraction", &models::DemMaterial::bonded_fraction, true, 1.0},
 };
 
 }  // namespace

@@ -25,6 +25,9 @@ struct DemMaterial {
       0.0;                          ///< tan φ_b of a mohr-coulomb or parallel-bond bond (optional key, 0 otherwise)
   double bond_radius_factor = 1.0;  ///< λ of a parallel-bond bond: bond radius λ·r_min (optional key, 1 otherwise)
   double bond_moment_factor = 1.0;  ///< β of a parallel-bond bond: share of its moments in the strength (optional, 1)
+  double joint_elements_radial = 1.0;  ///< N_r of a flat joint: rings of elements (flat-joint law; optional, 1)
+  double joint_elements_around = 4.0;  ///< N_α of a flat joint: elements around each ring (flat-joint law; optional, 4)
+  double bonded_fraction = 1.0;        ///< φ_B of a flat joint: share of joints installed bonded (optional, 1)
   double friction = 0.0;            ///< μ of unbonded contacts (eq. 17)
   double rolling_friction = 0.0;    ///< μ_r of unbonded contacts: rolling resistance (parallel-bond law; optional, 0)
   double density = 0.0;             ///< sphere density, kg/m³

@@ -36,7 +36,7 @@ namespace tbmdem::dem {
 /// Version 2: the ejected-sphere fields of the domain limit; 3: sleeping; 4: the
 /// rotation state and moments of moment-carrying bonds; 5: the scene's state inside the
 /// checksum.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
 
 /// Writes `simulation`'s state to `path` atomically (a killed run leaves the previous
 /// checkpoint or the new one, never half of one). `scene_tag`: an opaque string of

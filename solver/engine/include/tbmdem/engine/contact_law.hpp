@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tbmdem/engine/pair_kinematics.hpp"
 #include "tbmdem/engine/run_identity.hpp"
@@ -28,6 +29,10 @@ struct PassSums {
   double damping_energy = 0.0;    ///< J dissipated by contact damping this step
   double slip_energy = 0.0;       ///< J dissipated by Coulomb slip this step
   double elastic_energy = 0.0;    ///< J stored (only when measured)
+  /// J released by parts of a pair's bond that broke inside the pass (a law that breaks
+  /// piece by piece, such as the flat joint's elements); whole bonds release theirs in
+  /// ContactLaw::release_bond.
+  double breakage_energy = 0.0;
   std::uint32_t breaks = 0;       ///< bonds that reached their strength this step
   std::uint32_t interacting = 0;  ///< pairs bonded or touching
 
@@ -42,10 +47,23 @@ struct PassSums {
     damping_energy += o.damping_energy;
     slip_energy += o.slip_energy;
     elastic_energy += o.elastic_energy;
+    breakage_energy += o.breakage_energy;
     breaks += o.breaks;
     interacting += o.interacting;
     return *this;
   }
+};
+
+/// Per-pair state a law keeps beyond the engine's own (PairList::law_state, law_flags).
+struct PairStateLayout {
+  std::uint32_t doubles = 0;  ///< doubles per pair
+  std::uint32_t bytes = 0;    ///< bytes per pair
+};
+
+/// A named count of a law's own damage state (e.g. flat-joint elements broken in tension).
+struct DamageCount {
+  std::string name;
+  std::uint64_t count = 0;
 };
 
 class ContactLaw {
@@ -90,6 +108,25 @@ class ContactLaw {
   /// by laws without moments) like the pass does; always fills elastic_energy.
   virtual PairResponse respond(const PairInput& input, bool bonded, double rest_length, double ut[3],
                                double rotation[4], double dt) const = 0;
+
+  // Laws with a state of their own per pair (the flat joint's elements). The defaults
+  // are those of a law without one.
+
+  /// The per-pair state it keeps beyond u_t and the rotation state.
+  virtual PairStateLayout pair_state_layout() const { return {}; }
+  /// Pair q was just bonded at its present positions (bonded = 1, L0 = d, u_t and the
+  /// rotation state zero): sets up its law state. Returns whether it carries a bond;
+  /// false leaves it unbonded (a law that installs some pairs without one).
+  virtual bool install_bond(const ParticleArrays& particles, PairList& pairs, std::size_t q) const;
+  /// Pair q's spheres swapped sides (i < j kept after a resort; u_t and bending already
+  /// flipped): mirrors the law's own state to match.
+  virtual void swap_sides(PairList& pairs, std::size_t q) const;
+  /// Pair q's bond broke this step (pairs.broke[q] set): leaves the pair as what carries
+  /// on after it and returns the elastic energy released, J. The default: an unbonded
+  /// contact at the same positions (its u_t capped at friction, no rotation state).
+  virtual double release_bond(const ParticleArrays& particles, PairList& pairs, std::size_t q) const;
+  /// Counts of its own damage state over all pairs (none for most laws).
+  virtual std::vector<DamageCount> damage_counts(const PairList& pairs) const;
 };
 
 using ContactLawPtr = std::shared_ptr<const ContactLaw>;

@@ -62,14 +62,18 @@ void CellGrid::for_each_near(std::uint32_t c, F&& f) const {
 }
 
 /// Builds and maintains the pair lists.
+class ContactLaw;
+
 class NeighbourSearch {
  public:
   /// Rebuilds `pairs` for the current positions with the given skin (m). Pairs of
   /// removed spheres are dropped; returns how many of them were bonded.
   std::size_t rebuild_pairs(const ParticleArrays& particles, PairList& pairs, double skin);
   /// Reorders particles along the grid (longest axis slowest), remaps the pair
-  /// list (swapping i, j where needed, which flips u_t) and the boundary pairs.
-  void resort(ParticleArrays& particles, PairList& pairs, BoundaryPairList& boundary_pairs, double skin);
+  /// list (swapping i, j where needed, which flips u_t and bending, and the law's own
+  /// state through ContactLaw::swap_sides) and the boundary pairs.
+  void resort(ParticleArrays& particles, PairList& pairs, BoundaryPairList& boundary_pairs, double skin,
+              const ContactLaw& law);
   /// Rebuilds sphere–boundary pairs within r + skin, keeping their u_t.
   void rebuild_boundary_pairs(const ParticleArrays& particles, const std::vector<std::unique_ptr<Boundary>>& boundaries,
                               BoundaryPairList& list, double skin);

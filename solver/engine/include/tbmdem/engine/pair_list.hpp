@@ -12,6 +12,9 @@ namespace tbmdem::dem {
 /// Reasons a bond breaks (paper eqs. 14–15).
 enum class BreakMode : std::uint8_t { None = 0, Tension = 1, Shear = 2 };
 
+/// Values of PairList::bonded.
+inline constexpr std::uint8_t kUnbonded = 0, kBonded = 1, kHeld = 2;
+
 /// Fixed block size for every parallel pass over pairs: block boundaries never
 /// depend on the thread count, which keeps results bitwise identical.
 inline constexpr std::size_t kPairBlock = 1024;
@@ -22,7 +25,10 @@ inline constexpr std::size_t kGatherGroup = 8;
 /// Particle–particle pairs.
 struct PairList {
   std::vector<std::uint32_t> i, j;   ///< particle slots, i < j
-  std::vector<std::uint8_t> bonded;  ///< 1 while the bond is intact
+  /// kBonded while the bond is intact; kHeld for a pair the law holds by its own state
+  /// without a bond (a flat joint whose elements all broke): listed however far apart,
+  /// like a bond, but counted as none; kUnbonded otherwise.
+  std::vector<std::uint8_t> bonded;
   /// 1 for a bond created at the current positions: its first step adds no
   /// tangential increment (the velocity v(n−½) moved the spheres before it existed).
   std::vector<std::uint8_t> fresh;
@@ -34,6 +40,12 @@ struct PairList {
   bool rotational = false;
   std::vector<double> twist;                ///< relative rotation of j w.r.t. i about n, rad
   std::vector<double> bendx, bendy, bendz;  ///< relative rotation of j w.r.t. i normal to n (bending), rad
+  /// State a law keeps per pair beyond the above (ContactLaw::pair_state_layout, set once
+  /// from the law): pair q's doubles at [q·law_doubles, (q+1)·law_doubles) of law_state,
+  /// its bytes at [q·law_bytes, (q+1)·law_bytes) of law_flags. Zero for the other laws.
+  std::uint32_t law_doubles = 0, law_bytes = 0;
+  std::vector<double> law_state;
+  std::vector<std::uint8_t> law_flags;
   std::vector<double> stiffness;            ///< k_n for the pair's current state, N/m (ContactLaw::update_constants)
   std::vector<double> damping;              ///< damping coefficient, N·s/m (ContactLaw::update_constants)
   // Per-step results; one extra zero entry at index size() is the target of padded slots.
@@ -53,17 +65,23 @@ struct PairList {
   std::size_t blocks() const { return (size() + kPairBlock - 1) / kPairBlock; }
   /// Resizes the state arrays to n pairs and the result arrays to n + 1.
   void resize(std::size_t n);
-  /// Only what survives a rebuild: i, j, bonded, fresh, rest_length, u_t, rotation.
+  /// Only what survives a rebuild: i, j, bonded, fresh, rest_length, u_t, rotation, law state.
   void resize_state(std::size_t n);
   /// Only what is recomputed: constants, break flags, forces (zeroed, n + 1).
   void resize_results(std::size_t n);
   /// Moves the recomputed arrays (their storage, not their meaning) from `other`.
   void take_results(PairList& other);
-  /// Copies pair `from` of `source`'s persistent state (bonded .. rotation, not i, j)
+  /// Copies pair `from` of `source`'s persistent state (bonded .. law state, not i, j)
   /// into pair `to`, or resets it (an unbonded new pair) when `from` is negative.
   void copy_state(std::size_t to, const PairList& source, std::int64_t from);
   /// The persistent per-pair double arrays (rest_length, u_t, rotation if any).
   std::vector<std::vector<double>*> state_arrays();
+  /// The same layout of law state (strides), for a list built beside this one.
+  void copy_layout(const PairList& other) {
+    rotational = other.rotational;
+    law_doubles = other.law_doubles;
+    law_bytes = other.law_bytes;
+  }
   std::size_t bytes() const;
 };
 

@@ -184,6 +184,8 @@ class Simulation {
 
   const EnergyBudget& energy() const { return energy_; }
   BondCounts bond_counts() const;
+  /// The law's own damage counts (a flat joint's elements; none for most laws).
+  std::vector<DamageCount> law_damage_counts() const;
   /// The intact bonds of every sphere now, by the user's index.
   std::vector<std::uint32_t> intact_bonds_per_sphere() const;
   const std::vector<BrokenBond>& broken_bonds() const { return broken_; }

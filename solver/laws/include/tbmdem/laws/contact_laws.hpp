@@ -4,6 +4,7 @@
 // law is one file pair beside this header; the step loop never names a law.
 
 #include "tbmdem/laws/elastic_brittle_bond.hpp"
+#include "tbmdem/laws/flat_joint.hpp"
 #include "tbmdem/laws/frictional_contact.hpp"
 #include "tbmdem/laws/law_registry.hpp"
 #include "tbmdem/laws/mohr_coulomb_bond.hpp"

@@ -33,11 +33,12 @@ struct LawParameterSpec {
   std::string label;                ///< the field's name in a refusal, e.g. "bond.radius_factor (bond radius / r_min)"
   double lower = 0.0, upper = 0.0;  ///< allowed range [lower, upper] (upper may be +∞)
   bool positive = false;            ///< the range is (0, ∞) instead
+  bool whole = false;               ///< a count: only whole numbers are allowed
   std::optional<double> default_value;          ///< absent (and no default_from): the parameter is required
   std::string default_from;                     ///< or: defaults to this other parameter's value
   std::optional<CalibrationRange> calibration;  ///< the calibration's range (bonded laws), if it takes it
 
-  /// Throws InputError naming prefix + label when `value` is outside the range.
+  /// Throws InputError naming prefix + label when `value` is outside the range (or not whole).
   void check(const std::string& prefix, double value) const;
 };
 
