@@ -64,6 +64,17 @@ std::string file_for(const std::string& file, const std::string& test, bool both
   return (p.parent_path() / (p.stem().string() + "-" + test + p.extension().string())).string();
 }
 
+/// A law's own damage counts, at the peak and at the end ({} for laws without them).
+void add_damage(nlohmann::ordered_json& j, const std::vector<DamageCount>& at_peak,
+                const std::vector<DamageCount>& at_end) {
+  if (at_end.empty()) return;
+  nlohmann::ordered_json peak = nlohmann::ordered_json::object(), end = nlohmann::ordered_json::object();
+  for (const auto& c : at_peak) peak[c.name] = c.count;
+  for (const auto& c : at_end) end[c.name] = c.count;
+  j["damage_at_peak"] = peak;
+  j["damage_at_end"] = end;
+}
+
 nlohmann::ordered_json run_ucs(const LabMaterial& material, const LabFlags& f, tbb::task_arena& arena, bool both) {
   UniaxialTestOptions o;
   o.shape.particles_across = f.particles_across;
@@ -78,6 +89,7 @@ nlohmann::ordered_json run_ucs(const LabMaterial& material, const LabFlags& f, t
   j["peak_axial_strain"] = r.peak_strain;
   j["broken_bonds_tension"] = r.broken_tension;
   j["broken_bonds_shear"] = r.broken_shear;
+  add_damage(j, r.damage_at_peak, r.damage_at_end);
   j["particles"] = r.particles;
   j["bonds"] = r.bonds;
   j["porosity"] = r.porosity;
@@ -124,6 +136,7 @@ nlohmann::ordered_json run_brazilian(const LabMaterial& material, const LabFlags
       r.broken_bonds.begin(), r.broken_bonds.begin() + std::min<std::size_t>(o.first_cracks, r.broken_bonds.size())));
   j["broken_bonds_tension"] = r.broken_tension;
   j["broken_bonds_shear"] = r.broken_shear;
+  add_damage(j, r.damage_at_peak, r.damage_at_end);
   j["particles"] = r.particles;
   j["bonds"] = r.bonds;
   j["porosity"] = r.porosity;
@@ -251,6 +264,9 @@ void print_table(const nlohmann::ordered_json& j) {
     }
     row("broken bonds (tension)", r["broken_bonds_tension"], "");
     row("broken bonds (shear)", r["broken_bonds_shear"], "");
+    if (r.contains("damage_at_peak"))
+      for (const auto& [name, count] : r["damage_at_end"].items())
+        row(name, count, "(" + std::to_string(r["damage_at_peak"].value(name, 0)) + " at the peak)");
   }
   if (j.contains("ucs_to_bts")) row("UCS/BTS", j["ucs_to_bts"], "");
 }

@@ -66,11 +66,18 @@ ContactLawPtr law_named(const std::string& name) {
     p["rolling_friction"] = 0.3;
     return make_contact_law("parallel-bond", p);
   }
+  if (name == "flat-joint") {  // 2 × 4 elements, a fifth of the joints installed unbonded
+    p["bond_friction_coefficient"] = 0.5;
+    p["joint_elements_radial"] = 2;
+    p["joint_elements_around"] = 4;
+    p["bonded_fraction"] = 0.8;
+  }
   if (name == "frictional")
     p = {{"youngs_modulus_Pa", 60e9}, {"stiffness_ratio", 0.3}, {"friction", 0.879}, {"damping_ratio", 0.05}};
   return make_contact_law(name, p);
 }
-const char* const kBondedLaws[] = {"elastic-brittle", "mohr-coulomb", "parallel-bond", "parallel-bond-rolling"};
+const char* const kBondedLaws[] = {"elastic-brittle", "mohr-coulomb", "parallel-bond", "parallel-bond-rolling",
+                                   "flat-joint"};
 
 LabMaterial lab_material(const std::string& law) {
   LabMaterial m;
@@ -275,7 +282,7 @@ TEST(GoldenValues, TriaxialOfTheElasticBrittleAndParallelBondLaws) {
 }
 
 TEST(GoldenValues, SmallCutOfEveryLaw) {
-  for (const char* law : {"elastic-brittle", "mohr-coulomb", "parallel-bond", "frictional"})
+  for (const char* law : {"elastic-brittle", "mohr-coulomb", "parallel-bond", "flat-joint", "frictional"})
     check(std::string("cut/") + law, cut(law));
 }
 

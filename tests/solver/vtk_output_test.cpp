@@ -542,6 +542,40 @@ TEST(VtkOutput, DetachedSpheresAreThoseThatLostEveryBond) {
               static_cast<unsigned long long>(sim.step()), unbonded);
 }
 
+// A flat-joint scene writes joint_damage: per sphere, the mean share of its joints'
+// bonded elements that broke (Simulation::partial_damage_per_sphere), so a joint broken
+// in part shows before any crack; a law without partial damage writes no such field.
+TEST(VtkOutput, FlatJointSceneShowsTheElementDamageOfEverySphere) {
+  BenchmarkSceneOptions o;
+  o.particles = 500;
+  o.platen_speed = 1.0;
+  o.law = tbmdem::dem::test::benchmark_flat_joint_law();
+  BenchmarkScene scene = build_benchmark_scene(o);
+  Simulation& sim = *scene.simulation;
+  const auto reference = capture_particle_reference(sim);
+  auto partly = [&] {
+    for (const DamageCount& c : sim.law_damage_counts())
+      if (c.name == "joints partly broken") return c.count;
+    return std::uint64_t(0);
+  };
+  while (partly() < 20 && sim.step() < 40000) sim.run(50);
+  ASSERT_GE(partly(), 20u);
+  TempFolder dir("joint-damage");
+  write_particles_vtk(dir.path / "particles.vtp", sim, reference);
+  const Array& damage = read_vtp(dir.path / "particles.vtp").array("PointData", "joint_damage");
+  const std::vector<double> expected = sim.partial_damage_per_sphere();
+  ASSERT_EQ(damage.values.size(), sim.size());
+  std::size_t damaged = 0;
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    EXPECT_DOUBLE_EQ(damage.values[i], expected[i]) << i;
+    EXPECT_GE(damage.values[i], 0.0);
+    EXPECT_LE(damage.values[i], 1.0);
+    damaged += damage.values[i] > 0.0 && damage.values[i] < 1.0;
+  }
+  EXPECT_GT(damaged, 0u);
+  EXPECT_TRUE(broken_scene().sim().partial_damage_per_sphere().empty());
+}
+
 TEST(VtkOutput, CracksRoundTripTheBrokenBonds) {
   BrokenScene& b = broken_scene();
   Simulation& sim = b.sim();

@@ -31,4 +31,6 @@ double ContactLaw::release_bond(const ParticleArrays& particles, PairList& pr, s
 
 std::vector<DamageCount> ContactLaw::damage_counts(const PairList&) const { return {}; }
 
+double ContactLaw::pair_damage(const PairList& pairs, std::size_t q) const { return pairs.bonded[q] == kBonded ? 0.0 : -1.0; }
+
 }  // namespace tbmdem::dem

@@ -937,6 +937,19 @@ BondCounts Simulation::bond_counts() const { return bonds_; }
 
 std::vector<DamageCount> Simulation::law_damage_counts() const { return law_->damage_counts(pairs_); }
 
+std::vector<double> Simulation::partial_damage_per_sphere() const {
+  if (!law_->breaks_in_part()) return {};
+  std::vector<double> sum(particles_.size(), 0.0), joints(particles_.size(), 0.0);
+  const auto& id = particles_.id;
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    const double d = law_->pair_damage(pairs_, q);
+    if (d < 0.0) continue;
+    for (const std::uint32_t s : {id[pairs_.i[q]], id[pairs_.j[q]]}) sum[s] += d, joints[s] += 1.0;
+  }
+  for (std::size_t s = 0; s < sum.size(); ++s) sum[s] = joints[s] > 0.0 ? sum[s] / joints[s] : 0.0;
+  return sum;
+}
+
 std::vector<std::uint32_t> Simulation::intact_bonds_per_sphere() const {
   std::vector<std::uint32_t> bonds(particles_.size(), 0);
   const auto& id = particles_.id;

@@ -321,6 +321,9 @@ void write_particles_vtk(const fs::path& path, const Simulation& sim, const Part
   file.add(S::Point, "broken_bonds", 1, broken_count);
   file.add(S::Point, "initial_bonds", 1, initial_count);
   file.add(S::Point, "detached", 1, detached);
+  // Laws whose bonds break in part (flat joints): the mean broken share of a sphere's joints.
+  if (const std::vector<double> partial = sim.partial_damage_per_sphere(); !partial.empty())
+    file.add(S::Point, "joint_damage", 1, partial);
   file.add(S::Point, "motion", 1, motion);
   file.add(S::Point, "sphere_id", 1, ids);
   file.add(S::Points, "Points", 3, points);

@@ -244,6 +244,17 @@ class FlatJointLaw final : public ContactLaw {
   }
 
   std::vector<DamageCount> damage_counts(const PairList& pairs) const override;
+  bool breaks_in_part() const override { return true; }
+  /// Broken elements over the elements installed bonded (−1 for a joint installed unbonded).
+  double pair_damage(const PairList& pairs, std::size_t q) const override {
+    int broken = 0, bonded = 0;
+    for (int e = 0; e < elements_; ++e) {
+      const auto st = JointElement(state_of(flags(pairs, q)[e]));
+      broken += st == JointElement::BrokenTension || st == JointElement::BrokenShear;
+      bonded += st == JointElement::Bonded;
+    }
+    return broken + bonded > 0 ? double(broken) / double(broken + bonded) : -1.0;
+  }
 
  private:
   bool installed(const PairList& pairs, std::size_t q) const {
@@ -505,12 +516,12 @@ std::vector<DamageCount> FlatJointLaw::damage_counts(const PairList& pairs) cons
     bonded += joint_bonded;
     partial += joint_bonded > 0 && joint_broken > 0;
   }
-  return {{"joint elements bonded", bonded},
-          {"joint elements broken in tension", tension},
-          {"joint elements broken in shear", shear},
-          {"joint elements installed unbonded", unbonded},
-          {"joint elements slipping", slipping},
-          {"joints partly broken", partial}};
+  return {{"joint elements bonded", bonded, false},
+          {"joint elements broken in tension", tension, true},
+          {"joint elements broken in shear", shear, true},
+          {"joint elements installed unbonded", unbonded, false},
+          {"joint elements slipping", slipping, false},
+          {"joints partly broken", partial, false}};
 }
 
 }  // namespace

@@ -172,6 +172,8 @@ BrazilianTestResult run_brazilian_test(const LabMaterial& material, const Brazil
   r.peak_load = run.samples.at(run.peak_index).load;
   r.bts = 2.0 * r.peak_load / (kPi * r.diameter * r.thickness);
   r.broken_bonds = run.broken_bonds;
+  r.damage_at_peak = run.damage_at_peak;
+  r.damage_at_end = run.damage_at_end;
   record_cracks(r, o.first_cracks, run.bonds);
   r.diametral_stiffness = diametral_stiffness(r.curve, run.peak_index, r.peak_load);
   r.gauge_spheres = gauge.size();

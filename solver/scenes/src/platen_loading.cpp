@@ -117,13 +117,15 @@ void load_to_failure(Simulation& sim, Boundary& bottom, Boundary& top, double ga
       throw SimulationError("the platen load became non-finite at step " + std::to_string(sim.step()) +
                             ": the time step is too large for the stiffness.");
     result.samples.push_back(s);
+    const std::vector<DamageCount> damage = sim.law_damage_counts();
     if (s.load > peak) {
       peak = s.load;
       result.peak_index = result.samples.size() - 1;
+      result.damage_at_peak = damage;
     }
     // Past the peak only once the specimen has started to fail: contact settling
-    // at the start may wobble the load before any bond breaks.
-    const bool failing = s.broken_tension + s.broken_shear > 0;
+    // at the start may wobble the load before any bond (or part of one) breaks.
+    const bool failing = s.broken_tension + s.broken_shear > 0 || broken_pieces(damage) > 0;
     const bool past_peak = failing && result.samples.size() - 1 > result.peak_index && peak > 0.0;
     if ((past_peak && s.load < o.stop_fraction * peak) || s.strain >= o.max_strain) break;
   }
@@ -156,6 +158,7 @@ PlatenLoadingResult run_platen_loading(const std::vector<SphereSpec>& spheres, c
     Boundary& top = sim.add_boundary(std::move(upper));
     load_to_failure(sim, bottom, top, gap, o, gauges, result);
     result.broken_bonds = sim.broken_bonds();
+    result.damage_at_end = sim.law_damage_counts();
     result.steps = sim.step();
     result.time_step = sim.time_step();
   };

@@ -109,6 +109,8 @@ UniaxialTestResult run_uniaxial_compression_test(const LabMaterial& material, co
   r.poisson_ratio = slope_in_stress_window(r.curve, run.peak_index, kModulusWindowLow, kModulusWindowHigh, true);
   r.broken_bonds = run.broken_bonds;
   for (const auto& b : r.broken_bonds) (b.mode == BreakMode::Tension ? r.broken_tension : r.broken_shear) += 1;
+  r.damage_at_peak = run.damage_at_peak;
+  r.damage_at_end = run.damage_at_end;
   r.particles = run.particles;
   r.bonds = run.bonds;
   r.steps = run.steps;

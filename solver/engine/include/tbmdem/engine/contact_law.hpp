@@ -64,7 +64,15 @@ struct PairStateLayout {
 struct DamageCount {
   std::string name;
   std::uint64_t count = 0;
+  bool broken = false;  ///< it counts pieces that broke (the specimen is failing once any did)
 };
+
+/// The sum of the counts of broken pieces.
+inline std::uint64_t broken_pieces(const std::vector<DamageCount>& counts) {
+  std::uint64_t n = 0;
+  for (const DamageCount& c : counts) n += c.broken ? c.count : 0;
+  return n;
+}
 
 class ContactLaw {
  public:
@@ -127,6 +135,10 @@ class ContactLaw {
   virtual double release_bond(const ParticleArrays& particles, PairList& pairs, std::size_t q) const;
   /// Counts of its own damage state over all pairs (none for most laws).
   virtual std::vector<DamageCount> damage_counts(const PairList& pairs) const;
+  /// Whether its bonds break in part (a flat joint's elements): then pair_damage says how far.
+  virtual bool breaks_in_part() const { return false; }
+  /// The share of pair q's bond that has broken, in [0, 1]; negative for a pair without one.
+  virtual double pair_damage(const PairList& pairs, std::size_t q) const;
 };
 
 using ContactLawPtr = std::shared_ptr<const ContactLaw>;

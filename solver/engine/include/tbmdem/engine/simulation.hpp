@@ -186,6 +186,9 @@ class Simulation {
   BondCounts bond_counts() const;
   /// The law's own damage counts (a flat joint's elements; none for most laws).
   std::vector<DamageCount> law_damage_counts() const;
+  /// Per sphere (the user's index), the mean share broken of the bonds it had, counting
+  /// a bond that breaks in part (ContactLaw::breaks_in_part) by its share; empty for other laws.
+  std::vector<double> partial_damage_per_sphere() const;
   /// The intact bonds of every sphere now, by the user's index.
   std::vector<std::uint32_t> intact_bonds_per_sphere() const;
   const std::vector<BrokenBond>& broken_bonds() const { return broken_; }

@@ -18,6 +18,11 @@ inline PlatenLoadingOptions curved_jaws() {
   PlatenLoadingOptions o;
   o.shape = PlatenShape::CurvedJaw;
   o.platen_friction = 0.3;
+  // The disc has split once its load falls 20 % below the peak: the test ends there. Split
+  // halves that still hold (flat joints carry compression and friction across their
+  // broken elements) load up again between the jaws as two small compression specimens,
+  // past the splitting load; a laboratory stops at the split (ISRM: the load at failure).
+  o.stop_fraction = 0.8;
   return o;
 }
 
@@ -45,6 +50,8 @@ struct BrazilianTestResult {
   std::vector<LoadDisplacementPoint> curve;
   std::vector<BrokenBond> broken_bonds;
   std::size_t broken_tension = 0, broken_shear = 0;
+  /// The law's own damage counts (a flat joint's elements) at the peak and at the end.
+  std::vector<DamageCount> damage_at_peak, damage_at_end;
   /// Mean distance of the first cracks from the disc's centre along the loaded
   /// diameter, as a fraction of the radius (0 centre, 1 at a jaw).
   double first_crack_offset = 0.0;

@@ -66,6 +66,8 @@ struct PlatenSample {
 struct PlatenLoadingResult {
   std::vector<PlatenSample> samples;
   std::vector<BrokenBond> broken_bonds;
+  /// The law's own damage counts (a flat joint's elements) at the peak and at the end.
+  std::vector<DamageCount> damage_at_peak, damage_at_end;
   std::size_t peak_index = 0;  ///< sample with the largest load
   std::size_t particles = 0, bonds = 0, steps = 0;
   double time_step = 0.0;

@@ -39,6 +39,8 @@ struct UniaxialTestResult {
   std::vector<StressStrainPoint> curve;
   std::vector<BrokenBond> broken_bonds;
   std::size_t broken_tension = 0, broken_shear = 0;
+  /// The law's own damage counts (a flat joint's elements) at the peak and at the end.
+  std::vector<DamageCount> damage_at_peak, damage_at_end;
   std::size_t particles = 0, bonds = 0, steps = 0;
   double diameter = 0.0, height = 0.0;  ///< m
   double porosity = 0.0;                ///< of the packed specimen
