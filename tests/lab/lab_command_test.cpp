@@ -58,6 +58,28 @@ TEST(LabCommand, TriaxialReportsTheFrictionAngleOfBothPeaks) {
   fs::remove_all(dir);
 }
 
+// The flat-joint granite reports its element damage: at the UCS peak some elements have
+// broken in tension and in shear while most joints still hold bonded elements, and the
+// disc splits (the test ends at its split); a law without elements reports none.
+TEST(LabCommand, FlatJointGraniteReportsItsElementDamage) {
+  const nlohmann::json j = parse_json(
+      tbm("lab all --material granite-coarse-flat-joint --particles-across 6 --strain-rate 2 --threads 2 --json"));
+  expect_finite_numbers(j);
+  const auto& ucs = j["ucs"];
+  ASSERT_TRUE(ucs.contains("damage_at_peak")) << ucs.dump();
+  const auto& peak = ucs["damage_at_peak"];
+  EXPECT_GT(peak["joint elements broken in tension"].get<int>(), 0);
+  EXPECT_GT(peak["joint elements broken in shear"].get<int>(), 0);
+  EXPECT_GT(peak["joints partly broken"].get<int>(), 0);
+  EXPECT_GT(peak["joint elements bonded"].get<int>(), peak["joint elements broken in tension"].get<int>());
+  EXPECT_GT(peak["joint elements installed unbonded"].get<int>(), 0);  // φ_B < 1
+  EXPECT_TRUE(j["brazilian"].contains("damage_at_end"));
+  EXPECT_TRUE(j["brazilian"]["splits_from_centre"].get<bool>());
+  EXPECT_GT(j["ucs_to_bts"].get<double>(), 3.0);  // 6.6 at 6 across and 2 1/s (11.7–14.3 at 10 across, 0.5 1/s)
+  const nlohmann::json plain = parse_json(tbm("lab ucs --particles-across 6 --strain-rate 2 --json"));
+  EXPECT_FALSE(plain.contains("damage_at_peak"));
+}
+
 TEST(LabCommand, BadInputIsRefusedWithOneSentence) {
   expect_refused(tbm("lab shear"), "tbm lab: tbm lab needs the test as its first word");
   expect_refused(tbm("lab triaxial --confining-mpa 0"), "tbm lab: --confining-mpa = 0 is not allowed");

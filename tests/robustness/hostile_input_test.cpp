@@ -122,6 +122,13 @@ void make_bad_law_material(const Workspace& ws) {
   text.replace(at, text.find('\n', at) - at, "law = \"quantum-foam\"");
   std::ofstream(ws.dir() / "bad-law.toml") << text;
 }
+void make_half_ring_material(const Workspace& ws) {
+  std::string text = slurp(fs::path(TBMDEM_SOURCE_DIR) / "data/materials/granite-coarse-flat-joint.toml");
+  const std::size_t at = text.find("joint_elements_radial = ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "joint_elements_radial = 1.5");
+  std::ofstream(ws.dir() / "half-ring.toml") << text;
+}
 void make_huge_packing(const Workspace& ws) { std::ofstream(ws.dir() / "huge.txt") << "0 0 0 1e300\n1 1 1 1e300\n"; }
 void make_coincident_packing(const Workspace& ws) {
   std::ofstream out(ws.dir() / "same.txt");
@@ -255,6 +262,12 @@ const std::vector<HostileCase>& catalogue() {
        {"law = \"quantum-foam\" is not a contact law: it must be"},
        "",
        make_bad_law_material},
+      {"flat joint with half a ring of elements",
+       "lab ucs --material {ws}/half-ring.toml",
+       2,
+       {"elements_radial (rings of elements) = 1.5 is not allowed: it must be a whole number"},
+       "",
+       make_half_ring_material},
       {"packing of spheres a light-year wide",
        "bench --packing {ws}/huge.txt",
        2,
