@@ -562,7 +562,8 @@ TEST(VtkOutput, FlatJointSceneShowsTheElementDamageOfEverySphere) {
   ASSERT_GE(partly(), 20u);
   TempFolder dir("joint-damage");
   write_particles_vtk(dir.path / "particles.vtp", sim, reference);
-  const Array& damage = read_vtp(dir.path / "particles.vtp").array("PointData", "joint_damage");
+  const Vtp vtp = read_vtp(dir.path / "particles.vtp");
+  const Array& damage = vtp.array("PointData", "joint_damage");
   const std::vector<double> expected = sim.partial_damage_per_sphere();
   ASSERT_EQ(damage.values.size(), sim.size());
   std::size_t damaged = 0;
